@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.13)
+project(wheelchair_nav)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Sanitizer build of the tests: -DWHEELCHAIR_NAV_SANITIZE=ON (address + undefined behaviour).
+option(WHEELCHAIR_NAV_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+if(WHEELCHAIR_NAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(ROS_COMPONENTS
+  roscpp nodelet pluginlib tf2 tf2_ros tf2_eigen tf2_geometry_msgs
+  geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs rosgraph_msgs)
+find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS} message_generation)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_message_files(FILES WheelEncoders.msg TrajectoryEvaluation.msg ControllerState.msg)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES wheelchair_nav_core wheelchair_nav_nodelets
+  CATKIN_DEPENDS ${ROS_COMPONENTS} message_runtime
+  DEPENDS EIGEN3)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# ROS-free core: algorithms only (Eigen, yaml-cpp; later PCL, OMPL, OctoMap), time as seconds.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(wheelchair_nav_core ${CORE_SOURCES})
+target_link_libraries(wheelchair_nav_core yaml-cpp)
+target_compile_definitions(wheelchair_nav_core PUBLIC WHEELCHAIR_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Thin ROS wrappers around the core, one nodelet per file.
+file(GLOB NODELET_SOURCES CONFIGURE_DEPENDS src/nodelets/*.cpp)
+add_library(wheelchair_nav_nodelets ${NODELET_SOURCES})
+add_dependencies(wheelchair_nav_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+target_link_libraries(wheelchair_nav_nodelets wheelchair_nav_core ${catkin_LIBRARIES})
+
+# Plain nodes (drivers of experiments) and command-line tools (benchmarks).
+file(GLOB NODE_SOURCES CONFIGURE_DEPENDS src/nodes/*.cpp src/tools/*.cpp)
+foreach(src ${NODE_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+  target_link_libraries(${name} wheelchair_nav_nodelets wheelchair_nav_core ${catkin_LIBRARIES})
+endforeach()
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # Unit tests of the core: test/test_<unit>.cpp.
+  file(GLOB UNIT_TESTS CONFIGURE_DEPENDS test/test_*.cpp)
+  foreach(src ${UNIT_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_add_gtest(${name} ${src})
+    target_link_libraries(${name} wheelchair_nav_core)
+  endforeach()
+
+  # Behaviour tests: test/<feature>.test launches the shared simulator fixture plus
+  # <feature>_test.cpp.  Variants of one behaviour differ by launch ARGS.
+  function(wheelchair_rostest feature)
+    if(NOT TARGET ${feature}_test)
+      add_executable(${feature}_test EXCLUDE_FROM_ALL test/${feature}_test.cpp)
+      target_include_directories(${feature}_test PRIVATE ${GTEST_INCLUDE_DIRS})
+      add_dependencies(${feature}_test ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+      target_link_libraries(${feature}_test wheelchair_nav_nodelets wheelchair_nav_core
+        ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+      if(TARGET tests)
+        add_dependencies(tests ${feature}_test)
+      endif()
+    endif()
+    add_rostest(test/${feature}.test ${ARGN} DEPENDENCIES ${feature}_test)
+  endfunction()
+  include(test/rostests.cmake)
+endif()

@@ -1,0 +1,12 @@
+# Encoder odometry: the nominal, uncalibrated geometry (the paper did not calibrate).
+wheel_radius: 0.17
+wheelbase: 0.56
+counter_bits: 32            # width of the hardware counters
+ticks_per_revolution: 0     # 0: take it from each WheelEncoders message
+max_wheel_speed: 3.0        # m/s; faster apparent wheel motion is a glitch
+max_consecutive_rejections: 5
+wheel_noise_coeff: 1.0e-4   # m; wheel travel variance per metre (covariance model)
+stall_timeout: 0.5          # s
+odom_frame: odom
+base_frame: base_link
+publish_tf: true

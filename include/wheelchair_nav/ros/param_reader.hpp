@@ -1,0 +1,66 @@
+#pragma once
+// Start-up parameter reading for the nodelets: every value is read once in onInit into a
+// config struct, and a bad one stops the nodelet with a fatal error that names it.
+#include <ros/ros.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace wheelchair_nav {
+
+/// Thrown from onInit when a parameter is absurd; the message names the parameter.
+struct ParameterError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+class ParamReader {
+ public:
+  explicit ParamReader(const ros::NodeHandle& private_nh) : nh_(private_nh) {}
+
+  template <typename T>
+  T get(const std::string& name, const T& fallback) const {
+    T value;
+    nh_.param<T>(name, value, fallback);
+    return value;
+  }
+  double positive(const std::string& name, double fallback) const {
+    const double v = get(name, fallback);
+    if (!(v > 0.0) || !std::isfinite(v)) fail(name, "must be finite and > 0, got " + std::to_string(v));
+    return v;
+  }
+  double nonNegative(const std::string& name, double fallback) const {
+    const double v = get(name, fallback);
+    if (!(v >= 0.0) || !std::isfinite(v)) fail(name, "must be finite and >= 0, got " + std::to_string(v));
+    return v;
+  }
+  std::string nonEmpty(const std::string& name, const std::string& fallback) const {
+    const std::string v = get(name, fallback);
+    if (v.empty()) fail(name, "must not be empty");
+    return v;
+  }
+  /// Throws unless the named frames are pairwise different (REP-105 needs distinct frames).
+  static void requireUniqueFrames(const std::vector<std::pair<std::string, std::string>>& named_frames) {
+    std::set<std::string> seen;
+    for (const auto& [name, frame] : named_frames) {
+      if (frame.empty()) throw ParameterError("parameter '" + name + "' must not be empty");
+      if (!seen.insert(frame).second)
+        throw ParameterError("parameter '" + name + "' = '" + frame + "' is the same frame as another *_frame parameter");
+    }
+  }
+  /// Throws a ParameterError naming the parameter in this node's namespace.
+  [[noreturn]] void fail(const std::string& name, const std::string& why) const {
+    throw ParameterError("parameter '" + nh_.resolveName(name) + "' " + why);
+  }
+  /// For validate() results of the core configs: empty string means valid.
+  void require(const std::string& problem) const {
+    if (!problem.empty()) throw ParameterError("parameter " + problem + " (in " + nh_.getNamespace() + ")");
+  }
+  const ros::NodeHandle& handle() const { return nh_; }
+
+ private:
+  ros::NodeHandle nh_;
+};
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,43 @@
+<!-- The simulated wheelchair lab: simulator nodelet (physics, encoders, Kinects, motion
+     capture, /clock) and depth_image_proc turning each Kinect's depth image into a cloud, the
+     same path a real Kinect driver's output takes. Everything loads into one manager. -->
+<launch>
+  <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="start_manager" default="true"/>
+  <arg name="world" default="$(find wheelchair_nav)/worlds/mocap_lab.yaml" doc="world YAML file"/>
+  <arg name="platform" default="paper" doc="platform profile name: config/platform_NAME.yaml"/>
+  <arg name="platform_file" default="$(find wheelchair_nav)/config/platform_$(arg platform).yaml"/>
+  <arg name="seed" default="1"/>
+  <arg name="rate" default="1.0" doc="real-time factor; 0 runs as fast as possible"/>
+  <arg name="cameras" default="true" doc="render the two Kinects (and make clouds)"/>
+  <arg name="encoder_counter_bits" default="32"/>
+  <arg name="encoder_initial_ticks" default="0"/>
+  <arg name="glitch_time" default="-1" doc="sim seconds at which one absurd encoder jump is injected"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+    <param name="num_worker_threads" value="4"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="simulator" args="load wheelchair_nav/simulator $(arg manager)" output="screen">
+    <param name="platform_file" value="$(arg platform_file)"/>
+    <param name="world_file" value="$(arg world)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="rate" value="$(arg rate)"/>
+    <param name="cameras_enabled" value="$(arg cameras)"/>
+    <param name="encoder_counter_bits" value="$(arg encoder_counter_bits)"/>
+    <param name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
+    <param name="glitch_time" value="$(arg glitch_time)"/>
+  </node>
+
+  <group if="$(arg cameras)">
+    <node pkg="nodelet" type="nodelet" ns="odom_camera/depth" name="point_cloud_xyz"
+          args="load depth_image_proc/point_cloud_xyz $(arg manager)">
+      <remap from="image_rect" to="image_raw"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" ns="obstacle_camera/depth" name="point_cloud_xyz"
+          args="load depth_image_proc/point_cloud_xyz $(arg manager)">
+      <remap from="image_rect" to="image_raw"/>
+    </node>
+  </group>
+</launch>

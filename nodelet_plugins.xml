@@ -1,0 +1,14 @@
+<library path="lib/libwheelchair_nav_nodelets">
+  <class name="wheelchair_nav/simulator" type="wheelchair_nav::SimulatorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Simulated wheelchair lab: physics with the platform's error model, wheel encoders, two Kinect v1 depth cameras, motion-capture ground truth and /clock.</description>
+  </class>
+  <class name="wheelchair_nav/encoder_odometry" type="wheelchair_nav::EncoderOdometryNodelet" base_class_type="nodelet::Nodelet">
+    <description>Encoder odometry, arc model (paper eq. 1): wheel_encoders to odom and tf odom to base_link.</description>
+  </class>
+  <class name="wheelchair_nav/base_controller" type="wheelchair_nav::BaseControllerNodelet" base_class_type="nodelet::Nodelet">
+    <description>Rotate-then-translate waypoint controller closed on a tf pose source; stops on stale pose.</description>
+  </class>
+  <class name="wheelchair_nav/evaluator" type="wheelchair_nav::EvaluatorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Records estimates and ground truth; evaluates them on ~finish (JSON, TUM, CSV, TrajectoryEvaluation).</description>
+  </class>
+</library>

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages wheelchair_nav needs (ROS 1 from Debian's own archive).
+# Idempotent: does nothing when everything is present. Uses sudo when not root.
+set -euo pipefail
+PKGS=(
+  build-essential cmake pkg-config
+  ros-base-dev catkin python3-catkin-pkg python3-rospkg python3-empy
+  python3-roslaunch python3-rostest python3-rosbag python3-rosnode python3-rostopic python3-rosparam
+  python3-rosmaster python3-rosgraph rosout rosbash
+  libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev libtf2-sensor-msgs-dev tf2-tools
+  libdepth-image-proc-dev libimage-transport-dev libcv-bridge-dev
+  libpcl-dev libpcl-conversions-dev libeigen3-dev libyaml-cpp-dev
+  libompl-dev liboctomap-dev
+  googletest libgtest-dev
+  python3-numpy python3-matplotlib python3-yaml
+)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "[install_deps] installing ${#missing[@]} Debian packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y --no-install-recommends "${missing[@]}"

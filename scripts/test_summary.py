@@ -1,0 +1,46 @@
+#!/usr/bin/python3
+"""Summarises the JUnit XML files that catkin's run_tests leaves, for ./wheelchair test.
+
+Prints each failing test case and ends with the line 'N passed, N failed' (', N skipped').
+Exit status 1 when anything failed or no test ran at all.
+"""
+import pathlib
+import sys
+import xml.etree.ElementTree as ET
+
+
+def main(results_dir):
+    root = pathlib.Path(results_dir)
+    passed, failed, skipped = 0, [], 0
+    files = sorted(root.rglob("*.xml")) if root.is_dir() else []
+    for xml_file in files:
+        try:
+            tree = ET.parse(xml_file)
+        except ET.ParseError as exc:
+            failed.append(f"{xml_file.name}: unreadable result file ({exc})")
+            continue
+        cases = tree.getroot().iter("testcase")
+        found = False
+        for case in cases:
+            found = True
+            name = f"{case.get('classname', '')}.{case.get('name', '')}"
+            if case.find("failure") is not None or case.find("error") is not None:
+                failed.append(f"{xml_file.stem}: {name}")
+            elif case.find("skipped") is not None:
+                skipped += 1
+            else:
+                passed += 1
+        if not found:
+            failed.append(f"{xml_file.stem}: no test case recorded (the test did not run or crashed)")
+    for item in failed:
+        print(f"FAILED {item}")
+    line = f"{passed} passed, {len(failed)} failed"
+    if skipped:
+        line += f", {skipped} skipped"
+    print(f"wheelchair_nav tests: {len(files)} result files")
+    print(line)
+    return 1 if failed or passed == 0 else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "build/test_results"))

@@ -1,0 +1,120 @@
+#include "wheelchair_nav/core/encoder_odometry.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "wheelchair_nav/core/diff_drive_kinematics.hpp"
+#include "wheelchair_nav/core/tick_counter.hpp"
+
+namespace wheelchair_nav {
+
+std::string EncoderOdometryConfig::validate() const {
+  std::ostringstream why;
+  if (!(wheel_radius_m > 0.01 && wheel_radius_m < 2.0)) why << "wheel_radius must be in (0.01, 2) m, got " << wheel_radius_m;
+  else if (!(wheelbase_m > 0.05 && wheelbase_m < 5.0)) why << "wheelbase must be in (0.05, 5) m, got " << wheelbase_m;
+  else if (counter_bits < 8 || counter_bits > 32) why << "counter_bits must be in [8, 32], got " << counter_bits;
+  else if (!(max_wheel_speed > 0.0 && std::isfinite(max_wheel_speed))) why << "max_wheel_speed must be > 0, got " << max_wheel_speed;
+  else if (max_consecutive_rejections < 1) why << "max_consecutive_rejections must be >= 1, got " << max_consecutive_rejections;
+  else if (!(wheel_noise_coeff >= 0.0 && std::isfinite(wheel_noise_coeff))) why << "wheel_noise_coeff must be >= 0, got " << wheel_noise_coeff;
+  return why.str();
+}
+
+const char* toString(EncoderUpdate update) {
+  switch (update) {
+    case EncoderUpdate::kInitialized: return "initialized";
+    case EncoderUpdate::kUpdated: return "updated";
+    case EncoderUpdate::kRejectedGlitch: return "rejected glitch";
+    case EncoderUpdate::kRebaselined: return "re-baselined";
+    case EncoderUpdate::kTimeJumpedBack: return "time jumped back";
+    case EncoderUpdate::kDuplicateStamp: return "duplicate stamp";
+  }
+  return "unknown";
+}
+
+EncoderOdometry::EncoderOdometry(EncoderOdometryConfig config) : config_(config) {}
+
+void EncoderOdometry::reset() {
+  initialized_ = false;
+  rejections_in_row_ = 0;
+  pose_ = Pose2D{};
+  last_increment_ = Pose2D{};
+  last_dt_ = 0.0;
+  linear_velocity_ = angular_velocity_ = 0.0;
+  covariance_.setZero();
+}
+
+EncoderUpdate EncoderOdometry::update(double t, int64_t left_ticks, int64_t right_ticks,
+                                      uint32_t ticks_per_revolution) {
+  if (initialized_ && t < last_t_) {
+    reset();
+    initialized_ = true;
+    last_t_ = t;
+    last_left_ = left_ticks;
+    last_right_ = right_ticks;
+    return EncoderUpdate::kTimeJumpedBack;
+  }
+  if (!initialized_ || ticks_per_revolution == 0) {
+    initialized_ = true;
+    last_t_ = t;
+    last_left_ = left_ticks;
+    last_right_ = right_ticks;
+    return EncoderUpdate::kInitialized;
+  }
+  if (t == last_t_) return EncoderUpdate::kDuplicateStamp;
+
+  const double dt = t - last_t_;
+  const double metres_per_tick = 2.0 * M_PI * config_.wheel_radius_m / ticks_per_revolution;
+  const double left_m = tickDelta(last_left_, left_ticks, config_.counter_bits) * metres_per_tick;
+  const double right_m = tickDelta(last_right_, right_ticks, config_.counter_bits) * metres_per_tick;
+
+  // A wheelchair's wheel cannot cover more than max_wheel_speed * dt (plus one tick of
+  // quantisation); anything beyond is a corrupted reading, not motion.
+  const double plausible_m = config_.max_wheel_speed * dt + metres_per_tick;
+  if (std::abs(left_m) > plausible_m || std::abs(right_m) > plausible_m) {
+    if (++rejections_in_row_ < config_.max_consecutive_rejections) return EncoderUpdate::kRejectedGlitch;
+    // The counters keep disagreeing with the reference: they were reset or replaced.
+    rejections_in_row_ = 0;
+    last_t_ = t;
+    last_left_ = left_ticks;
+    last_right_ = right_ticks;
+    linear_velocity_ = angular_velocity_ = 0.0;
+    return EncoderUpdate::kRebaselined;
+  }
+  rejections_in_row_ = 0;
+
+  propagateCovariance(left_m, right_m);
+  last_increment_ = arcIncrement(left_m, right_m, config_.wheelbase_m);
+  pose_ = pose_ * last_increment_;
+  const BaseDisplacement disp = wheelToBase(left_m, right_m, config_.wheelbase_m);
+  linear_velocity_ = disp.distance_m / dt;
+  angular_velocity_ = disp.rotation_rad / dt;
+  last_dt_ = dt;
+  last_t_ = t;
+  last_left_ = left_ticks;
+  last_right_ = right_ticks;
+  return EncoderUpdate::kUpdated;
+}
+
+void EncoderOdometry::propagateCovariance(double left_m, double right_m) {
+  // First-order propagation of independent wheel-travel noise (variance grows with the
+  // distance each wheel rolls) through the midpoint form of the arc model.
+  const double b = config_.wheelbase_m;
+  const double ds = 0.5 * (left_m + right_m);
+  const double dth = (right_m - left_m) / b;
+  const double heading = pose_.yaw + 0.5 * dth;
+  const double c = std::cos(heading), s = std::sin(heading);
+
+  Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+  F(0, 2) = -ds * s;
+  F(1, 2) = ds * c;
+  Eigen::Matrix<double, 3, 2> G;  // d(pose)/d(left, right)
+  G << 0.5 * c + ds * s / (2.0 * b), 0.5 * c - ds * s / (2.0 * b),
+       0.5 * s - ds * c / (2.0 * b), 0.5 * s + ds * c / (2.0 * b),
+       -1.0 / b, 1.0 / b;
+  Eigen::Matrix2d Q = Eigen::Matrix2d::Zero();
+  Q(0, 0) = config_.wheel_noise_coeff * std::abs(left_m);
+  Q(1, 1) = config_.wheel_noise_coeff * std::abs(right_m);
+  covariance_ = F * covariance_ * F.transpose() + G * Q * G.transpose();
+}
+
+}  // namespace wheelchair_nav

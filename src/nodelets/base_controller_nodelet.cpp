@@ -1,0 +1,203 @@
+// Rotate-then-translate base controller (paper IV-A / IV-B) closed on a pose read from tf:
+// `pose_frame` -> `base_frame`, i.e. odom (encoder-only scheme) or map (ICP-updated scheme).
+// Safety: no pose, or a pose older than `pose_timeout`, stops the chair at once.
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+
+#include "wheelchair_nav/ControllerState.h"
+#include "wheelchair_nav/core/rotate_translate_controller.hpp"
+#include "wheelchair_nav/ros/param_reader.hpp"
+
+namespace wheelchair_nav {
+
+struct BaseControllerNodeConfig {
+  RotateTranslateConfig control;
+  std::string pose_frame = "odom";
+  std::string base_frame = "base_link";
+  double control_rate = 20.0;   // Hz
+  double pose_timeout = 0.5;    // s: older pose = stale = stop
+  double transform_timeout = 0.1;  // s to wait for a goal's frame transform
+};
+
+class BaseControllerNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    try {
+      config_ = readConfig(ParamReader(getPrivateNodeHandle()));
+    } catch (const std::exception& e) {
+      NODELET_FATAL("base_controller: %s", e.what());
+      throw;
+    }
+    controller_ = std::make_unique<RotateTranslateController>(config_.control);
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+    state_pub_ = nh.advertise<ControllerState>("controller_state", 10, true);
+    goal_sub_ = nh.subscribe("waypoints", 2, &BaseControllerNodelet::onWaypoints, this);
+    timer_ = nh.createTimer(ros::Duration(1.0 / config_.control_rate), &BaseControllerNodelet::onTimer, this);
+    publishState(ros::Time::now());
+    NODELET_INFO("base_controller: pose from %s -> %s at %.0f Hz, stops on pose older than %.2f s",
+                 config_.pose_frame.c_str(), config_.base_frame.c_str(), config_.control_rate, config_.pose_timeout);
+  }
+
+  static BaseControllerNodeConfig readConfig(const ParamReader& p) {
+    BaseControllerNodeConfig c;
+    RotateTranslateConfig& k = c.control;
+    k.max_linear_velocity = p.get("max_linear_velocity", k.max_linear_velocity);
+    k.max_angular_velocity = p.get("max_angular_velocity", k.max_angular_velocity);
+    k.max_linear_acceleration = p.get("max_linear_acceleration", k.max_linear_acceleration);
+    k.max_angular_acceleration = p.get("max_angular_acceleration", k.max_angular_acceleration);
+    k.min_linear_velocity = p.get("min_linear_velocity", k.min_linear_velocity);
+    k.min_angular_velocity = p.get("min_angular_velocity", k.min_angular_velocity);
+    k.rotation_gain = p.get("rotation_gain", k.rotation_gain);
+    k.translation_gain = p.get("translation_gain", k.translation_gain);
+    k.heading_correction_gain = p.get("heading_correction_gain", k.heading_correction_gain);
+    k.rotate_tolerance = p.get("rotate_tolerance", k.rotate_tolerance);
+    k.realign_threshold = p.get("realign_threshold", k.realign_threshold);
+    k.position_tolerance = p.get("position_tolerance", k.position_tolerance);
+    k.final_heading_tolerance = p.get("final_heading_tolerance", k.final_heading_tolerance);
+    p.require(k.validate());
+    c.pose_frame = p.nonEmpty("pose_frame", c.pose_frame);
+    c.base_frame = p.nonEmpty("base_frame", c.base_frame);
+    ParamReader::requireUniqueFrames({{"pose_frame", c.pose_frame}, {"base_frame", c.base_frame}});
+    c.control_rate = p.positive("control_rate", c.control_rate);
+    c.pose_timeout = p.positive("pose_timeout", c.pose_timeout);
+    c.transform_timeout = p.nonNegative("transform_timeout", c.transform_timeout);
+    return c;
+  }
+
+  void onWaypoints(const nav_msgs::Path::ConstPtr& path) {
+    ++goal_id_;
+    if (path->poses.empty()) {
+      controller_->cancel();
+      reason_ = "cancelled";
+      stopNow();
+      NODELET_INFO("base_controller: goal %u is empty: cancelled, stopping", goal_id_);
+      publishState(path->header.stamp);
+      return;
+    }
+    std::vector<Waypoint> waypoints;
+    const std::string frame = path->header.frame_id.empty() ? config_.pose_frame : path->header.frame_id;
+    try {
+      geometry_msgs::TransformStamped to_pose_frame;
+      if (frame != config_.pose_frame)
+        to_pose_frame = tf_buffer_->lookupTransform(config_.pose_frame, frame, ros::Time(0),
+                                                    ros::Duration(config_.transform_timeout));
+      for (const auto& stamped : path->poses) {
+        geometry_msgs::Pose pose = stamped.pose;
+        if (frame != config_.pose_frame) tf2::doTransform(stamped.pose, pose, to_pose_frame);
+        Waypoint wp{pose.position.x, pose.position.y, std::nullopt};
+        if (!std::isfinite(wp.x) || !std::isfinite(wp.y)) throw std::runtime_error("waypoint is not finite");
+        waypoints.push_back(wp);
+      }
+      const auto& q = path->poses.back().pose.orientation;
+      if (q.x != 0 || q.y != 0 || q.z != 0 || q.w != 0) {  // an all-zero quaternion means "any heading"
+        geometry_msgs::Pose last = path->poses.back().pose;
+        if (frame != config_.pose_frame) tf2::doTransform(path->poses.back().pose, last, to_pose_frame);
+        waypoints.back().yaw = tf2::getYaw(last.orientation);
+      }
+    } catch (const std::exception& e) {
+      NODELET_ERROR("base_controller: goal %u rejected: %s", goal_id_, e.what());
+      controller_->cancel();
+      reason_ = std::string("goal rejected: ") + e.what();
+      stopNow();
+      publishState(path->header.stamp);
+      return;
+    }
+    controller_->setWaypoints(std::move(waypoints));
+    reason_.clear();
+    last_update_ = ros::Time();
+    NODELET_INFO("base_controller: goal %u with %zu waypoints", goal_id_, controller_->waypointCount());
+    publishState(path->header.stamp);
+  }
+
+  void onTimer(const ros::TimerEvent& event) {
+    const ros::Time now = event.current_real;
+    const ControllerPhase before = controller_->phase();
+    const bool active = before != ControllerPhase::kIdle && before != ControllerPhase::kDone;
+
+    geometry_msgs::TransformStamped pose_tf;
+    bool stale = true;
+    try {
+      pose_tf = tf_buffer_->lookupTransform(config_.pose_frame, config_.base_frame, ros::Time(0));
+      stale = (now - pose_tf.header.stamp).toSec() > config_.pose_timeout;
+    } catch (const tf2::TransformException& e) {
+      if (active) NODELET_WARN_THROTTLE(1.0, "base_controller: no pose %s -> %s: %s", config_.pose_frame.c_str(),
+                                        config_.base_frame.c_str(), e.what());
+    }
+    if (stale != pose_stale_) {
+      pose_stale_ = stale;
+      publishState(now);
+    }
+    if (!active) {
+      if (now - last_state_publish_ > ros::Duration(1.0)) publishState(now);
+      return;
+    }
+    if (stale) {
+      NODELET_WARN_THROTTLE(1.0, "base_controller: pose %s -> %s is stale (%.2f s old): stopping",
+                            config_.pose_frame.c_str(), config_.base_frame.c_str(),
+                            pose_tf.header.stamp.isZero() ? -1.0 : (now - pose_tf.header.stamp).toSec());
+      reason_ = "stale pose";
+      stopNow();
+      last_update_ = ros::Time();
+      return;
+    }
+    reason_.clear();
+    const double dt = last_update_.isZero() ? 1.0 / config_.control_rate : (now - last_update_).toSec();
+    last_update_ = now;
+    const Pose2D pose{pose_tf.transform.translation.x, pose_tf.transform.translation.y,
+                      tf2::getYaw(pose_tf.transform.rotation)};
+    const VelocityCommand cmd = controller_->update(pose, std::max(dt, 0.0));
+    geometry_msgs::Twist twist;
+    twist.linear.x = cmd.linear;
+    twist.angular.z = cmd.angular;
+    cmd_pub_.publish(twist);
+    if (controller_->phase() != before || controller_->waypointIndex() != last_index_) publishState(now);
+  }
+
+  void stopNow() {
+    controller_->stop();
+    cmd_pub_.publish(geometry_msgs::Twist());
+  }
+
+  void publishState(const ros::Time& stamp) {
+    ControllerState state;
+    state.header.stamp = stamp;
+    state.phase = pose_stale_ && !reason_.empty() ? "stopped" : toString(controller_->phase());
+    state.reason = reason_;
+    state.goal_id = goal_id_;
+    state.waypoint_index = controller_->waypointIndex();
+    state.waypoint_count = controller_->waypointCount();
+    state.pose_stale = pose_stale_;
+    state_pub_.publish(state);
+    last_state_publish_ = stamp;
+    last_index_ = controller_->waypointIndex();
+  }
+
+  BaseControllerNodeConfig config_;
+  std::unique_ptr<RotateTranslateController> controller_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Publisher cmd_pub_, state_pub_;
+  ros::Subscriber goal_sub_;
+  ros::Timer timer_;
+  ros::Time last_update_, last_state_publish_;
+  uint32_t goal_id_ = 0;
+  size_t last_index_ = 0;
+  bool pose_stale_ = true;
+  std::string reason_;
+};
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::BaseControllerNodelet, nodelet::Nodelet)

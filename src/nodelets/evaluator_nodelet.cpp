@@ -1,0 +1,173 @@
+// Records estimates (nav_msgs/Odometry topics) and the motion-capture ground truth by stamp,
+// and on `~finish` evaluates each estimate against the truth: JSON figures, TUM trajectories,
+// error-vs-distance CSV (the paper's Figs. 6 and 7 are plotted from those), and a latched
+// TrajectoryErrors message per estimate on `evaluation/<name>`.
+#include <nav_msgs/Odometry.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+#include <tf2/utils.h>
+
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "wheelchair_nav/TrajectoryEvaluation.h"
+#include "wheelchair_nav/core/trajectory_metrics.hpp"
+#include "wheelchair_nav/core/tum_io.hpp"
+#include "wheelchair_nav/ros/param_reader.hpp"
+
+namespace wheelchair_nav {
+
+struct EvaluatorConfig {
+  std::vector<std::pair<std::string, std::string>> estimates;  // name, topic
+  std::string ground_truth_topic = "ground_truth";
+  std::string output_dir;   // empty: no files, only the messages
+  std::string prefix = "run";
+  std::string json_path;    // empty: <output_dir>/<prefix>.json
+  double rpe_segment_m = 1.0;
+  std::string metadata_json = "{}";  // copied into the JSON under "experiment"
+};
+
+class EvaluatorNodelet : public nodelet::Nodelet {
+ private:
+  struct Recording {
+    std::string name;
+    ros::Subscriber sub;
+    ros::Publisher result_pub;
+    std::vector<StampedPose2D> poses;
+  };
+
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    try {
+      config_ = readConfig(ParamReader(getPrivateNodeHandle()));
+    } catch (const std::exception& e) {
+      NODELET_FATAL("evaluator: %s", e.what());
+      throw;
+    }
+    truth_sub_ = nh.subscribe<nav_msgs::Odometry>(config_.ground_truth_topic, 500,
+                                                  [this](const nav_msgs::Odometry::ConstPtr& m) { record(m, truth_); });
+    for (const auto& [name, topic] : config_.estimates) {
+      auto rec = std::make_unique<Recording>();
+      rec->name = name;
+      Recording* raw = rec.get();
+      rec->sub = nh.subscribe<nav_msgs::Odometry>(topic, 500, [this, raw](const nav_msgs::Odometry::ConstPtr& m) {
+        record(m, raw->poses);
+      });
+      rec->result_pub = nh.advertise<TrajectoryEvaluation>("evaluation/" + name, 1, true);
+      recordings_.push_back(std::move(rec));
+    }
+    finish_srv_ = getPrivateNodeHandle().advertiseService("finish", &EvaluatorNodelet::onFinish, this);
+    NODELET_INFO("evaluator: %zu estimates against %s", recordings_.size(), config_.ground_truth_topic.c_str());
+  }
+
+  static EvaluatorConfig readConfig(const ParamReader& p) {
+    EvaluatorConfig c;
+    std::vector<std::string> specs;
+    p.handle().param<std::vector<std::string>>("estimates", specs, {"encoder:odom"});
+    for (const std::string& spec : specs) {
+      const auto colon = spec.find(':');
+      if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
+        p.fail("estimates", "entries must be 'name:topic', got '" + spec + "'");
+      c.estimates.emplace_back(spec.substr(0, colon), spec.substr(colon + 1));
+    }
+    c.ground_truth_topic = p.nonEmpty("ground_truth_topic", c.ground_truth_topic);
+    c.output_dir = p.get("output_dir", c.output_dir);
+    c.prefix = p.nonEmpty("prefix", c.prefix);
+    c.json_path = p.get("json_path", c.json_path);
+    c.rpe_segment_m = p.positive("rpe_segment_m", c.rpe_segment_m);
+    c.metadata_json = p.get("metadata_json", c.metadata_json);
+    return c;
+  }
+
+  void record(const nav_msgs::Odometry::ConstPtr& msg, std::vector<StampedPose2D>& into) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double t = msg->header.stamp.toSec();
+    if (!into.empty() && t < into.back().t) {
+      NODELET_WARN_THROTTLE(1.0, "evaluator: time jumped back by %.3f s: restarting the recording", into.back().t - t);
+      truth_.clear();
+      for (auto& rec : recordings_) rec->poses.clear();
+    }
+    if (!into.empty() && t == into.back().t) return;
+    const auto& p = msg->pose.pose;
+    into.push_back({t, Pose2D{p.position.x, p.position.y, tf2::getYaw(p.orientation)}});
+  }
+
+  bool onFinish(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::ostringstream json;
+    json << "{\n  \"experiment\": " << config_.metadata_json;
+    bool first_figures = true;
+    std::ostringstream summary;
+    const bool files = !config_.output_dir.empty();
+    try {
+      if (files) writeTumTrajectory(config_.output_dir + "/" + config_.prefix + "_truth.tum", truth_);
+      for (auto& rec : recordings_) {
+        const Evaluation eval = evaluateTrajectory(truth_, rec->poses, config_.rpe_segment_m);
+        const TrajectoryErrors& e = eval.errors;
+        if (first_figures) {
+          json << ",\n  \"distance_m\": " << e.distance_m << ",\n  \"rotation_deg\": " << e.rotation_deg;
+          first_figures = false;
+        }
+        json << ",\n  \"" << rec->name << "\": " << trajectoryErrorsToJson(e, 2);
+        if (files) {
+          const std::string base = config_.output_dir + "/" + config_.prefix + "_" + rec->name;
+          writeTumTrajectory(base + ".tum", eval.aligned_estimate);
+          writeErrorSeriesCsv(base + "_errors.csv", eval.series);
+        }
+        rec->result_pub.publish(toMessage(rec->name, e));
+        summary << rec->name << ": " << e.final_pos_err_m << " m (" << e.pos_err_pct << " %), "
+                << e.heading_err_deg << " deg (" << e.heading_err_pct << " %); ";
+      }
+      json << "\n}\n";
+      const std::string json_path =
+          !config_.json_path.empty() ? config_.json_path : (files ? config_.output_dir + "/" + config_.prefix + ".json" : "");
+      if (!json_path.empty()) {
+        std::ofstream out(json_path);
+        if (!(out << json.str())) throw std::runtime_error("cannot write " + json_path);
+      }
+    } catch (const std::exception& e) {
+      res.success = false;
+      res.message = e.what();
+      NODELET_ERROR("evaluator: %s", e.what());
+      return true;
+    }
+    res.success = true;
+    res.message = summary.str();
+    NODELET_INFO("evaluator: %s", res.message.c_str());
+    return true;
+  }
+
+  static TrajectoryEvaluation toMessage(const std::string& name, const TrajectoryErrors& e) {
+    TrajectoryEvaluation m;
+    m.header.stamp = ros::Time::now();
+    m.estimate = name;
+    m.distance_m = e.distance_m;
+    m.rotation_deg = e.rotation_deg;
+    m.final_pos_err_m = e.final_pos_err_m;
+    m.pos_err_pct = e.pos_err_pct;
+    m.max_pos_err_m = e.max_pos_err_m;
+    m.heading_err_deg = e.heading_err_deg;
+    m.heading_err_pct = e.heading_err_pct;
+    m.max_heading_err_deg = e.max_heading_err_deg;
+    m.ate_rmse_m = e.ate_rmse_m;
+    m.rpe_trans_per_m = e.rpe_trans_per_m;
+    m.rpe_rot_deg_per_m = e.rpe_rot_deg_per_m;
+    m.samples = e.samples;
+    return m;
+  }
+
+  EvaluatorConfig config_;
+  std::mutex mutex_;
+  std::vector<StampedPose2D> truth_;
+  std::vector<std::unique_ptr<Recording>> recordings_;
+  ros::Subscriber truth_sub_;
+  ros::ServiceServer finish_srv_;
+};
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::EvaluatorNodelet, nodelet::Nodelet)

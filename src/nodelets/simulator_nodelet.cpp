@@ -1,0 +1,293 @@
+// The simulated wheelchair lab: physics, wheel encoders, two Kinects, motion capture, /clock.
+// It stands in for the real platform so that every estimate can be measured against truth.
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/image_encodings.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "wheelchair_nav/WheelEncoders.h"
+#include "wheelchair_nav/core/simulated_kinect.hpp"
+#include "wheelchair_nav/core/simulated_wheelchair.hpp"
+#include "wheelchair_nav/core/tick_counter.hpp"
+#include "wheelchair_nav/core/triangle_mesh.hpp"
+#include "wheelchair_nav/core/world.hpp"
+#include "wheelchair_nav/ros/param_reader.hpp"
+
+namespace wheelchair_nav {
+
+struct SimulatorConfig {
+  std::string world_file;
+  uint64_t seed = 1;
+  double real_time_factor = 1.0;  // 0: as fast as possible
+  double physics_rate = 600.0;    // Hz; a common multiple of the sensor rates
+  double encoder_rate = 100.0;
+  double ground_truth_rate = 120.0;
+  double camera_rate = 30.0;
+  bool cameras_enabled = true;
+  int encoder_counter_bits = 32;
+  int64_t encoder_initial_ticks = 0;  // counters start here (tests start them near a wrap)
+  double glitch_time = -1.0;          // s of sim time; < 0: no injected glitch
+  int64_t glitch_ticks = 100000;
+  double mocap_position_noise = 0.0003;  // m
+  double mocap_yaw_noise = 0.0005;       // rad
+  std::string base_frame = "base_link";
+  std::string mocap_frame = "mocap";
+  std::string mocap_body_frame = "wheelchair";
+  std::string platform_file;
+  PlatformModel platform;
+};
+
+class SimulatorNodelet : public nodelet::Nodelet {
+ public:
+  ~SimulatorNodelet() override {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  struct CameraChannel {
+    CameraMount mount;
+    std::unique_ptr<SimulatedKinect> kinect;
+    ros::Publisher image_pub, info_pub;
+  };
+
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    const ParamReader params(getPrivateNodeHandle());
+    try {
+      config_ = readConfig(params);
+      world_ = loadWorldYaml(config_.world_file);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("simulator: %s", e.what());
+      throw;
+    }
+    chair_ = std::make_unique<SimulatedWheelchair>(
+        config_.platform, Pose2D{world_.start_pose.x(), world_.start_pose.y(), world_.start_pose.z()},
+        config_.seed);
+    mocap_rng_.seed(config_.seed * 7919 + 13);
+
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    encoder_pub_ = nh.advertise<WheelEncoders>("wheel_encoders", 50);
+    truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 50);
+    cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCommand, this);
+
+    std::vector<geometry_msgs::TransformStamped> extrinsics;
+    if (config_.cameras_enabled) {
+      const TriangleMesh mesh = triangulateWorld(world_);
+      uint64_t camera_seed = config_.seed * 1000;
+      for (const CameraMount& mount : config_.platform.cameras) {
+        CameraChannel ch;
+        ch.mount = mount;
+        ch.kinect = std::make_unique<SimulatedKinect>(mesh, mount.intrinsics, mount.noise, mount.T_base_link,
+                                                      ++camera_seed);
+        ch.image_pub = nh.advertise<sensor_msgs::Image>(mount.name + "/depth/image_raw", 2);
+        ch.info_pub = nh.advertise<sensor_msgs::CameraInfo>(mount.name + "/depth/camera_info", 2);
+        extrinsics.push_back(toTransform(mount.T_base_link, config_.base_frame, mount.name + "_link", ros::Time(0)));
+        extrinsics.push_back(
+            toTransform(linkToOptical(), mount.name + "_link", mount.name + "_depth_optical_frame", ros::Time(0)));
+        cameras_.push_back(std::move(ch));
+      }
+    }
+    // Extrinsics as a real robot's URDF would give them (static, latched).
+    static_broadcaster_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
+    if (!extrinsics.empty()) static_broadcaster_->sendTransform(extrinsics);
+
+    NODELET_INFO("simulator: world '%s' (%zu boxes, %zu cylinders), seed %lu, rate %.2f, %zu cameras",
+                 world_.name.c_str(), world_.boxes.size(), world_.cylinders.size(),
+                 static_cast<unsigned long>(config_.seed), config_.real_time_factor, cameras_.size());
+    running_ = true;
+    thread_ = std::thread(&SimulatorNodelet::run, this);
+  }
+
+  static SimulatorConfig readConfig(const ParamReader& p) {
+    SimulatorConfig c;
+    c.world_file = p.nonEmpty("world_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/worlds/mocap_lab.yaml");
+    c.seed = static_cast<uint64_t>(p.get("seed", 1));
+    c.real_time_factor = p.nonNegative("rate", 1.0);
+    c.physics_rate = p.positive("physics_rate", 600.0);
+    c.encoder_rate = p.positive("encoder_rate", 100.0);
+    c.ground_truth_rate = p.positive("ground_truth_rate", 120.0);
+    c.camera_rate = p.positive("camera_rate", 30.0);
+    for (const auto& [name, rate] : {std::pair<const char*, double>{"encoder_rate", c.encoder_rate},
+                                     {"ground_truth_rate", c.ground_truth_rate}, {"camera_rate", c.camera_rate}})
+      if (rate > c.physics_rate) p.fail(name, "must not exceed physics_rate");
+    c.cameras_enabled = p.get("cameras_enabled", true);
+    c.encoder_counter_bits = p.get("encoder_counter_bits", 32);
+    if (c.encoder_counter_bits < 8 || c.encoder_counter_bits > 32) p.fail("encoder_counter_bits", "must be in [8, 32]");
+    c.encoder_initial_ticks = static_cast<int64_t>(p.get("encoder_initial_ticks", 0.0));
+    c.glitch_time = p.get("glitch_time", -1.0);
+    c.glitch_ticks = static_cast<int64_t>(p.get("glitch_ticks", 100000.0));
+    c.mocap_position_noise = p.nonNegative("mocap_position_noise", c.mocap_position_noise);
+    c.mocap_yaw_noise = p.nonNegative("mocap_yaw_noise", c.mocap_yaw_noise);
+    c.base_frame = p.nonEmpty("base_frame", c.base_frame);
+    c.mocap_frame = p.nonEmpty("mocap_frame", c.mocap_frame);
+    c.mocap_body_frame = p.nonEmpty("mocap_body_frame", c.mocap_body_frame);
+    ParamReader::requireUniqueFrames(
+        {{"base_frame", c.base_frame}, {"mocap_frame", c.mocap_frame}, {"mocap_body_frame", c.mocap_body_frame}});
+    c.platform_file = p.nonEmpty("platform_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/platform_paper.yaml");
+    c.platform = loadPlatformYaml(c.platform_file);
+    return c;
+  }
+
+  static geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& T, const std::string& parent,
+                                                     const std::string& child, const ros::Time& stamp) {
+    geometry_msgs::TransformStamped msg = tf2::eigenToTransform(T);
+    msg.header.frame_id = parent;
+    msg.header.stamp = stamp;
+    msg.child_frame_id = child;
+    return msg;
+  }
+
+  void onCommand(const geometry_msgs::Twist::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    pending_command_ = *msg;
+    has_pending_command_ = true;
+  }
+
+  // The simulation loop: fixed physics steps; each sensor fires on its own period.
+  void run() {
+    const double dt = 1.0 / config_.physics_rate;
+    const auto period = [this](double rate) { return static_cast<int64_t>(std::llround(config_.physics_rate / rate)); };
+    const int64_t encoder_every = period(config_.encoder_rate);
+    const int64_t truth_every = period(config_.ground_truth_rate);
+    const int64_t camera_every = period(config_.camera_rate);
+    const auto wall_start = std::chrono::steady_clock::now();
+    const double t0 = 1.0;  // sim time starts at 1 s: ros::Time(0) means "latest" in tf
+    bool glitch_sent = false;
+
+    for (int64_t step = 0; running_ && ros::ok(); ++step) {
+      const double t = t0 + step * dt;
+      {
+        std::lock_guard<std::mutex> lock(command_mutex_);
+        if (has_pending_command_) {
+          chair_->command(t, pending_command_.linear.x, pending_command_.angular.z);
+          has_pending_command_ = false;
+        }
+      }
+      if (step > 0) chair_->step(t - dt, dt);
+      const ros::Time stamp(t);
+
+      rosgraph_msgs::Clock clock;
+      clock.clock = stamp;
+      clock_pub_.publish(clock);
+
+      if (step % encoder_every == 0) {
+        const bool glitch = !glitch_sent && config_.glitch_time >= 0.0 && t >= t0 + config_.glitch_time;
+        glitch_sent = glitch_sent || glitch;
+        publishEncoders(stamp, glitch);
+      }
+      if (step % truth_every == 0) publishGroundTruth(stamp);
+      if (step % camera_every == 0)
+        for (CameraChannel& ch : cameras_) publishDepth(ch, stamp);
+
+      if (config_.real_time_factor > 0.0) {
+        const auto due = wall_start + std::chrono::duration<double>((step + 1) * dt / config_.real_time_factor);
+        std::this_thread::sleep_until(due);
+      }
+    }
+  }
+
+  void publishEncoders(const ros::Time& stamp, bool glitch) {
+    auto msg = boost::make_shared<WheelEncoders>();
+    msg->header.stamp = stamp;
+    msg->header.frame_id = config_.base_frame;
+    const int64_t extra = glitch ? config_.glitch_ticks : 0;
+    const int bits = config_.encoder_counter_bits;
+    // The hardware reports the low `bits` bits; the int32 field carries them two's-complement.
+    msg->left_ticks = static_cast<int32_t>(
+        static_cast<uint32_t>(wrapTicks(chair_->leftTicks() + config_.encoder_initial_ticks + extra, bits)));
+    msg->right_ticks = static_cast<int32_t>(
+        static_cast<uint32_t>(wrapTicks(chair_->rightTicks() + config_.encoder_initial_ticks, bits)));
+    msg->ticks_per_revolution = static_cast<uint32_t>(config_.platform.ticks_per_revolution);
+    encoder_pub_.publish(msg);
+  }
+
+  void publishGroundTruth(const ros::Time& stamp) {
+    std::normal_distribution<double> normal(0.0, 1.0);
+    const Pose2D& pose = chair_->truePose();
+    auto msg = boost::make_shared<nav_msgs::Odometry>();
+    msg->header.stamp = stamp;
+    msg->header.frame_id = config_.mocap_frame;
+    msg->child_frame_id = config_.mocap_body_frame;
+    msg->pose.pose.position.x = pose.x + config_.mocap_position_noise * normal(mocap_rng_);
+    msg->pose.pose.position.y = pose.y + config_.mocap_position_noise * normal(mocap_rng_);
+    tf2::Quaternion q;
+    q.setRPY(0.0, 0.0, pose.yaw + config_.mocap_yaw_noise * normal(mocap_rng_));
+    msg->pose.pose.orientation.x = q.x();
+    msg->pose.pose.orientation.y = q.y();
+    msg->pose.pose.orientation.z = q.z();
+    msg->pose.pose.orientation.w = q.w();
+    const double pos_var = config_.mocap_position_noise * config_.mocap_position_noise;
+    msg->pose.covariance[0] = msg->pose.covariance[7] = msg->pose.covariance[14] = pos_var;
+    msg->pose.covariance[21] = msg->pose.covariance[28] = msg->pose.covariance[35] =
+        config_.mocap_yaw_noise * config_.mocap_yaw_noise;
+    msg->twist.twist.linear.x = chair_->linearVelocity();
+    msg->twist.twist.angular.z = chair_->angularVelocity();
+    truth_pub_.publish(msg);
+  }
+
+  void publishDepth(CameraChannel& ch, const ros::Time& stamp) {
+    if (ch.image_pub.getNumSubscribers() == 0 && ch.info_pub.getNumSubscribers() == 0) return;
+    const std::vector<uint16_t>& depth = ch.kinect->capture(chair_->truePose());
+    const CameraIntrinsics& K = ch.kinect->intrinsics();
+    const std::string frame = ch.mount.name + "_depth_optical_frame";
+
+    auto image = boost::make_shared<sensor_msgs::Image>();
+    image->header.stamp = stamp;
+    image->header.frame_id = frame;
+    image->width = K.width;
+    image->height = K.height;
+    image->encoding = sensor_msgs::image_encodings::TYPE_16UC1;
+    image->is_bigendian = 0;
+    image->step = K.width * sizeof(uint16_t);
+    image->data.resize(depth.size() * sizeof(uint16_t));
+    std::memcpy(image->data.data(), depth.data(), image->data.size());
+
+    auto info = boost::make_shared<sensor_msgs::CameraInfo>();
+    info->header = image->header;
+    info->width = K.width;
+    info->height = K.height;
+    info->distortion_model = "plumb_bob";
+    info->D.assign(5, 0.0);
+    info->K = {K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1};
+    info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    info->P = {K.fx, 0, K.cx, 0, 0, K.fy, K.cy, 0, 0, 0, 1, 0};
+    ch.info_pub.publish(info);
+    ch.image_pub.publish(image);
+  }
+
+  SimulatorConfig config_;
+  World world_;
+  std::unique_ptr<SimulatedWheelchair> chair_;
+  std::vector<CameraChannel> cameras_;
+  std::mt19937_64 mocap_rng_;
+  ros::Publisher clock_pub_, encoder_pub_, truth_pub_;
+  ros::Subscriber cmd_sub_;
+  std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
+  std::mutex command_mutex_;
+  geometry_msgs::Twist pending_command_;
+  bool has_pending_command_ = false;
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::SimulatorNodelet, nodelet::Nodelet)

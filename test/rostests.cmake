@@ -1,0 +1,1 @@
+# Behaviour tests (rostest): wheelchair_rostest(<feature> [ARGS name:=value ...]).

@@ -1,0 +1,128 @@
+// Encoder odometry core: integration, wrap-around, glitches, time going back, covariance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "wheelchair_nav/core/encoder_odometry.hpp"
+#include "wheelchair_nav/core/tick_counter.hpp"
+
+namespace wheelchair_nav {
+namespace {
+
+constexpr uint32_t kTpr = 4096;
+constexpr double kRadius = 0.17;
+double ticksFor(double metres) { return metres / (2.0 * M_PI * kRadius) * kTpr; }
+
+TEST(EncoderOdometry, StraightRunIntegratesDistance) {
+  EncoderOdometry odo{EncoderOdometryConfig{}};
+  EXPECT_EQ(odo.update(1.0, 0, 0, kTpr), EncoderUpdate::kInitialized);
+  for (int i = 1; i <= 100; ++i) {
+    const int64_t t = std::llround(ticksFor(0.003 * i));
+    EXPECT_EQ(odo.update(1.0 + 0.01 * i, t, t, kTpr), EncoderUpdate::kUpdated);
+  }
+  EXPECT_NEAR(odo.pose().x, 0.3, 1e-3);
+  EXPECT_NEAR(odo.pose().y, 0.0, 1e-12);
+  EXPECT_NEAR(odo.linearVelocity(), 0.3, 0.05);
+  EXPECT_GT(odo.covariance()(0, 0), 0.0);
+  EXPECT_GT(odo.covariance()(2, 2), 0.0);
+}
+
+TEST(EncoderOdometry, WrappedCountersGiveTheSamePose) {
+  // Same motion, once from 0 and once from just below the 32-bit wrap.
+  EncoderOdometry plain{EncoderOdometryConfig{}}, wrapped{EncoderOdometryConfig{}};
+  const int64_t offset = int64_t{INT32_MAX} - 500;
+  for (int i = 0; i <= 200; ++i) {
+    const int64_t l = std::llround(ticksFor(0.002 * i)), r = std::llround(ticksFor(0.0025 * i));
+    plain.update(1.0 + 0.01 * i, l, r, kTpr);
+    // As the int32 message field carries them: two's complement of the low 32 bits.
+    const auto as_int32 = [](int64_t v) { return int64_t{static_cast<int32_t>(static_cast<uint32_t>(wrapTicks(v, 32)))}; };
+    wrapped.update(1.0 + 0.01 * i, as_int32(l + offset), as_int32(r + offset), kTpr);
+  }
+  EXPECT_DOUBLE_EQ(plain.pose().x, wrapped.pose().x);
+  EXPECT_DOUBLE_EQ(plain.pose().y, wrapped.pose().y);
+  EXPECT_DOUBLE_EQ(plain.pose().yaw, wrapped.pose().yaw);
+  EXPECT_GT(plain.pose().x, 0.3);
+}
+
+TEST(EncoderOdometry, SixteenBitCounterWraps) {
+  EncoderOdometryConfig cfg;
+  cfg.counter_bits = 16;
+  EncoderOdometry odo(cfg);
+  double x_expected = 0.0;
+  for (int i = 0; i <= 1000; ++i) {  // 3 m at 0.3 m/s: several 16-bit wraps
+    const int64_t t = std::llround(ticksFor(0.003 * i));
+    odo.update(1.0 + 0.01 * i, wrapTicks(t, 16), wrapTicks(t, 16), kTpr);
+    x_expected = t * 2.0 * M_PI * kRadius / kTpr;
+  }
+  EXPECT_NEAR(odo.pose().x, x_expected, 1e-9);
+}
+
+TEST(EncoderOdometry, SingleGlitchIsRejectedAndMotionContinues) {
+  EncoderOdometry odo{EncoderOdometryConfig{}};
+  int64_t t = 0;
+  odo.update(1.0, 0, 0, kTpr);
+  for (int i = 1; i <= 50; ++i) {
+    t += 10;
+    odo.update(1.0 + 0.01 * i, t, t, kTpr);
+  }
+  const Pose2D before = odo.pose();
+  EXPECT_EQ(odo.update(1.51, t + 200000, t + 10, kTpr), EncoderUpdate::kRejectedGlitch);
+  EXPECT_DOUBLE_EQ(odo.pose().x, before.x);
+  EXPECT_EQ(odo.update(1.52, t + 20, t + 20, kTpr), EncoderUpdate::kUpdated);
+  EXPECT_NEAR(odo.pose().x - before.x, 20 * 2.0 * M_PI * kRadius / kTpr, 1e-9);
+}
+
+TEST(EncoderOdometry, PersistentJumpIsTakenAsNewReference) {
+  EncoderOdometryConfig cfg;
+  cfg.max_consecutive_rejections = 3;
+  EncoderOdometry odo(cfg);
+  odo.update(1.0, 0, 0, kTpr);
+  odo.update(1.01, 10, 10, kTpr);
+  EXPECT_EQ(odo.update(1.02, 500000, 500000, kTpr), EncoderUpdate::kRejectedGlitch);
+  EXPECT_EQ(odo.update(1.03, 500010, 500010, kTpr), EncoderUpdate::kRejectedGlitch);
+  EXPECT_EQ(odo.update(1.04, 500020, 500020, kTpr), EncoderUpdate::kRebaselined);
+  const double x = odo.pose().x;
+  EXPECT_EQ(odo.update(1.05, 500030, 500030, kTpr), EncoderUpdate::kUpdated);
+  EXPECT_NEAR(odo.pose().x - x, 10 * 2.0 * M_PI * kRadius / kTpr, 1e-9);
+}
+
+TEST(EncoderOdometry, TimeJumpingBackResetsToOrigin) {
+  EncoderOdometry odo{EncoderOdometryConfig{}};
+  for (int i = 0; i <= 100; ++i) odo.update(10.0 + 0.01 * i, 10 * i, 12 * i, kTpr);
+  ASSERT_GT(odo.pose().x, 0.1);
+  // A looping bag: stamps restart, counters restart.
+  EXPECT_EQ(odo.update(10.0, 0, 0, kTpr), EncoderUpdate::kTimeJumpedBack);
+  EXPECT_DOUBLE_EQ(odo.pose().x, 0.0);
+  EXPECT_DOUBLE_EQ(odo.pose().yaw, 0.0);
+  EXPECT_EQ(odo.update(10.01, 10, 12, kTpr), EncoderUpdate::kUpdated);
+  EXPECT_GT(odo.pose().x, 0.0);
+  EXPECT_LT(odo.pose().x, 0.01);
+}
+
+TEST(EncoderOdometry, DuplicateStampIgnored) {
+  EncoderOdometry odo{EncoderOdometryConfig{}};
+  odo.update(1.0, 0, 0, kTpr);
+  EXPECT_EQ(odo.update(1.0, 10, 10, kTpr), EncoderUpdate::kDuplicateStamp);
+  EXPECT_DOUBLE_EQ(odo.pose().x, 0.0);
+}
+
+TEST(EncoderOdometry, ConfigValidationNamesTheParameter) {
+  EncoderOdometryConfig cfg;
+  EXPECT_EQ(cfg.validate(), "");
+  cfg.wheelbase_m = -1.0;
+  EXPECT_NE(cfg.validate().find("wheelbase"), std::string::npos);
+  cfg = EncoderOdometryConfig{};
+  cfg.counter_bits = 64;
+  EXPECT_NE(cfg.validate().find("counter_bits"), std::string::npos);
+  cfg = EncoderOdometryConfig{};
+  cfg.wheel_radius_m = std::nan("");
+  EXPECT_NE(cfg.validate().find("wheel_radius"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
