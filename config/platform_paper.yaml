@@ -8,12 +8,12 @@ wheelbase: 0.56             # m, nominal
 ticks_per_revolution: 4096  # H5 optical shaft encoder, 1024 CPR x4 quadrature
 
 # Systematic errors (effective / nominal); the UMBmark types A (wheelbase) and B (radii).
-left_radius_scale: 0.999
-right_radius_scale: 1.001
+left_radius_scale: 0.9995
+right_radius_scale: 1.0005
 wheelbase_scale: 1.09
 # Casters swivel at every turn onset: a bias (negative: the chair turns less) and a spread.
 caster_turn_bias_deg: -0.5
-caster_turn_sigma_deg: 1.0
+caster_turn_sigma_deg: 0.6
 caster_settle_time: 0.5
 # Non-systematic: wheel slip, variance of each wheel's ground travel per metre rolled.
 slip_variance_per_m: 2.0e-5

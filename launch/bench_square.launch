@@ -7,7 +7,7 @@
   <arg name="seed" default="1"/>
   <arg name="world" default="$(find wheelchair_nav)/worlds/mocap_lab.yaml"/>
   <arg name="platform_file" default="$(find wheelchair_nav)/config/platform_paper.yaml"/>
-  <arg name="rate" default="0" doc="real-time factor; 0 = as fast as possible"/>
+  <arg name="rate" default="5" doc="real-time factor (5: fast, yet every node keeps up on 2 cores)"/>
   <arg name="cameras" default="false"/>
   <arg name="output_dir" default=""/>
   <arg name="prefix" default="square"/>

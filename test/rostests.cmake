@@ -1,1 +1,9 @@
-# Behaviour tests (rostest): wheelchair_rostest(<feature> [ARGS name:=value ...]).
+# Behaviour tests (rostest): wheelchair_rostest(<feature> [ARGS name:=value ...]); each
+# test/<feature>.test launches the shared simulator fixture (test/sim_fixture.launch) with
+# what the behaviour needs and runs test/<feature>_test.cpp.
+wheelchair_rostest(encoder_drift ARGS direction:=ccw)
+wheelchair_rostest(encoder_drift ARGS direction:=cw)
+wheelchair_rostest(encoder_faults ARGS fault:=wrap16)
+wheelchair_rostest(encoder_faults ARGS fault:=wrap32)
+wheelchair_rostest(encoder_faults ARGS fault:=glitch)
+wheelchair_rostest(odometry_time_jump)

@@ -32,9 +32,9 @@ objects:
   # tall cabinet against the back wall
   - {type: box, center: [-2.65, -2.0, 1.0], size: [0.5, 1.0, 2.0]}
   # desk with a monitor and a PC tower
-  - {type: table, center: [-1.5, -1.2], size: [0.8, 1.4], height: 0.75}
-  - {type: box, center: [-1.75, -1.2, 0.93], size: [0.06, 0.55, 0.36]}
-  - {type: box, center: [-1.6, -0.7, 0.22], size: [0.45, 0.2, 0.44]}
+  - {type: table, center: [-1.4, -1.2], size: [0.8, 1.4], height: 0.75}
+  - {type: box, center: [-1.65, -1.2, 0.93], size: [0.06, 0.55, 0.36]}
+  - {type: box, center: [-1.5, -0.7, 0.22], size: [0.45, 0.2, 0.44]}
   # structural pillar
   - {type: cylinder, center: [-1.25, 0.4], z: [0.0, 2.5], radius: 0.15}
   # open shelf against the back wall (sides, back, four boards) with boxes on it
@@ -52,7 +52,7 @@ objects:
   - {type: box, center: [-1.45, 2.35, 0.7], size: [0.4, 0.4, 0.4], yaw: -0.2}
   # turned cabinets next to the area: faces facing many ways keep ICP well conditioned
   - {type: box, center: [-1.3, -2.5, 0.5], size: [0.5, 0.5, 1.0], yaw: 0.7}
-  - {type: box, center: [-1.25, 1.45, 0.6], size: [0.5, 0.5, 1.2], yaw: 0.6}
+  - {type: box, center: [-1.3, 1.45, 0.6], size: [0.5, 0.5, 1.2], yaw: 0.6}
   # mocap tripod in the corner, camera on top
   - {type: cylinder, center: [-2.6, -3.6], z: [0.0, 2.2], radius: 0.04}
   - {type: box, center: [-2.6, -3.6, 2.28], size: [0.15, 0.1, 0.12], yaw: 0.8}
@@ -72,8 +72,10 @@ objects:
   - {type: box, center: [4.1, -0.5, 1.585], size: [0.4, 1.32, 0.03]}
   - {type: box, center: [4.15, -0.85, 0.7], size: [0.25, 0.4, 0.27]}
   # work table with a box on it
-  - {type: table, center: [3.55, -2.0], size: [0.8, 1.4], height: 0.72}
-  - {type: box, center: [3.65, -2.2, 0.87], size: [0.4, 0.3, 0.3], yaw: 0.5}
+  - {type: table, center: [3.45, -2.0], size: [0.8, 1.4], height: 0.72}
+  - {type: box, center: [3.55, -2.2, 0.87], size: [0.4, 0.3, 0.3], yaw: 0.5}
+  # coat stand
+  - {type: cylinder, center: [3.2, 1.5], z: [0.0, 1.7], radius: 0.18}
   # cabinets, turned
   - {type: box, center: [3.25, -1.0, 0.7], size: [0.35, 0.35, 1.4], yaw: 0.7}
   - {type: box, center: [3.5, 2.3, 0.6], size: [0.6, 0.9, 1.2], yaw: 0.25}

@@ -40,6 +40,7 @@ struct SimulatorConfig {
   double encoder_rate = 100.0;
   double ground_truth_rate = 120.0;
   double camera_rate = 30.0;
+  double clock_rate = 200.0;  // Hz of /clock messages: every subscriber wakes for each one
   bool cameras_enabled = true;
   int encoder_counter_bits = 32;
   int64_t encoder_initial_ticks = 0;  // counters start here (tests start them near a wrap)
@@ -125,8 +126,10 @@ class SimulatorNodelet : public nodelet::Nodelet {
     c.encoder_rate = p.positive("encoder_rate", 100.0);
     c.ground_truth_rate = p.positive("ground_truth_rate", 120.0);
     c.camera_rate = p.positive("camera_rate", 30.0);
+    c.clock_rate = p.positive("clock_rate", 200.0);
     for (const auto& [name, rate] : {std::pair<const char*, double>{"encoder_rate", c.encoder_rate},
-                                     {"ground_truth_rate", c.ground_truth_rate}, {"camera_rate", c.camera_rate}})
+                                     {"ground_truth_rate", c.ground_truth_rate}, {"camera_rate", c.camera_rate},
+                                     {"clock_rate", c.clock_rate}})
       if (rate > c.physics_rate) p.fail(name, "must not exceed physics_rate");
     c.cameras_enabled = p.get("cameras_enabled", true);
     c.encoder_counter_bits = p.get("encoder_counter_bits", 32);
@@ -168,6 +171,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     const int64_t encoder_every = period(config_.encoder_rate);
     const int64_t truth_every = period(config_.ground_truth_rate);
     const int64_t camera_every = period(config_.camera_rate);
+    const int64_t clock_every = period(config_.clock_rate);
     const auto wall_start = std::chrono::steady_clock::now();
     const double t0 = 1.0;  // sim time starts at 1 s: ros::Time(0) means "latest" in tf
     bool glitch_sent = false;
@@ -184,9 +188,11 @@ class SimulatorNodelet : public nodelet::Nodelet {
       if (step > 0) chair_->step(t - dt, dt);
       const ros::Time stamp(t);
 
-      rosgraph_msgs::Clock clock;
-      clock.clock = stamp;
-      clock_pub_.publish(clock);
+      if (step % clock_every == 0) {
+        rosgraph_msgs::Clock clock;
+        clock.clock = stamp;
+        clock_pub_.publish(clock);
+      }
 
       if (step % encoder_every == 0) {
         const bool glitch = !glitch_sent && config_.glitch_time >= 0.0 && t >= t0 + config_.glitch_time;

@@ -1,0 +1,42 @@
+"""Shared helpers of the benchmark scripts: run one roslaunch experiment, read its JSON."""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+def run_launch(launch_file, args, log_path, timeout_s):
+    """roslaunch wheelchair_nav LAUNCH k:=v ... on this process's private master port."""
+    port = os.environ.get("ROS_PORT", "11311")
+    cmd = ["roslaunch", "-p", port, "wheelchair_nav", launch_file] + [f"{k}:={v}" for k, v in args.items()]
+    start = time.monotonic()
+    with open(log_path, "w") as log:
+        try:
+            proc = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, timeout=timeout_s)
+            code = proc.returncode
+        except subprocess.TimeoutExpired:
+            code = "timeout"
+    return code, time.monotonic() - start
+
+
+def read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def plot(prefix_path, estimates, title):
+    """Fig. 6/7-style PNGs from the evaluator's TUM and CSV files."""
+    truth = f"{prefix_path}_truth.tum"
+    cmd = [sys.executable, str(ROOT / "scripts" / "plot_trajectories.py"), "--truth", truth,
+           "--out-prefix", str(prefix_path), "--title", title]
+    for name in estimates:
+        cmd += ["--estimate", f"{name}={prefix_path}_{name}.tum", "--errors", f"{name}={prefix_path}_{name}_errors.csv"]
+    return subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+
+
+def fmt(value, digits=2):
+    return "n/a" if value is None else f"{value:.{digits}f}"

@@ -1,0 +1,55 @@
+// Encoder faults on a perfectly calibrated chair: a wrapping counter or an injected glitch
+// must neither make the odometry jump nor spoil it (a fault-free ideal run ends within 2 cm).
+#include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "rostest_utils.hpp"
+#include "wheelchair_nav/TrajectoryEvaluation.h"
+
+namespace wheelchair_nav {
+
+TEST(EncoderFaults, OdometryStaysContinuousAndAccurate) {
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  double max_step = 0.0;
+  int messages = 0;
+  bool non_finite = false;
+  nav_msgs::Odometry last;
+  ros::Subscriber odom_sub = nh.subscribe<nav_msgs::Odometry>("odom", 200, [&](const nav_msgs::Odometry::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto& p = m->pose.pose.position;
+    non_finite = non_finite || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(m->pose.pose.orientation.z);
+    if (messages++ > 0) {
+      const auto& q = last.pose.pose.position;
+      max_step = std::max(max_step, std::hypot(p.x - q.x, p.y - q.y));
+    }
+    last = *m;
+  });
+  TrajectoryEvaluation::ConstPtr result;
+  ros::Subscriber sub = nh.subscribe<TrajectoryEvaluation>(
+      "evaluation/encoder", 1, [&](const TrajectoryEvaluation::ConstPtr& m) { result = m; });
+  ASSERT_TRUE(testing_utils::waitFor([&] { return result != nullptr; }, 200.0)) << "no evaluation arrived";
+  std::lock_guard<std::mutex> lock(mutex);
+  ROS_INFO("encoder faults: %d odom messages, largest step %.4f m, final error %.4f m, %.2f deg", messages, max_step,
+           result->final_pos_err_m, result->heading_err_deg);
+  EXPECT_GT(messages, 3000);
+  EXPECT_FALSE(non_finite);
+  EXPECT_LT(max_step, 0.02);  // 100 Hz at <= 0.3 m/s moves 3 mm a reading
+  EXPECT_NEAR(result->distance_m, 8.0, 0.2);
+  EXPECT_LT(result->final_pos_err_m, 0.02);
+  EXPECT_LT(result->heading_err_deg, 0.5);
+}
+
+}  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "encoder_faults_test");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,83 @@
+// Looping-bag behaviour of the encoder odometry: when the readings' stamps jump back, it
+// resets to the origin (and says so) instead of integrating garbage; outputs keep the
+// input stamps.
+#include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "rostest_utils.hpp"
+#include "wheelchair_nav/WheelEncoders.h"
+
+namespace wheelchair_nav {
+
+class OdometryTimeJump : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    pub_ = nh_.advertise<WheelEncoders>("wheel_encoders", 100);
+    sub_ = nh_.subscribe<nav_msgs::Odometry>("odom", 100, [this](const nav_msgs::Odometry::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      received_.push_back(*m);
+    });
+    ASSERT_TRUE(testing_utils::waitFor([this] { return pub_.getNumSubscribers() > 0 && sub_.getNumPublishers() > 0; },
+                                       30.0, 30.0));
+  }
+  // One pass of the "bag": 2 s of straight driving at 0.3 m/s from stamp 100 s.
+  void playPass() {
+    const double metres_per_tick = 2.0 * M_PI * 0.17 / 4096;
+    for (int i = 0; i <= 200; ++i) {
+      WheelEncoders msg;
+      msg.header.stamp = ros::Time(100.0 + 0.01 * i);
+      msg.left_ticks = msg.right_ticks = static_cast<int32_t>(std::lround(0.003 * i / metres_per_tick));
+      msg.ticks_per_revolution = 4096;
+      pub_.publish(msg);
+      ros::WallDuration(0.002).sleep();
+    }
+  }
+  size_t count() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return received_.size();
+  }
+
+  ros::NodeHandle nh_;
+  ros::Publisher pub_;
+  ros::Subscriber sub_;
+  std::mutex mutex_;
+  std::vector<nav_msgs::Odometry> received_;
+};
+
+TEST_F(OdometryTimeJump, ResetsOnLoopInsteadOfIntegratingGarbage) {
+  playPass();
+  ASSERT_TRUE(testing_utils::waitFor([this] { return count() >= 201; }, 10.0, 10.0));
+  playPass();  // the loop: stamps restart at 100 s and the counters at 0
+  ASSERT_TRUE(testing_utils::waitFor([this] { return count() >= 402; }, 10.0, 10.0));
+
+  std::lock_guard<std::mutex> lock(mutex_);
+  const nav_msgs::Odometry& end_of_first = received_[200];
+  const nav_msgs::Odometry& start_of_second = received_[201];
+  const nav_msgs::Odometry& end_of_second = received_.back();
+  EXPECT_NEAR(end_of_first.pose.pose.position.x, 0.6, 0.01);
+  EXPECT_DOUBLE_EQ(end_of_first.header.stamp.toSec(), 102.0);
+  // After the jump: at the origin again, stamped as the input, then the same 0.6 m again
+  // (without the reset the counters' drop would have been read as driving 0.6 m backwards).
+  EXPECT_DOUBLE_EQ(start_of_second.header.stamp.toSec(), 100.0);
+  EXPECT_NEAR(start_of_second.pose.pose.position.x, 0.0, 1e-9);
+  EXPECT_NEAR(end_of_second.pose.pose.position.x, 0.6, 0.01);
+  for (const auto& m : received_) {
+    ASSERT_TRUE(std::isfinite(m.pose.pose.position.x) && std::isfinite(m.pose.pose.position.y));
+    EXPECT_EQ(m.header.frame_id, "odom");
+    EXPECT_EQ(m.child_frame_id, "base_link");
+  }
+}
+
+}  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "odometry_time_jump_test");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,29 @@
+<!-- The one simulator launch the behaviour tests share (like diff_drive_controller's fake
+     robot): the simulated lab plus encoder odometry, with the knobs the tests turn. -->
+<launch>
+  <arg name="rate" default="5"/>
+  <arg name="seed" default="4"/>
+  <arg name="platform" default="paper"/>
+  <arg name="cameras" default="false"/>
+  <arg name="encoder_counter_bits" default="32"/>
+  <arg name="encoder_initial_ticks" default="0"/>
+  <arg name="glitch_time" default="-1"/>
+  <arg name="with_controller" default="true"/>
+
+  <include file="$(find wheelchair_nav)/launch/sim.launch">
+    <arg name="rate" value="$(arg rate)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="platform" value="$(arg platform)"/>
+    <arg name="cameras" value="$(arg cameras)"/>
+    <arg name="encoder_counter_bits" value="$(arg encoder_counter_bits)"/>
+    <arg name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
+    <arg name="glitch_time" value="$(arg glitch_time)"/>
+  </include>
+  <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
+    <arg name="counter_bits" value="$(arg encoder_counter_bits)"/>
+  </include>
+  <group if="$(arg with_controller)">
+    <include file="$(find wheelchair_nav)/launch/base_controller.launch"/>
+    <include file="$(find wheelchair_nav)/launch/evaluator.launch"/>
+  </group>
+</launch>
