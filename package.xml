@@ -27,6 +27,7 @@
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>topic_tools</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
 

@@ -13,6 +13,8 @@
   <arg name="encoder_counter_bits" default="32"/>
   <arg name="encoder_initial_ticks" default="0"/>
   <arg name="glitch_time" default="-1" doc="sim seconds at which one absurd encoder jump is injected"/>
+  <arg name="lockstep" default="false" doc="wait after each camera frame until lockstep_topics caught up"/>
+  <arg name="lockstep_topics" default="[odom_camera/depth/points, obstacle_camera/depth/points]"/>
 
   <param name="/use_sim_time" value="true"/>
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
@@ -28,16 +30,21 @@
     <param name="encoder_counter_bits" value="$(arg encoder_counter_bits)"/>
     <param name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
     <param name="glitch_time" value="$(arg glitch_time)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <rosparam param="lockstep_topics" subst_value="true">$(arg lockstep_topics)</rosparam>
   </node>
 
+  <!-- depth_image_proc resolves camera_info beside the (remapped) image topic. -->
   <group if="$(arg cameras)">
-    <node pkg="nodelet" type="nodelet" ns="odom_camera/depth" name="point_cloud_xyz"
+    <node pkg="nodelet" type="nodelet" name="odom_camera_point_cloud_xyz"
           args="load depth_image_proc/point_cloud_xyz $(arg manager)">
-      <remap from="image_rect" to="image_raw"/>
+      <remap from="image_rect" to="odom_camera/depth/image_raw"/>
+      <remap from="points" to="odom_camera/depth/points"/>
     </node>
-    <node pkg="nodelet" type="nodelet" ns="obstacle_camera/depth" name="point_cloud_xyz"
+    <node pkg="nodelet" type="nodelet" name="obstacle_camera_point_cloud_xyz"
           args="load depth_image_proc/point_cloud_xyz $(arg manager)">
-      <remap from="image_rect" to="image_raw"/>
+      <remap from="image_rect" to="obstacle_camera/depth/image_raw"/>
+      <remap from="points" to="obstacle_camera/depth/points"/>
     </node>
   </group>
 </launch>

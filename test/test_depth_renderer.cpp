@@ -2,7 +2,6 @@
 // gates, and the default world's visibility of structure along the square loops.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
@@ -423,7 +422,9 @@ ViewStructure viewStructure(const DepthRenderer& renderer, const Eigen::Isometry
     }
   ViewStructure s;
   s.fraction = static_cast<double>(structure) / samples;
-  s.min_eigenvalue = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter / samples).eigenvalues()(0);
+  // Smaller eigenvalue of the symmetric 2x2 matrix [a b; b c].
+  const double a = scatter(0, 0) / samples, b = scatter(0, 1) / samples, c = scatter(1, 1) / samples;
+  s.min_eigenvalue = 0.5 * (a + c) - std::sqrt(0.25 * (a - c) * (a - c) + b * b);
   return s;
 }
 

@@ -13,13 +13,16 @@
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <topic_tools/shape_shifter.h>
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstring>
 #include <memory>
 #include <mutex>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include "wheelchair_nav/WheelEncoders.h"
@@ -53,6 +56,12 @@ struct SimulatorConfig {
   std::string mocap_body_frame = "wheelchair";
   std::string platform_file;
   PlatformModel platform;
+  // Lockstep: after each camera frame, wait (up to lockstep_timeout wall seconds) until every
+  // topic in lockstep_topics has published a message stamped at or after that frame, so that an
+  // offline run processes every frame however slow its consumers are.
+  bool lockstep = false;
+  std::vector<std::string> lockstep_topics;
+  double lockstep_timeout = 5.0;
 };
 
 class SimulatorNodelet : public nodelet::Nodelet {
@@ -106,6 +115,16 @@ class SimulatorNodelet : public nodelet::Nodelet {
         cameras_.push_back(std::move(ch));
       }
     }
+    if (config_.lockstep) {
+      for (const std::string& topic : config_.lockstep_topics) {
+        auto follower = std::make_unique<LockstepFollower>();
+        LockstepFollower* raw = follower.get();
+        follower->sub = nh.subscribe<topic_tools::ShapeShifter>(
+            topic, 10, [this, raw](const topic_tools::ShapeShifter::ConstPtr& m) { onLockstepMessage(*raw, *m); });
+        follower->topic = topic;
+        lockstep_.push_back(std::move(follower));
+      }
+    }
     // Extrinsics as a real robot's URDF would give them (static, latched).
     static_broadcaster_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
     if (!extrinsics.empty()) static_broadcaster_->sendTransform(extrinsics);
@@ -139,6 +158,10 @@ class SimulatorNodelet : public nodelet::Nodelet {
     c.glitch_ticks = static_cast<int64_t>(p.get("glitch_ticks", 100000.0));
     c.mocap_position_noise = p.nonNegative("mocap_position_noise", c.mocap_position_noise);
     c.mocap_yaw_noise = p.nonNegative("mocap_yaw_noise", c.mocap_yaw_noise);
+    c.lockstep = p.get("lockstep", false);
+    c.lockstep_topics = p.get<std::vector<std::string>>("lockstep_topics", {});
+    c.lockstep_timeout = p.positive("lockstep_timeout", c.lockstep_timeout);
+    if (c.lockstep && c.lockstep_topics.empty()) p.fail("lockstep_topics", "must name at least one topic when lockstep is on");
     c.base_frame = p.nonEmpty("base_frame", c.base_frame);
     c.mocap_frame = p.nonEmpty("mocap_frame", c.mocap_frame);
     c.mocap_body_frame = p.nonEmpty("mocap_body_frame", c.mocap_body_frame);
@@ -156,6 +179,53 @@ class SimulatorNodelet : public nodelet::Nodelet {
     msg.header.stamp = stamp;
     msg.child_frame_id = child;
     return msg;
+  }
+
+  struct LockstepFollower {
+    std::string topic;
+    ros::Subscriber sub;
+    double last_stamp = -1.0;
+    bool warned_no_header = false;
+  };
+
+  // The stamp of any message whose definition starts with a Header: its first 12 bytes on
+  // the wire are seq, stamp.sec, stamp.nsec.
+  void onLockstepMessage(LockstepFollower& follower, const topic_tools::ShapeShifter& msg) {
+    std::istringstream definition(msg.getMessageDefinition());
+    std::string line;
+    while (std::getline(definition, line) && (line.empty() || line[0] == '#')) {
+    }
+    if (line.rfind("Header header", 0) != 0 || msg.size() < 12) {
+      if (!follower.warned_no_header)
+        NODELET_ERROR("simulator: lockstep topic %s (%s) has no header: it cannot pace the simulation",
+                      follower.topic.c_str(), msg.getDataType().c_str());
+      follower.warned_no_header = true;
+      return;
+    }
+    std::vector<uint8_t> buffer(msg.size());
+    ros::serialization::OStream stream(buffer.data(), buffer.size());
+    msg.write(stream);
+    uint32_t sec = 0, nsec = 0;
+    std::memcpy(&sec, buffer.data() + 4, 4);
+    std::memcpy(&nsec, buffer.data() + 8, 4);
+    {
+      std::lock_guard<std::mutex> lock(lockstep_mutex_);
+      follower.last_stamp = std::max(follower.last_stamp, sec + 1e-9 * nsec);
+    }
+    lockstep_cv_.notify_all();
+  }
+
+  // Waits until every followed topic that has a publisher has caught up with `t`.
+  void waitForConsumers(double t) {
+    std::unique_lock<std::mutex> lock(lockstep_mutex_);
+    const auto caught_up = [this, t] {
+      for (const auto& f : lockstep_)
+        if (f->sub.getNumPublishers() > 0 && f->last_stamp < t - 1e-6) return false;
+      return true;
+    };
+    if (!lockstep_cv_.wait_for(lock, std::chrono::duration<double>(config_.lockstep_timeout), caught_up))
+      NODELET_WARN_THROTTLE(5.0, "simulator: lockstep consumers did not process the frame at %.3f s within %.1f s; going on",
+                            t, config_.lockstep_timeout);
   }
 
   void onCommand(const geometry_msgs::Twist::ConstPtr& msg) {
@@ -200,8 +270,10 @@ class SimulatorNodelet : public nodelet::Nodelet {
         publishEncoders(stamp, glitch);
       }
       if (step % truth_every == 0) publishGroundTruth(stamp);
-      if (step % camera_every == 0)
+      if (step % camera_every == 0 && !cameras_.empty()) {
         for (CameraChannel& ch : cameras_) publishDepth(ch, stamp);
+        if (config_.lockstep) waitForConsumers(t);
+      }
 
       if (config_.real_time_factor > 0.0) {
         const auto due = wall_start + std::chrono::duration<double>((step + 1) * dt / config_.real_time_factor);
@@ -290,6 +362,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::mutex command_mutex_;
   geometry_msgs::Twist pending_command_;
   bool has_pending_command_ = false;
+  std::vector<std::unique_ptr<LockstepFollower>> lockstep_;
+  std::mutex lockstep_mutex_;
+  std::condition_variable lockstep_cv_;
   std::atomic<bool> running_{false};
   std::thread thread_;
 };
