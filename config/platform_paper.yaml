@@ -2,21 +2,22 @@
 # as the odometry is told it, the true effective geometry the floor sees, and the drive.
 # Tuned so that encoder-only odometry after one 2 x 2 m square loop is off by 8-12 % of the
 # distance and 6-9 % of the rotation (paper: 0.8 m after ~8 m, 27 deg after 360 deg);
-# `./wheelchair bench square` measures it.
+# `./wheelchair bench square` measures it. The random parts draw from seeded streams of their
+# own (slip per physics step, casters per pivot), so a seed reproduces its run.
 wheel_radius: 0.17          # m, nominal
 wheelbase: 0.56             # m, nominal
 ticks_per_revolution: 4096  # H5 optical shaft encoder, 1024 CPR x4 quadrature
 
 # Systematic errors (effective / nominal); the UMBmark types A (wheelbase) and B (radii).
-left_radius_scale: 0.9995
-right_radius_scale: 1.0005
-wheelbase_scale: 1.09
+left_radius_scale: 0.9998
+right_radius_scale: 1.0002
+wheelbase_scale: 1.088
 # Casters swivel at every turn onset: a bias (negative: the chair turns less) and a spread.
 caster_turn_bias_deg: -0.5
-caster_turn_sigma_deg: 0.6
+caster_turn_sigma_deg: 0.3
 caster_settle_time: 0.5
 # Non-systematic: wheel slip, variance of each wheel's ground travel per metre rolled.
-slip_variance_per_m: 2.0e-5
+slip_variance_per_m: 5.0e-6
 
 # The drive (a power-chair controller with lag, limits, deadband and a watchdog).
 max_linear_velocity: 0.6

@@ -19,6 +19,9 @@ def main(results_dir):
         except ET.ParseError as exc:
             failed.append(f"{xml_file.name}: unreadable result file ({exc})")
             continue
+        # rostest-*.xml wraps the test node's own results (rosunit-*.xml): count the wrapper
+        # only when it failed (the node crashed, timed out, or wrote nothing).
+        wrapper = xml_file.name.startswith("rostest-")
         cases = tree.getroot().iter("testcase")
         found = False
         for case in cases:
@@ -26,6 +29,8 @@ def main(results_dir):
             name = f"{case.get('classname', '')}.{case.get('name', '')}"
             if case.find("failure") is not None or case.find("error") is not None:
                 failed.append(f"{xml_file.stem}: {name}")
+            elif wrapper:
+                continue
             elif case.find("skipped") is not None:
                 skipped += 1
             else:

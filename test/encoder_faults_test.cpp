@@ -1,5 +1,5 @@
 // Encoder faults on a perfectly calibrated chair: a wrapping counter or an injected glitch
-// must neither make the odometry jump nor spoil it (a fault-free ideal run ends within 2 cm).
+// must neither make the odometry jump (its poses imply no motion faster than the chair's) nor spoil it (a fault-free ideal run ends within 2 cm).
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -15,7 +15,7 @@ namespace wheelchair_nav {
 TEST(EncoderFaults, OdometryStaysContinuousAndAccurate) {
   ros::NodeHandle nh;
   std::mutex mutex;
-  double max_step = 0.0;
+  double max_speed = 0.0;  // implied by consecutive odom poses and their stamps
   int messages = 0;
   bool non_finite = false;
   nav_msgs::Odometry last;
@@ -25,7 +25,8 @@ TEST(EncoderFaults, OdometryStaysContinuousAndAccurate) {
     non_finite = non_finite || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(m->pose.pose.orientation.z);
     if (messages++ > 0) {
       const auto& q = last.pose.pose.position;
-      max_step = std::max(max_step, std::hypot(p.x - q.x, p.y - q.y));
+      const double dt = (m->header.stamp - last.header.stamp).toSec();
+      if (dt > 0) max_speed = std::max(max_speed, std::hypot(p.x - q.x, p.y - q.y) / dt);
     }
     last = *m;
   });
@@ -34,11 +35,12 @@ TEST(EncoderFaults, OdometryStaysContinuousAndAccurate) {
       "evaluation/encoder", 1, [&](const TrajectoryEvaluation::ConstPtr& m) { result = m; });
   ASSERT_TRUE(testing_utils::waitFor([&] { return result != nullptr; }, 200.0)) << "no evaluation arrived";
   std::lock_guard<std::mutex> lock(mutex);
-  ROS_INFO("encoder faults: %d odom messages, largest step %.4f m, final error %.4f m, %.2f deg", messages, max_step,
+  ROS_INFO("encoder faults: %d odom messages, fastest apparent motion %.3f m/s, final error %.4f m, %.2f deg", messages, max_speed,
            result->final_pos_err_m, result->heading_err_deg);
   EXPECT_GT(messages, 3000);
   EXPECT_FALSE(non_finite);
-  EXPECT_LT(max_step, 0.02);  // 100 Hz at <= 0.3 m/s moves 3 mm a reading
+  // The controller drives at <= 0.3 m/s; a mishandled wrap or glitch reads as metres in 10 ms.
+  EXPECT_LT(max_speed, 0.5);
   EXPECT_NEAR(result->distance_m, 8.0, 0.2);
   EXPECT_LT(result->final_pos_err_m, 0.02);
   EXPECT_LT(result->heading_err_deg, 0.5);

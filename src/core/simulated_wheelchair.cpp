@@ -11,11 +11,13 @@ double clampAbs(double v, double limit) { return std::max(-limit, std::min(limit
 double approach(double current, double target, double max_change) {
   return current + clampAbs(target - current, max_change);
 }
-constexpr double kTurnOnsetRate = 0.1;  // rad/s: above this the chair is turning (casters swivel)
+// Pivoting (turning faster than this while nearly not translating) swivels the casters.
+constexpr double kTurnOnsetRate = 0.1;      // rad/s
+constexpr double kPivotMaxLinear = 0.05;    // m/s
 }  // namespace
 
 SimulatedWheelchair::SimulatedWheelchair(PlatformModel model, Pose2D start, uint64_t seed)
-    : model_(model), pose_(start), rng_(seed) {}
+    : model_(model), pose_(start), rng_(seed), caster_rng_(seed ^ 0x9e3779b97f4a7c15ULL) {}
 
 void SimulatedWheelchair::command(double t, double linear, double angular) {
   const DriveLimits& lim = model_.limits;
@@ -58,9 +60,9 @@ void SimulatedWheelchair::step(double t, double dt) {
   const double b_true = b_nominal * model_.wheelbase_scale;
 
   // Casters swivel at each turn onset and twist the chair by a bias plus a random amount.
-  const bool turning = std::abs(w_) > kTurnOnsetRate;
+  const bool turning = std::abs(w_) > kTurnOnsetRate && std::abs(v_) < kPivotMaxLinear;
   if (turning && !turning_) {
-    const double deg = model_.caster_turn_bias_deg + model_.caster_turn_sigma_deg * normal_(rng_);
+    const double deg = model_.caster_turn_bias_deg + model_.caster_turn_sigma_deg * caster_normal_(caster_rng_);
     caster_rate_ = std::copysign(deg * M_PI / 180.0, w_) / model_.caster_settle_time;
     caster_time_left_ = model_.caster_settle_time;
   }

@@ -28,8 +28,10 @@ class SimulatedWheelchair {
  private:
   PlatformModel model_;
   Pose2D pose_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::mt19937_64 rng_;         // slip, one draw per wheel per step
+  std::mt19937_64 caster_rng_;  // its own stream: the k-th turn gets the k-th draw, however timed
+  std::normal_distribution<double> normal_{0.0, 1.0};         // caches pairs: one per stream
+  std::normal_distribution<double> caster_normal_{0.0, 1.0};
   double cmd_v_ = 0.0, cmd_w_ = 0.0, cmd_t_ = -1e9;
   double lagged_v_ = 0.0, lagged_w_ = 0.0;  // actuator state after the lag
   double v_ = 0.0, w_ = 0.0;                // body velocities after acceleration limits
