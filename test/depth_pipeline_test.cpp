@@ -13,6 +13,8 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <algorithm>
+#include <iterator>
 #include <set>
 
 #include "rostest_utils.hpp"
@@ -78,13 +80,20 @@ TEST(DepthPipeline, BothKinectsDeliverOrganisedCloudsAt30Hz) {
   subs.clear();  // freeze the counts
   std::lock_guard<std::mutex> lock(mutex);
   for (const auto& [cam, s] : stats) {
-    const double rate = (s.clouds - 1) / (s.last_stamp - s.first_stamp);
-    ROS_INFO("%s: %d clouds (%d images) at %.2f Hz of sim time, %.1f %% valid points", cam.c_str(), s.clouds,
-             s.images, rate, 100.0 * s.valid_fraction);
+    // The stream's frame rate is the median stamp spacing; in real time a loaded machine may
+    // drop a frame now and then (lockstep may not), so delivery is checked separately.
+    std::vector<double> gaps;
+    for (auto it = std::next(s.cloud_stamps.begin()); it != s.cloud_stamps.end(); ++it) gaps.push_back(*it - *std::prev(it));
+    std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+    const double rate = 1.0 / gaps[gaps.size() / 2];
+    const double delivered = (s.clouds - 1) / ((s.last_stamp - s.first_stamp) * 30.0);
+    ROS_INFO("%s: %d clouds (%d images) at %.2f Hz of sim time, %.1f %% of frames delivered, %.1f %% valid points",
+             cam.c_str(), s.clouds, s.images, rate, 100.0 * delivered, 100.0 * s.valid_fraction);
     EXPECT_TRUE(s.organised) << cam;
     EXPECT_TRUE(s.frame_ok) << cam;
     EXPECT_FALSE(s.bad_range) << cam << ": a point outside the Kinect's 0.5-4.5 m";
-    EXPECT_NEAR(rate, 30.0, 0.5) << cam;
+    EXPECT_NEAR(rate, 30.0, 0.1) << cam;
+    EXPECT_GE(delivered, lockstep ? 0.999 : 0.95) << cam;
     EXPECT_GT(s.valid_fraction, 0.4) << cam;
     if (lockstep) {
       // Once the pipeline is connected, every image the simulator rendered became a cloud.

@@ -135,12 +135,10 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       if (active) NODELET_WARN_THROTTLE(1.0, "base_controller: no pose %s -> %s: %s", config_.pose_frame.c_str(),
                                         config_.base_frame.c_str(), e.what());
     }
-    if (stale != pose_stale_) {
-      pose_stale_ = stale;
-      publishState(now);
-    }
+    const bool stale_changed = stale != pose_stale_;
+    pose_stale_ = stale;
     if (!active) {
-      if (now - last_state_publish_ > ros::Duration(1.0)) publishState(now);
+      if (stale_changed || now - last_state_publish_ > ros::Duration(1.0)) publishState(now);
       return;
     }
     if (stale) {
@@ -150,13 +148,23 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       reason_ = "stale pose";
       stopNow();
       last_update_ = ros::Time();
+      if (stale_changed) publishState(now);
       return;
     }
-    reason_.clear();
-    const double dt = last_update_.isZero() ? 1.0 / config_.control_rate : (now - last_update_).toSec();
-    last_update_ = now;
     const Pose2D pose{pose_tf.transform.translation.x, pose_tf.transform.translation.y,
                       tf2::getYaw(pose_tf.transform.rotation)};
+    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw)) {
+      NODELET_ERROR_THROTTLE(1.0, "base_controller: pose %s -> %s is not finite: stopping", config_.pose_frame.c_str(),
+                             config_.base_frame.c_str());
+      reason_ = "non-finite pose";
+      stopNow();
+      return;
+    }
+    const bool resumed = !reason_.empty();
+    reason_.clear();
+    if (resumed || stale_changed) publishState(now);
+    const double dt = last_update_.isZero() ? 1.0 / config_.control_rate : (now - last_update_).toSec();
+    last_update_ = now;
     const VelocityCommand cmd = controller_->update(pose, std::max(dt, 0.0));
     geometry_msgs::Twist twist;
     twist.linear.x = cmd.linear;
@@ -173,7 +181,9 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   void publishState(const ros::Time& stamp) {
     ControllerState state;
     state.header.stamp = stamp;
-    state.phase = pose_stale_ && !reason_.empty() ? "stopped" : toString(controller_->phase());
+    const ControllerPhase phase = controller_->phase();
+    const bool active = phase != ControllerPhase::kIdle && phase != ControllerPhase::kDone;
+    state.phase = active && !reason_.empty() ? "stopped" : toString(phase);
     state.reason = reason_;
     state.goal_id = goal_id_;
     state.waypoint_index = controller_->waypointIndex();

@@ -10,6 +10,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
+#include <std_srvs/SetBool.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -97,6 +98,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     encoder_pub_ = nh.advertise<WheelEncoders>("wheel_encoders", 50);
     truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 50);
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCommand, this);
+    // Fault injection: the encoders fall silent (a loose cable) until called with false.
+    dropout_srv_ = getPrivateNodeHandle().advertiseService("set_encoder_dropout", &SimulatorNodelet::onEncoderDropout, this);
 
     std::vector<geometry_msgs::TransformStamped> extrinsics;
     if (config_.cameras_enabled) {
@@ -228,6 +231,14 @@ class SimulatorNodelet : public nodelet::Nodelet {
                             t, config_.lockstep_timeout);
   }
 
+  bool onEncoderDropout(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    encoders_silent_ = req.data;
+    res.success = true;
+    res.message = req.data ? "encoders silent" : "encoders publishing";
+    NODELET_WARN("simulator: fault injection: %s", res.message.c_str());
+    return true;
+  }
+
   void onCommand(const geometry_msgs::Twist::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(command_mutex_);
     pending_command_ = *msg;
@@ -264,7 +275,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
         clock_pub_.publish(clock);
       }
 
-      if (step % encoder_every == 0) {
+      if (step % encoder_every == 0 && !encoders_silent_) {
         const bool glitch = !glitch_sent && config_.glitch_time >= 0.0 && t >= t0 + config_.glitch_time;
         glitch_sent = glitch_sent || glitch;
         publishEncoders(stamp, glitch);
@@ -358,6 +369,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::mt19937_64 mocap_rng_;
   ros::Publisher clock_pub_, encoder_pub_, truth_pub_;
   ros::Subscriber cmd_sub_;
+  ros::ServiceServer dropout_srv_;
+  std::atomic<bool> encoders_silent_{false};
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
   std::mutex command_mutex_;
   geometry_msgs::Twist pending_command_;
