@@ -21,22 +21,26 @@ set(ROS_COMPONENTS
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io filters features registration kdtree search)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 
-add_message_files(FILES WheelEncoders.msg TrajectoryEvaluation.msg ControllerState.msg)
-generate_messages(DEPENDENCIES std_msgs)
+add_message_files(FILES WheelEncoders.msg TrajectoryEvaluation.msg ControllerState.msg IcpIncrement.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wheelchair_nav_core wheelchair_nav_nodelets
   CATKIN_DEPENDS ${ROS_COMPONENTS} message_runtime
-  DEPENDS EIGEN3)
+  DEPENDS EIGEN3 PCL)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+include_directories(SYSTEM ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+add_definitions(${PCL_DEFINITIONS})
 
 # ROS-free core: algorithms only (Eigen, yaml-cpp; later PCL, OMPL, OctoMap), time as seconds.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(wheelchair_nav_core ${CORE_SOURCES})
-target_link_libraries(wheelchair_nav_core yaml-cpp)
+target_link_libraries(wheelchair_nav_core yaml-cpp ${PCL_LIBRARIES} ${OpenCV_LIBRARIES})
 target_compile_definitions(wheelchair_nav_core PUBLIC WHEELCHAIR_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Thin ROS wrappers around the core, one nodelet per file.

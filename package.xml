@@ -30,6 +30,9 @@
   <depend>topic_tools</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>libpcl-all-dev</depend>
+  <depend>pcl_conversions</depend>
+  <depend>libopencv-dev</depend>
 
   <build_depend>message_generation</build_depend>
   <build_export_depend>message_runtime</build_export_depend>

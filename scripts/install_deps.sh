@@ -9,7 +9,7 @@ PKGS=(
   python3-rosmaster python3-rosgraph rosout rosbash
   libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev libtf2-sensor-msgs-dev tf2-tools
   libdepth-image-proc-dev libimage-transport-dev libcv-bridge-dev
-  libpcl-dev libpcl-conversions-dev libeigen3-dev libyaml-cpp-dev
+  libpcl-dev libpcl-conversions-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
   libompl-dev liboctomap-dev
   googletest libgtest-dev
   python3-numpy python3-matplotlib python3-yaml
