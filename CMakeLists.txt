@@ -24,7 +24,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io filters features registration kdtree search)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 
-add_message_files(FILES WheelEncoders.msg TrajectoryEvaluation.msg ControllerState.msg IcpIncrement.msg)
+add_message_files(FILES WheelEncoders.msg TrajectoryEvaluation.msg ControllerState.msg IcpIncrement.msg IncrementFusion.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(

@@ -92,9 +92,5 @@ TEST(ControllerStalePose, StopsOnStalePoseAndResumesWhenFresh) {
 }  // namespace wheelchair_nav
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "controller_stale_pose_test");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return wheelchair_nav::testing_utils::runRosTests(argc, argv, "controller_stale_pose_test", 2);
 }

@@ -110,9 +110,5 @@ TEST(DepthPipeline, BothKinectsDeliverOrganisedCloudsAt30Hz) {
 }  // namespace wheelchair_nav
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "depth_pipeline_test");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return wheelchair_nav::testing_utils::runRosTests(argc, argv, "depth_pipeline_test", 2);
 }

@@ -11,10 +11,8 @@ namespace wheelchair_nav {
 
 TEST(EncoderDrift, SquareLoopDriftsLikeThePaper) {
   ros::NodeHandle nh;
-  TrajectoryEvaluation::ConstPtr result;
-  ros::Subscriber sub = nh.subscribe<TrajectoryEvaluation>(
-      "evaluation/encoder", 1, [&](const TrajectoryEvaluation::ConstPtr& m) { result = m; });
-  ASSERT_TRUE(testing_utils::waitFor([&] { return result != nullptr; }, 200.0)) << "no evaluation arrived";
+  const TrajectoryEvaluation::ConstPtr result = testing_utils::waitForEvaluation(nh, "encoder", 200.0);
+  ASSERT_TRUE(result != nullptr) << "no evaluation arrived";
   ROS_INFO("encoder drift: %.3f m = %.2f %% of %.2f m; %.1f deg = %.2f %% of %.0f deg", result->final_pos_err_m,
            result->pos_err_pct, result->distance_m, result->heading_err_deg, result->heading_err_pct,
            result->rotation_deg);
@@ -29,9 +27,5 @@ TEST(EncoderDrift, SquareLoopDriftsLikeThePaper) {
 }  // namespace wheelchair_nav
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "encoder_drift_test");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return wheelchair_nav::testing_utils::runRosTests(argc, argv, "encoder_drift_test", 1);
 }

@@ -30,10 +30,8 @@ TEST(EncoderFaults, OdometryStaysContinuousAndAccurate) {
     }
     last = *m;
   });
-  TrajectoryEvaluation::ConstPtr result;
-  ros::Subscriber sub = nh.subscribe<TrajectoryEvaluation>(
-      "evaluation/encoder", 1, [&](const TrajectoryEvaluation::ConstPtr& m) { result = m; });
-  ASSERT_TRUE(testing_utils::waitFor([&] { return result != nullptr; }, 200.0)) << "no evaluation arrived";
+  const TrajectoryEvaluation::ConstPtr result = testing_utils::waitForEvaluation(nh, "encoder", 200.0);
+  ASSERT_TRUE(result != nullptr) << "no evaluation arrived";
   std::lock_guard<std::mutex> lock(mutex);
   ROS_INFO("encoder faults: %d odom messages, fastest apparent motion %.3f m/s, final error %.4f m, %.2f deg", messages, max_speed,
            result->final_pos_err_m, result->heading_err_deg);
@@ -49,9 +47,5 @@ TEST(EncoderFaults, OdometryStaysContinuousAndAccurate) {
 }  // namespace wheelchair_nav
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "encoder_faults_test");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return wheelchair_nav::testing_utils::runRosTests(argc, argv, "encoder_faults_test", 2);
 }

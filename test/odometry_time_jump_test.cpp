@@ -75,9 +75,5 @@ TEST_F(OdometryTimeJump, ResetsOnLoopInsteadOfIntegratingGarbage) {
 }  // namespace wheelchair_nav
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "odometry_time_jump_test");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return wheelchair_nav::testing_utils::runRosTests(argc, argv, "odometry_time_jump_test", 1);
 }

@@ -1,8 +1,12 @@
 #pragma once
 // Small helpers shared by the rostest nodes.
+#include <gtest/gtest.h>
 #include <ros/ros.h>
 
 #include <functional>
+#include <mutex>
+
+#include "wheelchair_nav/TrajectoryEvaluation.h"
 
 namespace wheelchair_nav {
 namespace testing_utils {
@@ -21,6 +25,33 @@ inline bool waitFor(const std::function<bool()>& done, double sim_seconds, doubl
     ros::WallDuration(0.005).sleep();
   }
   return done();
+}
+
+/// The evaluator's latched result for `estimate`, or null if none arrived in time.
+inline TrajectoryEvaluation::ConstPtr waitForEvaluation(ros::NodeHandle& nh, const std::string& estimate,
+                                                        double sim_seconds) {
+  std::mutex mutex;
+  TrajectoryEvaluation::ConstPtr result;
+  ros::Subscriber sub = nh.subscribe<TrajectoryEvaluation>(
+      "evaluation/" + estimate, 1, [&](const TrajectoryEvaluation::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        result = m;
+      });
+  waitFor([&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return result != nullptr;
+  }, sim_seconds);
+  std::lock_guard<std::mutex> lock(mutex);
+  return result;
+}
+
+/// main() of a rostest node: gtest + ROS with a background spinner for the callbacks.
+inline int runRosTests(int argc, char** argv, const char* node_name, int spinner_threads) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, node_name);
+  ros::AsyncSpinner spinner(spinner_threads);
+  spinner.start();
+  return RUN_ALL_TESTS();
 }
 
 }  // namespace testing_utils

@@ -3,17 +3,21 @@
 // error-vs-distance CSV (the paper's Figs. 6 and 7 are plotted from those), and a latched
 // TrajectoryErrors message per estimate on `evaluation/<name>`.
 #include <nav_msgs/Odometry.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 #include <tf2/utils.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 
+#include "wheelchair_nav/IcpIncrement.h"
+#include "wheelchair_nav/IncrementFusion.h"
 #include "wheelchair_nav/TrajectoryEvaluation.h"
 #include "wheelchair_nav/core/trajectory_metrics.hpp"
 #include "wheelchair_nav/core/tum_io.hpp"
@@ -29,6 +33,17 @@ struct EvaluatorConfig {
   std::string json_path;    // empty: <output_dir>/<prefix>.json
   double rpe_segment_m = 1.0;
   std::string metadata_json = "{}";  // copied into the JSON under "experiment"
+  // Optional pipeline statistics (empty: not recorded): the clouds the ICP gets, its results,
+  // and the EKF's verdicts.
+  std::string cloud_topic;
+  std::string icp_increment_topic;
+  std::string fusion_topic;
+};
+
+/// Counts of the ICP-updated pipeline over a run.
+struct PipelineStats {
+  int frames_received = 0, frames_registered = 0, frames_rejected = 0, frames_fused = 0;
+  std::vector<double> icp_ms;
 };
 
 class EvaluatorNodelet : public nodelet::Nodelet {
@@ -60,6 +75,22 @@ class EvaluatorNodelet : public nodelet::Nodelet {
       rec->result_pub = nh.advertise<TrajectoryEvaluation>("evaluation/" + name, 1, true);
       recordings_.push_back(std::move(rec));
     }
+    if (!config_.cloud_topic.empty())
+      cloud_sub_ = nh.subscribe<sensor_msgs::PointCloud2>(config_.cloud_topic, 5, [this](const sensor_msgs::PointCloud2::ConstPtr&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++stats_.frames_received;
+      });
+    if (!config_.icp_increment_topic.empty())
+      icp_sub_ = nh.subscribe<IcpIncrement>(config_.icp_increment_topic, 50, [this](const IcpIncrement::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (m->converged) ++stats_.frames_registered;
+        stats_.icp_ms.push_back(m->processing_ms);
+      });
+    if (!config_.fusion_topic.empty())
+      fusion_sub_ = nh.subscribe<IncrementFusion>(config_.fusion_topic, 50, [this](const IncrementFusion::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++(m->icp_used ? stats_.frames_fused : stats_.frames_rejected);
+      });
     finish_srv_ = getPrivateNodeHandle().advertiseService("finish", &EvaluatorNodelet::onFinish, this);
     NODELET_INFO("evaluator: %zu estimates against %s", recordings_.size(), config_.ground_truth_topic.c_str());
   }
@@ -80,6 +111,9 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     c.json_path = p.get("json_path", c.json_path);
     c.rpe_segment_m = p.positive("rpe_segment_m", c.rpe_segment_m);
     c.metadata_json = p.get("metadata_json", c.metadata_json);
+    c.cloud_topic = p.get("cloud_topic", c.cloud_topic);
+    c.icp_increment_topic = p.get("icp_increment_topic", c.icp_increment_topic);
+    c.fusion_topic = p.get("fusion_topic", c.fusion_topic);
     return c;
   }
 
@@ -90,6 +124,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
       NODELET_WARN_THROTTLE(1.0, "evaluator: time jumped back by %.3f s: restarting the recording", into.back().t - t);
       truth_.clear();
       for (auto& rec : recordings_) rec->poses.clear();
+      stats_ = PipelineStats{};
     }
     if (!into.empty() && t == into.back().t) return;
     const auto& p = msg->pose.pose;
@@ -122,6 +157,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
         summary << rec->name << ": " << e.final_pos_err_m << " m (" << e.pos_err_pct << " %), "
                 << e.heading_err_deg << " deg (" << e.heading_err_pct << " %); ";
       }
+      json << statsJson();
       json << "\n}\n";
       const std::string json_path =
           !config_.json_path.empty() ? config_.json_path : (files ? config_.output_dir + "/" + config_.prefix + ".json" : "");
@@ -139,6 +175,27 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     res.message = summary.str();
     NODELET_INFO("evaluator: %s", res.message.c_str());
     return true;
+  }
+
+  static double percentile(std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
+    std::nth_element(v.begin(), v.begin() + k, v.end());
+    return v[k];
+  }
+
+  // JSON members for the pipeline statistics that were recorded (caller holds the mutex).
+  std::string statsJson() const {
+    std::ostringstream out;
+    if (!config_.cloud_topic.empty()) out << ",\n  \"frames_received\": " << stats_.frames_received;
+    if (!config_.icp_increment_topic.empty()) {
+      out << ",\n  \"frames_registered\": " << stats_.frames_registered;
+      out << ",\n  \"icp\": {\"ms_p50\": " << percentile(stats_.icp_ms, 0.5)
+          << ", \"ms_p95\": " << percentile(stats_.icp_ms, 0.95) << ", \"results\": " << stats_.icp_ms.size() << "}";
+    }
+    if (!config_.fusion_topic.empty())
+      out << ",\n  \"frames_rejected\": " << stats_.frames_rejected << ",\n  \"frames_fused\": " << stats_.frames_fused;
+    return out.str();
   }
 
   static TrajectoryEvaluation toMessage(const std::string& name, const TrajectoryErrors& e) {
@@ -164,7 +221,8 @@ class EvaluatorNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   std::vector<StampedPose2D> truth_;
   std::vector<std::unique_ptr<Recording>> recordings_;
-  ros::Subscriber truth_sub_;
+  PipelineStats stats_;
+  ros::Subscriber truth_sub_, cloud_sub_, icp_sub_, fusion_sub_;
   ros::ServiceServer finish_srv_;
 };
 
