@@ -11,4 +11,10 @@
   <class name="wheelchair_nav/evaluator" type="wheelchair_nav::EvaluatorNodelet" base_class_type="nodelet::Nodelet">
     <description>Records estimates and ground truth; evaluates them on ~finish (JSON, TUM, CSV, TrajectoryEvaluation).</description>
   </class>
+  <class name="wheelchair_nav/icp_odometry" type="wheelchair_nav::IcpOdometryNodelet" base_class_type="nodelet::Nodelet">
+    <description>ICP odometry (paper III-B): registers consecutive depth clouds seeded by the encoder motion; publishes base-frame increments with the registration's covariance.</description>
+  </class>
+  <class name="wheelchair_nav/ekf_correction" type="wheelchair_nav::EkfCorrectionNodelet" base_class_type="nodelet::Nodelet">
+    <description>Increment EKF (paper eqs. 5-8): fuses encoder and ICP increments, publishes tf map to odom and odom_corrected.</description>
+  </class>
 </library>

@@ -1,5 +1,10 @@
-<!-- One square-loop experiment (paper V-A), headless: simulator, encoder odometry, the
-     encoder-only controller, the evaluator, and the square driver, which ends the launch. -->
+<!-- One square-loop experiment (paper V-A), headless: simulator, encoder odometry, optionally
+     the ICP odometry and EKF correction, the controller on the chosen pose source, the
+     evaluator, and the square driver, which ends the launch.
+     scheme: encoder (control on odom, paper IV-A) | fused (control on map, IV-B)
+     fused: also run ICP + EKF and evaluate the ICP-updated estimate (default: with scheme fused
+            or mode offline/online given explicitly by the bench script)
+     mode: online (real time, frames dropped when late) | offline (lockstep: every frame registered) -->
 <launch>
   <arg name="loops" default="1"/>
   <arg name="side" default="2.0"/>
@@ -7,12 +12,18 @@
   <arg name="seed" default="1"/>
   <arg name="world" default="$(find wheelchair_nav)/worlds/mocap_lab.yaml"/>
   <arg name="platform_file" default="$(find wheelchair_nav)/config/platform_paper.yaml"/>
-  <arg name="rate" default="5" doc="real-time factor (5: fast, yet every node keeps up on 2 cores)"/>
-  <arg name="cameras" default="false"/>
+  <arg name="scheme" default="encoder"/>
+  <arg name="fused" default="$(eval scheme == 'fused')"/>
+  <arg name="mode" default="online"/>
+  <arg name="calibration" default=""/>
+  <arg name="icp_method" default="organized_point_to_plane"/>
+  <arg name="rate" default="$(eval 5 if not fused else (1.0 if mode == 'online' else 3.0))"
+       doc="real-time factor; online ICP needs 1.0"/>
   <arg name="output_dir" default=""/>
   <arg name="prefix" default="square"/>
   <arg name="json" default=""/>
   <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="pose_frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
     <arg name="manager" value="$(arg manager)"/>
@@ -20,27 +31,41 @@
     <arg name="platform_file" value="$(arg platform_file)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rate" value="$(arg rate)"/>
-    <arg name="cameras" value="$(arg cameras)"/>
+    <arg name="cameras" value="$(arg fused)"/>
+    <arg name="lockstep" value="$(eval fused and mode == 'offline')"/>
+    <arg name="lockstep_topics" value="[ekf_correction/fusion]"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
     <arg name="manager" value="$(arg manager)"/>
   </include>
+  <group if="$(arg fused)">
+    <include file="$(find wheelchair_nav)/launch/icp_odometry.launch">
+      <arg name="manager" value="$(arg manager)"/>
+      <arg name="method" value="$(arg icp_method)"/>
+    </include>
+    <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
+      <arg name="manager" value="$(arg manager)"/>
+      <arg name="calibration" value="$(arg calibration)"/>
+    </include>
+  </group>
   <include file="$(find wheelchair_nav)/launch/base_controller.launch">
     <arg name="manager" value="$(arg manager)"/>
-    <arg name="pose_frame" value="odom"/>
+    <arg name="pose_frame" value="$(arg pose_frame)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/evaluator.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="estimates" value="$(eval '[encoder:odom, fused:odom_corrected]' if fused else '[encoder:odom]')"/>
+    <arg name="stats" value="$(arg fused)"/>
     <arg name="output_dir" value="$(arg output_dir)"/>
     <arg name="prefix" value="$(arg prefix)"/>
     <arg name="json" value="$(arg json)"/>
-    <arg name="metadata_json" value="{&quot;loops&quot;: $(arg loops), &quot;seed&quot;: $(arg seed), &quot;direction&quot;: &quot;$(arg direction)&quot;, &quot;side_m&quot;: $(arg side)}"/>
+    <arg name="metadata_json" value="{&quot;loops&quot;: $(arg loops), &quot;seed&quot;: $(arg seed), &quot;direction&quot;: &quot;$(arg direction)&quot;, &quot;side_m&quot;: $(arg side), &quot;scheme&quot;: &quot;$(arg scheme)&quot;, &quot;mode&quot;: &quot;$(arg mode)&quot;, &quot;rate&quot;: $(arg rate)}"/>
   </include>
 
   <node pkg="wheelchair_nav" type="square_driver" name="square_driver" required="true" output="screen">
     <param name="loops" value="$(arg loops)"/>
     <param name="side" value="$(arg side)"/>
     <param name="direction" value="$(arg direction)"/>
-    <param name="pose_frame" value="odom"/>
+    <param name="pose_frame" value="$(arg pose_frame)"/>
   </node>
 </launch>

@@ -6,11 +6,15 @@
   <arg name="prefix" default="run"/>
   <arg name="json" default=""/>
   <arg name="metadata_json" default="{}"/>
+  <arg name="stats" default="false" doc="record the ICP pipeline's statistics"/>
   <node pkg="nodelet" type="nodelet" name="evaluator" args="load wheelchair_nav/evaluator $(arg manager)" output="screen">
     <rosparam param="estimates" subst_value="true">$(arg estimates)</rosparam>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="prefix" value="$(arg prefix)"/>
     <param name="json_path" value="$(arg json)"/>
     <param name="metadata_json" value="$(arg metadata_json)"/>
+    <param if="$(arg stats)" name="cloud_topic" value="odom_camera/depth/points"/>
+    <param if="$(arg stats)" name="icp_increment_topic" value="icp_odometry/increment"/>
+    <param if="$(arg stats)" name="fusion_topic" value="ekf_correction/fusion"/>
   </node>
 </launch>

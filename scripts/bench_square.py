@@ -14,32 +14,53 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import wheelchair_bench as wb  # noqa: E402
 
 
-def run_square(results, loops, seed, direction, world=None, platform=None, rate=5.0, json_path=None, tag=None,
-               plots=True):
-    """Runs one experiment; returns (figures dict or None, run directory)."""
-    tag = tag or f"square_{direction}_seed{seed}_loops{loops}"
+def run_square(results, loops, seed, direction, world=None, platform=None, rate=None, json_path=None, tag=None,
+               plots=True, scheme="encoder", mode=None, calibration=None):
+    """Runs one experiment; returns (figures dict or None, run directory).
+
+    mode None: encoder odometry only. mode online|offline: the ICP odometry and the EKF run
+    too and the ICP-updated estimate is evaluated ("fused"); scheme picks the controller's pose.
+    """
+    fused = mode is not None or scheme == "fused"
+    mode = mode or "online"
+    tag = tag or (f"square_{direction}_seed{seed}_loops{loops}" +
+                  (f"_{scheme}_{mode}" if fused else ""))
     run_dir = pathlib.Path(results) / tag
     shutil.rmtree(run_dir, ignore_errors=True)
     run_dir.mkdir(parents=True)
     json_path = pathlib.Path(json_path) if json_path else run_dir / "square.json"
     json_path.parent.mkdir(parents=True, exist_ok=True)
     json_path.unlink(missing_ok=True)
-    args = {"loops": loops, "seed": seed, "direction": direction, "rate": rate,
-            "output_dir": run_dir, "prefix": "square", "json": json_path.resolve()}
+    args = {"loops": loops, "seed": seed, "direction": direction, "scheme": scheme, "fused": str(fused).lower(),
+            "mode": mode, "output_dir": run_dir, "prefix": "square", "json": json_path.resolve()}
+    if rate is not None:
+        args["rate"] = rate
+    if calibration:
+        args["calibration"] = pathlib.Path(calibration).resolve()
     if world:
         args["world"] = pathlib.Path(world).resolve()
     if platform:
         args["platform_file"] = pathlib.Path(platform).resolve()
     # Sim time per loop is about 50 s; allow generously for a loaded machine.
-    code, wall = wb.run_launch("bench_square.launch", args, run_dir / "roslaunch.log", 120 + 60 * loops / rate * 3)
+    speed = rate if rate else (5.0 if not fused else (1.0 if mode == "online" else 2.0))
+    code, wall = wb.run_launch("bench_square.launch", args, run_dir / "roslaunch.log", 120 + 60 * loops / speed * 3)
     if not json_path.exists():
         print(f"square: run failed (roslaunch exit {code}); see {run_dir / 'roslaunch.log'}", file=sys.stderr)
         return None, run_dir
     figures = wb.read_json(json_path)
     figures["wall_time_s"] = round(wall, 1)
+    estimates = ["encoder"]
+    if fused and "fused" in figures:
+        estimates.append("fused")
+        e, f = figures["encoder"], figures["fused"]
+        ratio = lambda a, b: (a / b) if (a is not None and b) else None  # noqa: E731
+        figures["improvement"] = {"position": ratio(e["final_pos_err_m"], f["final_pos_err_m"]),
+                                  "heading": ratio(e["heading_err_deg"], f["heading_err_deg"])}
+        json_path.write_text(__import__("json").dumps(figures, indent=2) + "\n")
     if plots:
-        done = wb.plot(run_dir / "square", ["encoder"],
-                       f"{loops} {direction.upper()} square loop(s), seed {seed}: encoder-only odometry vs ground truth")
+        what = "encoder-only odometry" if len(estimates) == 1 else f"encoder-only vs ICP-updated odometry ({scheme} control, {mode})"
+        done = wb.plot(run_dir / "square", estimates,
+                       f"{loops} {direction.upper()} square loop(s), seed {seed}: {what} vs ground truth")
         if done.returncode != 0:
             print(f"square: plotting failed: {done.stderr.strip()}", file=sys.stderr)
     return figures, run_dir
@@ -53,11 +74,17 @@ def main():
     parser.add_argument("--direction", choices=["cw", "ccw"], default="ccw")
     parser.add_argument("--world", help="world YAML file (default worlds/mocap_lab.yaml)")
     parser.add_argument("--platform", help="platform YAML file (default config/platform_paper.yaml)")
-    parser.add_argument("--rate", type=float, default=5.0, help="real-time factor of the simulation")
+    parser.add_argument("--rate", type=float, help="real-time factor (default: 5 encoder-only, 1 online, 3 offline)")
+    parser.add_argument("--scheme", choices=["encoder", "fused"], default="encoder",
+                        help="pose the controller closes on: odom (encoder) or map (ICP-updated)")
+    parser.add_argument("--mode", choices=["online", "offline"],
+                        help="run the ICP odometry and EKF: online in real time, offline in lockstep")
+    parser.add_argument("--calibration", help="covariance YAML for the EKF (default: built-in)")
     parser.add_argument("--json", help="where to write the figures (default results/square.json)")
     a = parser.parse_args()
     json_path = a.json or str(pathlib.Path(a.results) / "square.json")
-    figures, run_dir = run_square(a.results, a.loops, a.seed, a.direction, a.world, a.platform, a.rate, json_path)
+    figures, run_dir = run_square(a.results, a.loops, a.seed, a.direction, a.world, a.platform, a.rate, json_path,
+                                  scheme=a.scheme, mode=a.mode, calibration=a.calibration)
     if figures is None:
         return 1
     e = figures["encoder"]
@@ -66,6 +93,16 @@ def main():
     print(f"  encoder-only: final position error {e['final_pos_err_m']:.3f} m ({wb.fmt(e['pos_err_pct'])} % of distance), "
           f"heading error {e['heading_err_deg']:.1f} deg ({wb.fmt(e['heading_err_pct'])} % of rotation), "
           f"ATE {e['ate_rmse_m']:.3f} m")
+    if "fused" in figures:
+        f = figures["fused"]
+        print(f"  ICP-updated:  final position error {f['final_pos_err_m']:.3f} m ({wb.fmt(f['pos_err_pct'])} % of distance), "
+              f"heading error {f['heading_err_deg']:.1f} deg ({wb.fmt(f['heading_err_pct'])} % of rotation), "
+              f"ATE {f['ate_rmse_m']:.3f} m")
+        imp = figures["improvement"]
+        print(f"  improvement: position x{wb.fmt(imp['position'], 1)}, heading x{wb.fmt(imp['heading'], 1)}; "
+              f"frames received {figures.get('frames_received')}, registered {figures.get('frames_registered')}, "
+              f"rejected {figures.get('frames_rejected')}; ICP {wb.fmt(figures['icp']['ms_p50'])} ms p50, "
+              f"{wb.fmt(figures['icp']['ms_p95'])} ms p95")
     print(f"  figures: {json_path}; trajectories and plots: {run_dir}")
     return 0
 

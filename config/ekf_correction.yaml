@@ -1,0 +1,17 @@
+# Increment EKF (paper eqs. 5-8). The four covariance matrices come from the offline
+# calibration (calibration_file); these are the gates and frames.
+measurement_covariance: calibrated   # calibrated | registration | max
+registration_covariance_scale: 1.0
+min_inlier_ratio: 0.3
+max_fitness: 2.5e-3          # m^2 (5 cm rms)
+mahalanobis_gate: true
+gate_probability: 0.999
+degeneracy_threshold: 1.0e-2
+rotation_threshold_rad_per_m: 1.0
+min_rotation_rad: 1.0e-3
+map_frame: map
+odom_frame: odom
+base_frame: base_link
+tf_timeout: 0.1
+transform_tolerance: 0.1
+republish_period: 0.1

@@ -1,0 +1,22 @@
+# ICP odometry on the odometry Kinect. The default method registers the organised cloud by
+# projective association and point-to-plane Gauss-Newton inside PCL's registration framework;
+# `point_to_point` is the paper's pcl::IterativeClosestPoint, `gicp` PCL's GICP.
+method: organized_point_to_plane
+min_range: 0.4              # m
+max_range: 4.0              # m
+downsample: stride          # stride (keeps the grid organised) | voxel | none
+stride: 4                   # pixels
+voxel_size: 0.02            # m, for downsample: voxel
+compute_normals: true
+max_iterations: 15
+max_correspondence_distance: 0.10   # m
+transformation_epsilon: 1.0e-8
+min_inlier_ratio: 0.25
+min_correspondences: 50
+target: previous            # previous (the paper) | keyframe
+keyframe_distance: 0.15     # m
+keyframe_angle_deg: 8.0
+intrinsics_from_camera_info: true
+base_frame: base_link
+odom_frame: odom            # empty: no odometry prior (hand-held camera): last increment
+tf_timeout: 0.05            # s

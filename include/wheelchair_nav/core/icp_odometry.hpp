@@ -1,0 +1,63 @@
+#pragma once
+// Kinect ICP odometry (paper III-B): each depth cloud is registered against the previous
+// one (or a keyframe) from a prior, giving the camera's increment ^{k_{i-1}}T_{k_i} (eq. 2)
+// with a covariance from the registration, for the EKF.
+#include <Eigen/Geometry>
+#include <memory>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include "wheelchair_nav/core/cloud_preprocessor.hpp"
+#include "wheelchair_nav/core/icp_config.hpp"
+#include "wheelchair_nav/core/registration_estimate.hpp"
+#include "wheelchair_nav/core/registration_result.hpp"
+
+namespace wheelchair_nav {
+
+class OrganizedPointToPlaneRegistration;
+class StockPclRegistration;
+
+/// Not thread-safe; one instance per camera. Never throws for data: a bad frame (null,
+/// empty, all-NaN, unorganised in the organised mode, too few points) gives
+/// converged = false with `failure` set and T_prev_curr = the prior, and does not become a
+/// target. A frame whose registration fails becomes the next target all the same (the old
+/// one may simply not overlap any more).
+class IcpOdometry {
+ public:
+  /// Throws std::invalid_argument when config.validate() fails.
+  explicit IcpOdometry(const IcpConfig& config);
+  ~IcpOdometry();
+  IcpOdometry(const IcpOdometry&) = delete;
+  IcpOdometry& operator=(const IcpOdometry&) = delete;
+
+  /// `cloud`: camera optical frame, organised width x height of the configured intrinsics
+  /// for the organised method. `prior_prev_curr`: the expected T_prev_curr (from wheel
+  /// odometry; identity or the last increment without it). The first usable cloud only
+  /// becomes the target: converged = false, first_frame = true.
+  RegistrationResult registerCloud(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
+                                   const Eigen::Isometry3d& prior_prev_curr);
+
+  /// Forgets the target: the next usable cloud is a first frame again.
+  void reset();
+
+  const IcpConfig& config() const { return config_; }
+  bool hasTarget() const { return has_target_; }
+
+ private:
+  RegistrationEstimate registerAgainstTarget(const PreprocessedCloud& source, const Eigen::Isometry3d& guess);
+  /// Accepts or rejects the estimate and fills the pose, uncertainty and diagnostics.
+  void fillResult(const RegistrationEstimate& estimate, RegistrationResult& result) const;
+  void updateTarget(const PreprocessedCloud& frame, const RegistrationResult& result);
+
+  IcpConfig config_;
+  CloudPreprocessor preprocessor_;
+  std::unique_ptr<OrganizedPointToPlaneRegistration> organized_;
+  std::unique_ptr<StockPclRegistration> stock_;
+  PreprocessedCloud target_;
+  bool has_target_ = false;
+  int target_age_ = 0;  ///< frames since the target was captured, minus one
+  Eigen::Isometry3d T_target_prev_ = Eigen::Isometry3d::Identity();  ///< previous frame in the target's frame
+};
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,58 @@
+#pragma once
+// Gauss-Newton normal equations of a registration at its solution, and the covariance and
+// degeneracy figures derived from them.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstddef>
+
+namespace wheelchair_nav {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// Accumulates J^T W J for the residuals of source points p (source frame) against target
+/// points q (target frame) at the estimate T_target_source = (R, t), with J the derivative
+/// with respect to a small right-perturbation delta = (x, y, z, roll, pitch, yaw) of the
+/// estimate, T_target_source * exp(delta): translation and rotation vector in the SOURCE
+/// frame (for the odometry: the current camera's).
+class RegistrationHessian {
+ public:
+  explicit RegistrationHessian(const Eigen::Isometry3d& T_target_source);
+
+  /// r = n . (R p + t - q), n the target normal: J = [m^T, (p x m)^T] with m = R^T n.
+  void addPointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n, double weight = 1.0);
+  /// r = R p + t - q (three residuals): J = [R, -R [p]x].
+  void addPointToPoint(const Eigen::Vector3d& p, const Eigen::Vector3d& q, double weight = 1.0);
+
+  const Matrix6d& hessian() const { return hessian_; }  ///< J^T W J
+  double weightedSquaredResiduals() const { return weighted_sse_; }  ///< sum w r^2
+  double squaredResiduals() const { return sse_; }                   ///< sum r^2
+  size_t residuals() const { return residuals_; }                    ///< scalar residuals
+  size_t correspondences() const { return correspondences_; }
+
+ private:
+  Eigen::Matrix3d R_;
+  Eigen::Vector3d t_;
+  Matrix6d hessian_ = Matrix6d::Zero();
+  double weighted_sse_ = 0.0;
+  double sse_ = 0.0;
+  size_t residuals_ = 0;
+  size_t correspondences_ = 0;
+};
+
+/// What the normal equations say about the solution.
+struct RegistrationUncertainty {
+  Matrix6d covariance;   ///< s^2 (J^T W J)^-1, s^2 = sum w r^2 / (residuals - 6)
+  Matrix6d information;  ///< (J^T W J) / s^2, the inverse of `covariance` where that is finite
+  Vector6d hessian_eigenvalues;  ///< of J^T W J / correspondences, ascending
+  int degenerate_directions = 0; ///< eigenvalues below ratio * the largest
+};
+
+/// Eigenvalues are floored at 1e-12 of the largest (and at an absolute 1e-15) before
+/// inverting, so that a degenerate direction gets a huge but finite variance.
+/// With fewer than 7 residuals (or no information) the covariance is unknown_variance * I
+/// and the information zero.
+RegistrationUncertainty computeUncertainty(const RegistrationHessian& normal_equations, double degeneracy_ratio,
+                                           double unknown_variance = 1e6);
+
+}  // namespace wheelchair_nav

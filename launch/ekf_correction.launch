@@ -1,0 +1,10 @@
+<!-- Increment EKF: tf map -> odom and odom_corrected (paper III-B-2, IV-B). -->
+<launch>
+  <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="config" default="$(find wheelchair_nav)/config/ekf_correction.yaml"/>
+  <arg name="calibration" default="" doc="covariance YAML from the offline calibration (empty: built-in defaults)"/>
+  <node pkg="nodelet" type="nodelet" name="ekf_correction" args="load wheelchair_nav/ekf_correction $(arg manager)" output="screen">
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="calibration_file" value="$(arg calibration)"/>
+  </node>
+</launch>

@@ -1,0 +1,81 @@
+#include "wheelchair_nav/core/registration_hessian.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+namespace wheelchair_nav {
+
+namespace {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return m;
+}
+
+constexpr double kMinResidualVariance = 1e-12;  // (1 um)^2: noise-free data must not give s^2 = 0
+
+}  // namespace
+
+RegistrationHessian::RegistrationHessian(const Eigen::Isometry3d& T_target_source)
+    : R_(T_target_source.linear()), t_(T_target_source.translation()) {}
+
+void RegistrationHessian::addPointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n,
+                                          double weight) {
+  const double r = n.dot(R_ * p + t_ - q);
+  const Eigen::Vector3d m = R_.transpose() * n;
+  Vector6d J;
+  J << m, p.cross(m);
+  hessian_.selfadjointView<Eigen::Upper>().rankUpdate(J, weight);
+  weighted_sse_ += weight * r * r;
+  sse_ += r * r;
+  ++residuals_;
+  ++correspondences_;
+}
+
+void RegistrationHessian::addPointToPoint(const Eigen::Vector3d& p, const Eigen::Vector3d& q, double weight) {
+  const Eigen::Vector3d r = R_ * p + t_ - q;
+  // J = [R, -R [p]x], so J^T J = [[I, -[p]x], [[p]x, -[p]x^2]] whatever R.
+  const Eigen::Matrix3d P = skew(p);
+  Matrix6d block;
+  block << Eigen::Matrix3d::Identity(), -P, P, -P * P;
+  hessian_ += weight * block;
+  weighted_sse_ += weight * r.squaredNorm();
+  sse_ += r.squaredNorm();
+  residuals_ += 3;
+  ++correspondences_;
+}
+
+RegistrationUncertainty computeUncertainty(const RegistrationHessian& normal_equations, double degeneracy_ratio,
+                                           double unknown_variance) {
+  RegistrationUncertainty out;
+  out.covariance = unknown_variance * Matrix6d::Identity();
+  out.information.setZero();
+  out.hessian_eigenvalues.setZero();
+  out.degenerate_directions = 6;
+  // addPointToPlane fills the upper triangle only; addPointToPoint fills both.
+  Matrix6d H = normal_equations.hessian();
+  H.triangularView<Eigen::StrictlyLower>() = H.transpose().triangularView<Eigen::StrictlyLower>();
+  const size_t n = normal_equations.residuals();
+  if (n <= 6 || normal_equations.correspondences() == 0 || !H.allFinite()) return out;
+
+  const double s2 = std::max(kMinResidualVariance, normal_equations.weightedSquaredResiduals() / static_cast<double>(n - 6));
+  Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(H);
+  if (eigen.info() != Eigen::Success) return out;
+  const Vector6d lambda = eigen.eigenvalues();  // ascending
+  const double largest = lambda(5);
+  if (!(largest > 0.0)) return out;
+  const double floor = std::max(1e-12 * largest, 1e-15);
+  Vector6d inverse;
+  for (int i = 0; i < 6; ++i) inverse(i) = 1.0 / std::max(lambda(i), floor);
+  out.covariance = s2 * eigen.eigenvectors() * inverse.asDiagonal() * eigen.eigenvectors().transpose();
+  out.covariance = 0.5 * (out.covariance + out.covariance.transpose());
+  out.information = H / s2;
+  out.hessian_eigenvalues = lambda / static_cast<double>(normal_equations.correspondences());
+  out.degenerate_directions = 0;
+  for (int i = 0; i < 6; ++i) out.degenerate_directions += lambda(i) < degeneracy_ratio * largest;
+  return out;
+}
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,229 @@
+// EKF correction (paper III-B-2, IV-B): for each ICP increment, the encoder increment over the
+// same interval is the prediction and the ICP increment the measurement (eqs. 5-8); the fused
+// increments accumulate into the ICP-updated pose, published as tf map -> odom (REP-105), so
+// that map -> base_link follows the encoders between corrections, and as `odom_corrected`.
+// A correction applies at its cloud's stamp, however late it arrives; without ICP the
+// encoder increments stand and map -> odom keeps being published.
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+
+#include "wheelchair_nav/IcpIncrement.h"
+#include "wheelchair_nav/IncrementFusion.h"
+#include "wheelchair_nav/core/increment_ekf.hpp"
+#include "wheelchair_nav/core/pose_accumulator.hpp"
+#include "wheelchair_nav/ros/param_reader.hpp"
+#include "wheelchair_nav/ros/transform_conversions.hpp"
+
+namespace wheelchair_nav {
+
+struct EkfCorrectionNodeConfig {
+  IncrementEkfConfig ekf;
+  std::string calibration_file;  // the four covariance matrices (offline calibration)
+  std::string map_frame = "map";
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  double tf_timeout = 0.1;            // s to wait for odom at an increment's stamps
+  double transform_tolerance = 0.1;   // s map -> odom is post-dated by, as amcl does
+  double republish_period = 0.1;      // s: map -> odom is re-sent this often without ICP
+};
+
+class EkfCorrectionNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    try {
+      config_ = readConfig(ParamReader(getPrivateNodeHandle()));
+    } catch (const std::exception& e) {
+      NODELET_FATAL("ekf_correction: %s", e.what());
+      throw;
+    }
+    ekf_ = std::make_unique<IncrementEkf>(config_.ekf);
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+    fusion_pub_ = nh.advertise<IncrementFusion>("ekf_correction/fusion", 10);
+    corrected_pub_ = nh.advertise<nav_msgs::Odometry>("odom_corrected", 50);
+    increment_sub_ = nh.subscribe("icp_odometry/increment", 10, &EkfCorrectionNodelet::onIncrement, this);
+    odom_sub_ = nh.subscribe("odom", 50, &EkfCorrectionNodelet::onOdom, this);
+    republish_timer_ = nh.createTimer(ros::Duration(config_.republish_period), &EkfCorrectionNodelet::onRepublish, this);
+    NODELET_INFO("ekf_correction: %s -> %s from %s", config_.map_frame.c_str(), config_.odom_frame.c_str(),
+                 config_.calibration_file.empty() ? "default covariances" : config_.calibration_file.c_str());
+  }
+
+  static EkfCorrectionNodeConfig readConfig(const ParamReader& p) {
+    EkfCorrectionNodeConfig c;
+    IncrementEkfConfig& e = c.ekf;
+    c.calibration_file = p.get("calibration_file", c.calibration_file);
+    if (!c.calibration_file.empty()) {
+      try {
+        e.covariances = loadMotionCovariancesYaml(c.calibration_file);
+      } catch (const std::exception& ex) {
+        p.fail("calibration_file", ex.what());
+      }
+    }
+    const std::string source = p.get<std::string>("measurement_covariance", measurementCovarianceSourceName(e.measurement_covariance));
+    if (!parseMeasurementCovarianceSource(source, &e.measurement_covariance))
+      p.fail("measurement_covariance", "must be calibrated, registration or max, got '" + source + "'");
+    e.registration_covariance_scale = p.get("registration_covariance_scale", e.registration_covariance_scale);
+    e.min_inlier_ratio = p.get("min_inlier_ratio", e.min_inlier_ratio);
+    e.max_fitness = p.get("max_fitness", e.max_fitness);
+    e.mahalanobis_gate = p.get("mahalanobis_gate", e.mahalanobis_gate);
+    e.gate_probability = p.get("gate_probability", e.gate_probability);
+    e.degeneracy_threshold = p.get("degeneracy_threshold", e.degeneracy_threshold);
+    e.motion_rule.rotation_threshold_rad_per_m = p.get("rotation_threshold_rad_per_m", e.motion_rule.rotation_threshold_rad_per_m);
+    e.motion_rule.min_rotation_rad = p.get("min_rotation_rad", e.motion_rule.min_rotation_rad);
+    p.require(e.validate());
+    c.map_frame = p.nonEmpty("map_frame", c.map_frame);
+    c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
+    c.base_frame = p.nonEmpty("base_frame", c.base_frame);
+    ParamReader::requireUniqueFrames(
+        {{"map_frame", c.map_frame}, {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
+    c.tf_timeout = p.nonNegative("tf_timeout", c.tf_timeout);
+    c.transform_tolerance = p.nonNegative("transform_tolerance", c.transform_tolerance);
+    c.republish_period = p.positive("republish_period", c.republish_period);
+    return c;
+  }
+
+  std::optional<Eigen::Isometry3d> odomPose(const ros::Time& stamp) {
+    try {
+      return toIsometry(tf_buffer_->lookupTransform(config_.odom_frame, config_.base_frame, stamp,
+                                                    ros::Duration(config_.tf_timeout)).transform);
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(2.0, "ekf_correction: no %s -> %s at %.3f: %s", config_.odom_frame.c_str(),
+                            config_.base_frame.c_str(), stamp.toSec(), e.what());
+      return std::nullopt;
+    }
+  }
+
+  void onIncrement(const IcpIncrement::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!last_stamp_.isZero() && msg->header.stamp < last_stamp_) {
+      NODELET_WARN("ekf_correction: increments went back in time by %.3f s (a looping bag?): starting over",
+                   (last_stamp_ - msg->header.stamp).toSec());
+      initialised_ = false;
+    }
+    const std::optional<Eigen::Isometry3d> odom_prev = odomPose(msg->previous_stamp);
+    const std::optional<Eigen::Isometry3d> odom_curr = odomPose(msg->header.stamp);
+    if (!odom_prev || !odom_curr) return;  // cannot place it; the next one will
+    if (!initialised_) {
+      // The ICP-updated pose starts where the odometry is at the first increment's start.
+      accumulator_.reset(*odom_prev);
+      fused_until_ = msg->previous_stamp;
+      initialised_ = true;
+    }
+    if (msg->previous_stamp != fused_until_) {
+      // A gap (dropped or failed clouds): bridge it with the encoders so nothing is lost.
+      const std::optional<Eigen::Isometry3d> odom_gap = odomPose(fused_until_);
+      if (odom_gap) {
+        const Vector6d bridge = incrementFromIsometry(odom_gap->inverse() * *odom_prev);
+        accumulator_.add(ekf_->predict(bridge));
+      }
+    }
+    const Vector6d encoder_increment = incrementFromIsometry(odom_prev->inverse() * *odom_curr);
+    IcpMeasurement icp;
+    icp.increment = incrementFromIsometry(toIsometry(msg->increment));
+    icp.converged = msg->converged;
+    icp.inlier_ratio = msg->inlier_ratio;
+    icp.fitness = msg->fitness;
+    icp.has_covariance = true;
+    icp.covariance = toMatrix6(msg->covariance);
+    icp.has_information = true;
+    icp.information = toMatrix6(msg->information);
+    const FusionResult fused = ekf_->fuse(encoder_increment, icp);
+    accumulator_.add(fused);
+    fused_until_ = msg->header.stamp;
+    last_stamp_ = msg->header.stamp;
+    if (!fused.icp_used)
+      NODELET_WARN_THROTTLE(2.0, "ekf_correction: ICP increment rejected (%s): encoder increment used",
+                            fused.rejection.c_str());
+
+    map_to_odom_ = accumulator_.mapToOdom(*odom_curr);
+    publishMapToOdom(msg->header.stamp);
+
+    auto out = boost::make_shared<IncrementFusion>();
+    out->header = msg->header;
+    out->previous_stamp = msg->previous_stamp;
+    out->encoder_increment = toTransformMsg(isometryFromIncrement(encoder_increment));
+    out->icp_increment = msg->increment;
+    out->fused_increment = toTransformMsg(isometryFromIncrement(fused.increment));
+    out->motion = motionTypeName(fused.motion);
+    out->icp_used = fused.icp_used;
+    out->rejection = fused.rejection;
+    out->mahalanobis2 = fused.mahalanobis2;
+    out->constrained_directions = fused.constrained_directions;
+    fusion_pub_.publish(out);
+  }
+
+  void publishMapToOdom(const ros::Time& stamp) {
+    geometry_msgs::TransformStamped tf;
+    tf.header.stamp = stamp + ros::Duration(config_.transform_tolerance);
+    tf.header.frame_id = config_.map_frame;
+    tf.child_frame_id = config_.odom_frame;
+    tf.transform = toTransformMsg(map_to_odom_);
+    broadcaster_->sendTransform(tf);
+    last_publish_ = ros::Time::now();
+  }
+
+  // Without ICP results (no camera, a stalled ICP) map -> odom must not go stale: the encoders
+  // then carry the pose alone, the paper's worst case.
+  void onRepublish(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ros::Time now = ros::Time::now();
+    if (!last_publish_.isZero() && (now - last_publish_).toSec() < config_.republish_period) return;
+    if (last_publish_.isZero() || (now - last_publish_).toSec() > 1.0)
+      NODELET_WARN_THROTTLE(5.0, "ekf_correction: no ICP increments: map -> odom held, encoders only");
+    publishMapToOdom(now);
+  }
+
+  void onOdom(const nav_msgs::Odometry::ConstPtr& odom) {
+    Eigen::Isometry3d map_to_odom;
+    Matrix6d correction_covariance;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      map_to_odom = map_to_odom_;
+      correction_covariance = accumulator_.mapCovariance();
+    }
+    Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();
+    const auto& p = odom->pose.pose;
+    T_odom_base.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+    T_odom_base.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z)
+                               .normalized().toRotationMatrix();
+    const Eigen::Isometry3d T_map_base = map_to_odom * T_odom_base;
+    auto out = boost::make_shared<nav_msgs::Odometry>(*odom);
+    out->header.frame_id = config_.map_frame;
+    const geometry_msgs::Transform t = toTransformMsg(T_map_base);
+    out->pose.pose.position.x = t.translation.x;
+    out->pose.pose.position.y = t.translation.y;
+    out->pose.pose.position.z = t.translation.z;
+    out->pose.pose.orientation = t.rotation;
+    toArray36(correction_covariance, out->pose.covariance);
+    corrected_pub_.publish(out);
+  }
+
+  EkfCorrectionNodeConfig config_;
+  std::mutex mutex_;
+  std::unique_ptr<IncrementEkf> ekf_;
+  PoseAccumulator accumulator_;
+  Eigen::Isometry3d map_to_odom_ = Eigen::Isometry3d::Identity();
+  bool initialised_ = false;
+  ros::Time fused_until_, last_stamp_, last_publish_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
+  ros::Publisher fusion_pub_, corrected_pub_;
+  ros::Subscriber increment_sub_, odom_sub_;
+  ros::Timer republish_timer_;
+};
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::EkfCorrectionNodelet, nodelet::Nodelet)
