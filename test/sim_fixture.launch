@@ -9,12 +9,16 @@
   <arg name="encoder_initial_ticks" default="0"/>
   <arg name="glitch_time" default="-1"/>
   <arg name="with_controller" default="true"/>
+  <arg name="world" default="$(find wheelchair_nav)/worlds/mocap_lab.yaml"/>
+  <arg name="fused" default="false" doc="run the ICP odometry and the EKF (needs cameras)"/>
+  <arg name="pose_frame" default="odom"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
     <arg name="rate" value="$(arg rate)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="platform" value="$(arg platform)"/>
-    <arg name="cameras" value="$(arg cameras)"/>
+    <arg name="cameras" value="$(eval cameras or fused)"/>
+    <arg name="world" value="$(arg world)"/>
     <arg name="encoder_counter_bits" value="$(arg encoder_counter_bits)"/>
     <arg name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
     <arg name="glitch_time" value="$(arg glitch_time)"/>
@@ -22,8 +26,17 @@
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
     <arg name="counter_bits" value="$(arg encoder_counter_bits)"/>
   </include>
+  <group if="$(arg fused)">
+    <include file="$(find wheelchair_nav)/launch/icp_odometry.launch"/>
+    <include file="$(find wheelchair_nav)/launch/ekf_correction.launch"/>
+  </group>
   <group if="$(arg with_controller)">
-    <include file="$(find wheelchair_nav)/launch/base_controller.launch"/>
-    <include file="$(find wheelchair_nav)/launch/evaluator.launch"/>
+    <include file="$(find wheelchair_nav)/launch/base_controller.launch">
+      <arg name="pose_frame" value="$(arg pose_frame)"/>
+    </include>
+    <include file="$(find wheelchair_nav)/launch/evaluator.launch">
+      <arg name="estimates" value="$(eval '[encoder:odom, fused:odom_corrected]' if fused else '[encoder:odom]')"/>
+      <arg name="stats" value="$(arg fused)"/>
+    </include>
   </group>
 </launch>

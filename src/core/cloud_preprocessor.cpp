@@ -117,11 +117,9 @@ PreprocessedCloud CloudPreprocessor::processOrganized(const pcl::PointCloud<pcl:
 
   const double min_sq = config_.min_range_m * config_.min_range_m;
   const double max_sq = config_.max_range_m * config_.max_range_m;
-  if (config_.compute_normals) normal_estimator_->setInput(cloud, config_.min_range_m, config_.max_range_m);
-  // Range gate on all input pixels (for the count), then the grid's pixels.
-  for (const pcl::PointXYZ& p : cloud.points) {
-    const double range_sq = static_cast<double>(p.x) * p.x + static_cast<double>(p.y) * p.y + static_cast<double>(p.z) * p.z;
-    out.finite_points += range_sq >= min_sq && range_sq <= max_sq;  // NaN compares false
+  if (config_.compute_normals) {
+    normal_estimator_->setInput(cloud, config_.min_range_m, config_.max_range_m);
+    out.finite_points = normal_estimator_->validSamples();
   }
   for (uint32_t j = 0; j < grid.height; ++j) {
     const int v = static_cast<int>(j) * stride;
@@ -135,7 +133,10 @@ PreprocessedCloud CloudPreprocessor::processOrganized(const pcl::PointCloud<pcl:
       q.y = p.y;
       q.z = p.z;
       ++out.valid_points;
-      if (!config_.compute_normals) continue;
+      if (!config_.compute_normals) {
+        ++out.finite_points;
+        continue;
+      }
       Eigen::Vector3f normal;
       if (normal_estimator_->normalAt(u, v, p.getVector3fMap(), normal)) {
         q.normal_x = normal.x();

@@ -20,14 +20,23 @@ void OrganizedNormalEstimator::setInput(const pcl::PointCloud<pcl::PointXYZ>& cl
   grid_width_ = (static_cast<int>(cloud.width) + step - 1) / step;
   grid_height_ = (static_cast<int>(cloud.height) + step - 1) / step;
   const size_t stride = static_cast<size_t>(grid_width_) + 1;
-  integral_.assign(stride * (static_cast<size_t>(grid_height_) + 1), Moments{0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  // Reused from frame to frame: only the zero first row and column need setting.
+  first_.resize(stride * (static_cast<size_t>(grid_height_) + 1));
+  second_.resize(first_.size());
+  for (size_t c = 0; c < stride; ++c) {
+    first_[c] = FirstMoments{0, 0, 0, 0};
+    second_[c] = SecondMoments{0, 0, 0, 0, 0, 0};
+  }
   const double min_sq = min_range * min_range;
   const double max_sq = max_range * max_range;
   for (int r = 0; r < grid_height_; ++r) {
-    Moments row{0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+    FirstMoments row{0, 0, 0, 0};
+    SecondMoments row2{0, 0, 0, 0, 0, 0};
     const pcl::PointXYZ* points = &cloud.points[static_cast<size_t>(r) * step * cloud.width];
-    const Moments* above = &integral_[static_cast<size_t>(r) * stride + 1];
-    Moments* out = &integral_[static_cast<size_t>(r + 1) * stride + 1];
+    const size_t above = static_cast<size_t>(r) * stride;
+    const size_t here = above + stride;
+    first_[here] = FirstMoments{0, 0, 0, 0};
+    second_[here] = SecondMoments{0, 0, 0, 0, 0, 0};
     for (int c = 0; c < grid_width_; ++c) {
       const pcl::PointXYZ& p = points[static_cast<size_t>(c) * step];
       const double x = p.x, y = p.y, z = p.z;
@@ -37,50 +46,68 @@ void OrganizedNormalEstimator::setInput(const pcl::PointCloud<pcl::PointXYZ>& cl
         row.x += x;
         row.y += y;
         row.z += z;
-        row.xx += x * x;
-        row.xy += x * y;
-        row.xz += x * z;
-        row.yy += y * y;
-        row.yz += y * z;
-        row.zz += z * z;
-        ++row.count;
+        row.count += 1.0;
+        row2.xx += x * x;
+        row2.xy += x * y;
+        row2.xz += x * z;
+        row2.yy += y * y;
+        row2.yz += y * z;
+        row2.zz += z * z;
       }
-      const Moments& a = above[c];
-      out[c] = Moments{a.x + row.x,   a.y + row.y,   a.z + row.z,   a.xx + row.xx, a.xy + row.xy,
-                       a.xz + row.xz, a.yy + row.yy, a.yz + row.yz, a.zz + row.zz, a.count + row.count};
+      const FirstMoments& a = first_[above + 1 + c];
+      first_[here + 1 + c] = FirstMoments{a.x + row.x, a.y + row.y, a.z + row.z, a.count + row.count};
+      const SecondMoments& b = second_[above + 1 + c];
+      second_[here + 1 + c] = SecondMoments{b.xx + row2.xx, b.xy + row2.xy, b.xz + row2.xz,
+                                            b.yy + row2.yy, b.yz + row2.yz, b.zz + row2.zz};
     }
   }
 }
 
-OrganizedNormalEstimator::Moments OrganizedNormalEstimator::box(int c0, int r0, int c1, int r1) const {
+size_t OrganizedNormalEstimator::validSamples() const {
+  return first_.empty() ? 0 : static_cast<size_t>(first_.back().count);
+}
+
+OrganizedNormalEstimator::FirstMoments OrganizedNormalEstimator::firstSums(int c0, int r0, int c1, int r1) const {
   c0 = std::clamp(c0, 0, grid_width_);
   c1 = std::clamp(c1, 0, grid_width_);
   r0 = std::clamp(r0, 0, grid_height_);
   r1 = std::clamp(r1, 0, grid_height_);
   const size_t stride = static_cast<size_t>(grid_width_) + 1;
-  const Moments& a = integral_[r0 * stride + c0];
-  const Moments& b = integral_[r0 * stride + c1];
-  const Moments& c = integral_[r1 * stride + c0];
-  const Moments& d = integral_[r1 * stride + c1];
-  return Moments{d.x - b.x - c.x + a.x,       d.y - b.y - c.y + a.y,       d.z - b.z - c.z + a.z,
-                 d.xx - b.xx - c.xx + a.xx,   d.xy - b.xy - c.xy + a.xy,   d.xz - b.xz - c.xz + a.xz,
-                 d.yy - b.yy - c.yy + a.yy,   d.yz - b.yz - c.yz + a.yz,   d.zz - b.zz - c.zz + a.zz,
-                 d.count - b.count - c.count + a.count};
+  const FirstMoments& a = first_[r0 * stride + c0];
+  const FirstMoments& b = first_[r0 * stride + c1];
+  const FirstMoments& c = first_[r1 * stride + c0];
+  const FirstMoments& d = first_[r1 * stride + c1];
+  return FirstMoments{d.x - b.x - c.x + a.x, d.y - b.y - c.y + a.y, d.z - b.z - c.z + a.z,
+                      d.count - b.count - c.count + a.count};
+}
+
+OrganizedNormalEstimator::SecondMoments OrganizedNormalEstimator::secondSums(int c0, int r0, int c1, int r1) const {
+  c0 = std::clamp(c0, 0, grid_width_);
+  c1 = std::clamp(c1, 0, grid_width_);
+  r0 = std::clamp(r0, 0, grid_height_);
+  r1 = std::clamp(r1, 0, grid_height_);
+  const size_t stride = static_cast<size_t>(grid_width_) + 1;
+  const SecondMoments& a = second_[r0 * stride + c0];
+  const SecondMoments& b = second_[r0 * stride + c1];
+  const SecondMoments& c = second_[r1 * stride + c0];
+  const SecondMoments& d = second_[r1 * stride + c1];
+  return SecondMoments{d.xx - b.xx - c.xx + a.xx, d.xy - b.xy - c.xy + a.xy, d.xz - b.xz - c.xz + a.xz,
+                       d.yy - b.yy - c.yy + a.yy, d.yz - b.yz - c.yz + a.yz, d.zz - b.zz - c.zz + a.zz};
 }
 
 bool OrganizedNormalEstimator::normalAt(int u, int v, const Eigen::Vector3f& point, Eigen::Vector3f& normal) const {
-  if (integral_.empty()) return false;
+  if (first_.empty()) return false;
   const int c = u / params_.sample_step;
   const int r = v / params_.sample_step;
   const int k = radius_;
-  const Moments left = box(c - k, r - k, c, r + k + 1);
-  const Moments right = box(c + 1, r - k, c + k + 1, r + k + 1);
-  const Moments top = box(c - k, r - k, c + k + 1, r);
-  const Moments bottom = box(c - k, r + 1, c + k + 1, r + k + 1);
-  const int min_count = std::max(2, static_cast<int>(std::ceil(params_.min_half_fill * k * (2 * k + 1))));
+  const FirstMoments left = firstSums(c - k, r - k, c, r + k + 1);
+  const FirstMoments right = firstSums(c + 1, r - k, c + k + 1, r + k + 1);
+  const FirstMoments top = firstSums(c - k, r - k, c + k + 1, r);
+  const FirstMoments bottom = firstSums(c - k, r + 1, c + k + 1, r + k + 1);
+  const double min_count = std::max(2.0, std::ceil(params_.min_half_fill * k * (2 * k + 1)));
   if (left.count < min_count || right.count < min_count || top.count < min_count || bottom.count < min_count)
     return false;
-  auto mean = [](const Moments& m) -> Eigen::Vector3d { return Eigen::Vector3d(m.x, m.y, m.z) / m.count; };
+  auto mean = [](const FirstMoments& m) -> Eigen::Vector3d { return Eigen::Vector3d(m.x, m.y, m.z) / m.count; };
   const Eigen::Vector3d horizontal = mean(right) - mean(left);
   const Eigen::Vector3d vertical = mean(bottom) - mean(top);
   Eigen::Vector3d n = vertical.cross(horizontal);
@@ -89,11 +116,12 @@ bool OrganizedNormalEstimator::normalAt(int u, int v, const Eigen::Vector3f& poi
   n /= length;
 
   // Planarity: variance of the whole window along n, from its second moments.
-  const Moments all = box(c - k, r - k, c + k + 1, r + k + 1);
+  const FirstMoments all = firstSums(c - k, r - k, c + k + 1, r + k + 1);
+  const SecondMoments all2 = secondSums(c - k, r - k, c + k + 1, r + k + 1);
   const double inv = 1.0 / all.count;
   const Eigen::Vector3d mu(all.x * inv, all.y * inv, all.z * inv);
   Eigen::Matrix3d second;
-  second << all.xx, all.xy, all.xz, all.xy, all.yy, all.yz, all.xz, all.yz, all.zz;
+  second << all2.xx, all2.xy, all2.xz, all2.xy, all2.yy, all2.yz, all2.xz, all2.yz, all2.zz;
   const Eigen::Matrix3d covariance = second * inv - mu * mu.transpose();
   const double variance_along_normal = n.dot(covariance * n);
   const double z = point.z();

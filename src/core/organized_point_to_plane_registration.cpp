@@ -90,7 +90,8 @@ void OrganizedPointToPlaneRegistration::computeTransformation(PointCloudSource& 
     failure_ = "too few source points with normals (" + std::to_string(usable_->size()) + ")";
     return;
   }
-  *moved_ = *input_;
+  // Only the active indices are read, always after moveSource wrote them.
+  if (moved_->size() != input_->size()) moved_->points.resize(input_->size());
   projection_->setInputTarget(target_);
 
   Eigen::Matrix4d T = guess.cast<double>();

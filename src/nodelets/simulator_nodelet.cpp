@@ -100,6 +100,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCommand, this);
     // Fault injection: the encoders fall silent (a loose cable) until called with false.
     dropout_srv_ = getPrivateNodeHandle().advertiseService("set_encoder_dropout", &SimulatorNodelet::onEncoderDropout, this);
+    // ... and the Kinects lose depth (all pixels without a return) until called with false.
+    depth_dropout_srv_ = getPrivateNodeHandle().advertiseService("set_depth_dropout", &SimulatorNodelet::onDepthDropout, this);
 
     std::vector<geometry_msgs::TransformStamped> extrinsics;
     if (config_.cameras_enabled) {
@@ -239,6 +241,14 @@ class SimulatorNodelet : public nodelet::Nodelet {
     return true;
   }
 
+  bool onDepthDropout(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    depth_lost_ = req.data;
+    res.success = true;
+    res.message = req.data ? "depth lost" : "depth back";
+    NODELET_WARN("simulator: fault injection: %s", res.message.c_str());
+    return true;
+  }
+
   void onCommand(const geometry_msgs::Twist::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(command_mutex_);
     pending_command_ = *msg;
@@ -347,7 +357,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     image->is_bigendian = 0;
     image->step = K.width * sizeof(uint16_t);
     image->data.resize(depth.size() * sizeof(uint16_t));
-    std::memcpy(image->data.data(), depth.data(), image->data.size());
+    if (depth_lost_) std::fill(image->data.begin(), image->data.end(), 0);  // no return anywhere
+    else std::memcpy(image->data.data(), depth.data(), image->data.size());
 
     auto info = boost::make_shared<sensor_msgs::CameraInfo>();
     info->header = image->header;
@@ -369,7 +380,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::mt19937_64 mocap_rng_;
   ros::Publisher clock_pub_, encoder_pub_, truth_pub_;
   ros::Subscriber cmd_sub_;
-  ros::ServiceServer dropout_srv_;
+  ros::ServiceServer dropout_srv_, depth_dropout_srv_;
+  std::atomic<bool> depth_lost_{false};
   std::atomic<bool> encoders_silent_{false};
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
   std::mutex command_mutex_;

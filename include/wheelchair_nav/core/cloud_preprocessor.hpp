@@ -21,7 +21,9 @@ struct PreprocessedCloud {
   bool organized = false;
   CameraIntrinsics intrinsics;   ///< of cloud's grid when organized (input intrinsics / stride)
   size_t input_points = 0;       ///< points in the input, finite or not
-  size_t finite_points = 0;      ///< finite and within the range limits
+  /// Finite and within the range limits; organised clouds: among the pixels read (every
+  /// max(1, stride / 2)-th with normals, else the grid's).
+  size_t finite_points = 0;
   size_t valid_points = 0;       ///< finite points in `cloud`
   size_t normal_points = 0;      ///< of those, with a normal
   std::string failure;           ///< why `cloud` is unusable; empty when it is fine

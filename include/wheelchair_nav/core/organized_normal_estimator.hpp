@@ -37,20 +37,28 @@ class OrganizedNormalEstimator {
   /// the window is too empty or not planar (normal left unchanged).
   bool normalAt(int u, int v, const Eigen::Vector3f& point, Eigen::Vector3f& normal) const;
 
+ /// Valid samples seen by the last setInput().
+  size_t validSamples() const;
+
  private:
-  /// Running sums up to (exclusive) a sample; one entry per corner of the sample grid.
-  struct Moments {
-    double x, y, z, xx, xy, xz, yy, yz, zz;
-    int32_t count;
+  /// Running sums up to (exclusive) a sample, one entry per corner of the sample grid; the
+  /// first and second moments apart, since gradients need only the first.
+  struct FirstMoments {
+    double x, y, z, count;
+  };
+  struct SecondMoments {
+    double xx, xy, xz, yy, yz, zz;
   };
   /// Sums over samples [c0, c1) x [r0, r1) (clamped to the grid).
-  Moments box(int c0, int r0, int c1, int r1) const;
+  FirstMoments firstSums(int c0, int r0, int c1, int r1) const;
+  SecondMoments secondSums(int c0, int r0, int c1, int r1) const;
 
   Params params_;
   int grid_width_ = 0;   // samples per row
   int grid_height_ = 0;  // sample rows
   int radius_ = 1;       // window half side in samples
-  std::vector<Moments> integral_;  // (grid_height_ + 1) x (grid_width_ + 1)
+  std::vector<FirstMoments> first_;    // (grid_height_ + 1) x (grid_width_ + 1)
+  std::vector<SecondMoments> second_;  // same layout
 };
 
 }  // namespace wheelchair_nav
