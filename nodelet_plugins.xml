@@ -17,4 +17,7 @@
   <class name="wheelchair_nav/ekf_correction" type="wheelchair_nav::EkfCorrectionNodelet" base_class_type="nodelet::Nodelet">
     <description>Increment EKF (paper eqs. 5-8): fuses encoder and ICP increments, publishes tf map to odom and odom_corrected.</description>
   </class>
+  <class name="wheelchair_nav/covariance_calibrator" type="wheelchair_nav::CovarianceCalibratorNodelet" base_class_type="nodelet::Nodelet">
+    <description>Offline calibration (paper V-A/B): estimates the EKF's four covariance matrices from increment errors against motion capture.</description>
+  </class>
 </library>

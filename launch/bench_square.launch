@@ -23,6 +23,7 @@
   <arg name="prefix" default="square"/>
   <arg name="json" default=""/>
   <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="calibrate_to" default="" doc="also run the covariance calibrator and write its YAML here"/>
   <arg name="pose_frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
@@ -62,7 +63,13 @@
     <arg name="metadata_json" value="{&quot;loops&quot;: $(arg loops), &quot;seed&quot;: $(arg seed), &quot;direction&quot;: &quot;$(arg direction)&quot;, &quot;side_m&quot;: $(arg side), &quot;scheme&quot;: &quot;$(arg scheme)&quot;, &quot;mode&quot;: &quot;$(arg mode)&quot;, &quot;rate&quot;: $(arg rate)}"/>
   </include>
 
+  <node if="$(eval calibrate_to != '')" pkg="nodelet" type="nodelet" name="covariance_calibrator"
+        args="load wheelchair_nav/covariance_calibrator $(arg manager)" output="screen">
+    <param name="output_file" value="$(arg calibrate_to)"/>
+  </node>
+
   <node pkg="wheelchair_nav" type="square_driver" name="square_driver" required="true" output="screen">
+    <rosparam param="finish_services" subst_value="true">$(eval '[evaluator/finish, covariance_calibrator/finish]' if calibrate_to != '' else '[evaluator/finish]')</rosparam>
     <param name="loops" value="$(arg loops)"/>
     <param name="side" value="$(arg side)"/>
     <param name="direction" value="$(arg direction)"/>

@@ -6,6 +6,7 @@ geometry_msgs/Transform encoder_increment
 geometry_msgs/Transform icp_increment
 geometry_msgs/Transform fused_increment
 string motion                          # translation | rotation: which W and V were used
+bool icp_converged                     # the registration converged (used or not)
 bool icp_used                          # false: the encoder increment stood (the paper's worst case)
 string rejection                       # why the ICP increment was not used, if it was not
 float64 mahalanobis2                   # squared Mahalanobis distance of the innovation

@@ -95,7 +95,7 @@ void OrganizedPointToPlaneRegistration::computeTransformation(PointCloudSource& 
   projection_->setInputTarget(target_);
 
   Eigen::Matrix4d T = guess.cast<double>();
-  bool coarse_phase = coarse_step_ > 1 && coarse_->size() >= min_number_correspondences_;
+  bool coarse_phase = coarse_step_ > 1 && max_iterations_ > 2 && coarse_->size() >= min_number_correspondences_;
   Matrix4 step = Matrix4::Identity();
   while (nr_iterations_ < max_iterations_) {
     const pcl::IndicesPtr& active = coarse_phase ? coarse_ : usable_;
@@ -121,7 +121,7 @@ void OrganizedPointToPlaneRegistration::computeTransformation(PointCloudSource& 
       }
       coarse_phase = false;
     }
-    // Keep the last iterations for the full set.
+    // Keep the last iterations for the full set (whose normal equations the result reports).
     if (coarse_phase && nr_iterations_ >= max_iterations_ - 2) coarse_phase = false;
   }
   if (!converged_) {
@@ -135,28 +135,30 @@ void OrganizedPointToPlaneRegistration::computeTransformation(PointCloudSource& 
   }
   final_transformation_ = T.cast<float>();
 
-  // Normal equations at the solution, over all usable points.
-  moveSource(*usable_, T);
-  projection_->setInputSource(moved_);
-  projection_->setIndicesSource(usable_);
-  projection_->determineCorrespondences(*correspondences_, corr_dist_threshold_);
-  final_normal_equations_.reset(new RegistrationHessian(toIsometry(T)));
-  for (const pcl::Correspondence& c : *correspondences_) {
-    const pcl::PointNormal& p = (*input_)[c.index_query];
-    const pcl::PointNormal& q = projection_->matchedTargets()[c.index_match];
-    const Eigen::Vector3d n = q.getNormalVector3fMap().cast<double>();
-    const Eigen::Vector3d moved = (*moved_)[c.index_query].getVector3fMap().cast<double>();
-    const Eigen::Vector3d target_point = q.getVector3fMap().cast<double>();
-    const double weight = noise_.weight(n.dot(moved - target_point), target_point.z());
-    final_normal_equations_->addPointToPlane(p.getVector3fMap().cast<double>(), target_point, n, weight);
-  }
+  // Normal equations at the solution: the last step's, taken on all usable points at the
+  // estimate before that (tiny) step, moved from its left perturbation (in the target
+  // frame) to the right one (in the source frame): delta_left = Ad_T delta_right, so
+  // H_right = Ad_T^T H_left Ad_T.
+  const Eigen::Isometry3d solution = toIsometry(T);
+  Matrix6d adjoint = Matrix6d::Zero();
+  const Eigen::Matrix3d R = solution.linear();
+  const Eigen::Vector3d t = solution.translation();
+  Eigen::Matrix3d t_cross;
+  t_cross << 0.0, -t.z(), t.y(), t.z(), 0.0, -t.x(), -t.y(), t.x(), 0.0;
+  adjoint.topLeftCorner<3, 3>() = R;
+  adjoint.topRightCorner<3, 3>() = t_cross * R;
+  adjoint.bottomRightCorner<3, 3>() = R;
+  const size_t inliers = gauss_newton_->lastCorrespondences();
+  final_normal_equations_.reset(new RegistrationHessian(
+      solution, adjoint.transpose() * gauss_newton_->lastHessian() * adjoint,
+      gauss_newton_->lastWeightedSquaredResiduals(), gauss_newton_->lastSquaredResiduals(), inliers, inliers));
 
   // PCL's contract: output is the source moved by the final transformation.
-  const Eigen::Matrix3f R = final_transformation_.topLeftCorner<3, 3>();
-  const Eigen::Vector3f t = final_transformation_.topRightCorner<3, 1>();
+  const Eigen::Matrix3f R_out = final_transformation_.topLeftCorner<3, 3>();
+  const Eigen::Vector3f t_out = final_transformation_.topRightCorner<3, 1>();
   for (pcl::PointNormal& p : output.points) {
-    p.getVector3fMap() = R * p.getVector3fMap() + t;
-    p.getNormalVector3fMap() = R * p.getNormalVector3fMap();
+    p.getVector3fMap() = R_out * p.getVector3fMap() + t_out;
+    p.getNormalVector3fMap() = R_out * p.getNormalVector3fMap();
   }
 }
 

@@ -14,11 +14,11 @@ void PointToPlaneGaussNewton::solve(size_t count, const pcl::PointCloud<pcl::Poi
                                     Matrix4& transformation_matrix) const {
   transformation_matrix.setIdentity();
   last_frozen_directions_ = 6;
-  last_correspondences_ = 0;
   // Upper triangle of J^T W J and J^T W r, accumulated by hand: Eigen's rank updates of
   // fixed 6x6 matrices are several times slower in this loop.
   double h[21] = {0.0};
   double g[6] = {0.0};
+  double weighted_sse = 0.0, sse = 0.0;
   size_t used = 0;
   for (size_t k = 0; k < count; ++k) {
     const std::pair<int, int> pair = pair_at(k);
@@ -28,8 +28,15 @@ void PointToPlaneGaussNewton::solve(size_t count, const pcl::PointCloud<pcl::Poi
     const double px = p.x, py = p.y, pz = p.z;
     const double r = nx * (px - q.x) + ny * (py - q.y) + nz * (pz - q.z);
     if (!std::isfinite(r)) continue;
-    const double J[6] = {nx, ny, nz, py * nz - pz * ny, pz * nx - px * nz, px * ny - py * nx};
+    // Rotation lever arm: the midpoint of p and q, not p. The residual carries the depth
+    // noise of both points; with p alone the lever would share p's noise with r and
+    // E[J r] != 0 at the true pose (a rotation bias wherever rays meet surfaces obliquely),
+    // with the midpoint the two noises' contributions cancel.
+    const double mx = 0.5 * (px + q.x), my = 0.5 * (py + q.y), mz = 0.5 * (pz + q.z);
+    const double J[6] = {nx, ny, nz, my * nz - mz * ny, mz * nx - mx * nz, mx * ny - my * nx};
     const double w = noise_.weight(r, q.z);
+    weighted_sse += w * r * r;
+    sse += r * r;
     int e = 0;
     for (int i = 0; i < 6; ++i) {
       const double wj = w * J[i];
@@ -38,8 +45,6 @@ void PointToPlaneGaussNewton::solve(size_t count, const pcl::PointCloud<pcl::Poi
     }
     ++used;
   }
-  last_correspondences_ = used;
-  if (used < 6) return;
   Eigen::Matrix<double, 6, 6> H;
   Eigen::Matrix<double, 6, 1> gradient;
   int e = 0;
@@ -47,6 +52,11 @@ void PointToPlaneGaussNewton::solve(size_t count, const pcl::PointCloud<pcl::Poi
     gradient(i) = g[i];
     for (int j = i; j < 6; ++j) H(i, j) = H(j, i) = h[e++];
   }
+  last_correspondences_ = used;
+  last_hessian_ = H;
+  last_weighted_sse_ = weighted_sse;
+  last_sse_ = sse;
+  if (used < 6) return;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(H);
   if (eigen.info() != Eigen::Success) return;
   const double largest = eigen.eigenvalues()(5);

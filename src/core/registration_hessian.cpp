@@ -21,6 +21,16 @@ constexpr double kMinResidualVariance = 1e-12;  // (1 um)^2: noise-free data mus
 RegistrationHessian::RegistrationHessian(const Eigen::Isometry3d& T_target_source)
     : R_(T_target_source.linear()), t_(T_target_source.translation()) {}
 
+RegistrationHessian::RegistrationHessian(const Eigen::Isometry3d& T_target_source, const Matrix6d& hessian,
+                                         double weighted_sse, double sse, size_t residuals, size_t correspondences)
+    : R_(T_target_source.linear()),
+      t_(T_target_source.translation()),
+      hessian_(hessian),
+      weighted_sse_(weighted_sse),
+      sse_(sse),
+      residuals_(residuals),
+      correspondences_(correspondences) {}
+
 void RegistrationHessian::addPointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n,
                                           double weight) {
   const double r = n.dot(R_ * p + t_ - q);

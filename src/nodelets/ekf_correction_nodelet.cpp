@@ -110,6 +110,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
       NODELET_WARN("ekf_correction: increments went back in time by %.3f s (a looping bag?): starting over",
                    (last_stamp_ - msg->header.stamp).toSec());
       initialised_ = false;
+      last_sent_stamp_ = ros::Time();
     }
     const std::optional<Eigen::Isometry3d> odom_prev = odomPose(msg->previous_stamp);
     const std::optional<Eigen::Isometry3d> odom_curr = odomPose(msg->header.stamp);
@@ -156,6 +157,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     out->icp_increment = msg->increment;
     out->fused_increment = toTransformMsg(isometryFromIncrement(fused.increment));
     out->motion = motionTypeName(fused.motion);
+    out->icp_converged = msg->converged;
     out->icp_used = fused.icp_used;
     out->rejection = fused.rejection;
     out->mahalanobis2 = fused.mahalanobis2;
@@ -166,6 +168,9 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   void publishMapToOdom(const ros::Time& stamp) {
     geometry_msgs::TransformStamped tf;
     tf.header.stamp = stamp + ros::Duration(config_.transform_tolerance);
+    // tf2 refuses a repeated stamp: a correction landing on the republished stamp goes 1 us later.
+    if (tf.header.stamp <= last_sent_stamp_) tf.header.stamp = last_sent_stamp_ + ros::Duration(1e-6);
+    last_sent_stamp_ = tf.header.stamp;
     tf.header.frame_id = config_.map_frame;
     tf.child_frame_id = config_.odom_frame;
     tf.transform = toTransformMsg(map_to_odom_);
@@ -215,7 +220,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   PoseAccumulator accumulator_;
   Eigen::Isometry3d map_to_odom_ = Eigen::Isometry3d::Identity();
   bool initialised_ = false;
-  ros::Time fused_until_, last_stamp_, last_publish_;
+  ros::Time fused_until_, last_stamp_, last_publish_, last_sent_stamp_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;

@@ -62,7 +62,7 @@ struct SimulatorConfig {
   // offline run processes every frame however slow its consumers are.
   bool lockstep = false;
   std::vector<std::string> lockstep_topics;
-  double lockstep_timeout = 5.0;
+  double lockstep_timeout = 1.0;
 };
 
 class SimulatorNodelet : public nodelet::Nodelet {
@@ -266,6 +266,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     const auto wall_start = std::chrono::steady_clock::now();
     const double t0 = 1.0;  // sim time starts at 1 s: ros::Time(0) means "latest" in tf
     bool glitch_sent = false;
+    double last_frame_t = -1.0;
 
     for (int64_t step = 0; running_ && ros::ok(); ++step) {
       const double t = t0 + step * dt;
@@ -292,8 +293,11 @@ class SimulatorNodelet : public nodelet::Nodelet {
       }
       if (step % truth_every == 0) publishGroundTruth(stamp);
       if (step % camera_every == 0 && !cameras_.empty()) {
+        // Pipelined: the consumers of the previous frame need the encoder readings that follow
+        // it (odometry at the frame's stamp), so wait for them one frame later.
+        if (config_.lockstep && last_frame_t >= 0.0) waitForConsumers(last_frame_t);
         for (CameraChannel& ch : cameras_) publishDepth(ch, stamp);
-        if (config_.lockstep) waitForConsumers(t);
+        last_frame_t = t;
       }
 
       if (config_.real_time_factor > 0.0) {

@@ -38,7 +38,7 @@ class SquareDriver {
     pnh_.param<std::string>("base_frame", base_frame_, "base_link");
     pnh_.param("settle_time", settle_time_, 2.0);
     pnh_.param("timeout", timeout_, 600.0);
-    pnh_.param<std::string>("finish_service", finish_service_, "evaluator/finish");
+    pnh_.param<std::vector<std::string>>("finish_services", finish_services_, {"evaluator/finish"});
     if (loops_ < 1 || loops_ > 1000) fatal("loops must be in [1, 1000]");
     if (!(side_ > 0.1 && side_ < 50.0)) fatal("side must be in (0.1, 50) m");
     if (direction != "cw" && direction != "ccw") fatal("direction must be cw or ccw, got '" + direction + "'");
@@ -93,17 +93,22 @@ class SquareDriver {
     }
     ros::Duration(settle_time_).sleep();  // the chair coasts a little after the last command
 
-    ros::ServiceClient finish = nh_.serviceClient<std_srvs::Trigger>(finish_service_);
-    if (!finish.waitForExistence(ros::Duration(10.0))) {
-      ROS_ERROR("square_driver: service %s not available", finish_service_.c_str());
-      return 1;
+    // Every recorder that wants the run (the evaluator, a calibrator) is asked to finish it.
+    std::string summary;
+    for (const std::string& service : finish_services_) {
+      ros::ServiceClient finish = nh_.serviceClient<std_srvs::Trigger>(service);
+      if (!finish.waitForExistence(ros::Duration(10.0))) {
+        ROS_ERROR("square_driver: service %s not available", service.c_str());
+        return 1;
+      }
+      std_srvs::Trigger call;
+      if (!finish.call(call) || !call.response.success) {
+        ROS_ERROR("square_driver: %s failed: %s", service.c_str(), call.response.message.c_str());
+        return 1;
+      }
+      summary += call.response.message + " ";
     }
-    std_srvs::Trigger call;
-    if (!finish.call(call) || !call.response.success) {
-      ROS_ERROR("square_driver: evaluation failed: %s", call.response.message.c_str());
-      return 1;
-    }
-    ROS_INFO("square_driver: done. %s", call.response.message.c_str());
+    ROS_INFO("square_driver: done. %s", summary.c_str());
     return 0;
   }
 
@@ -124,7 +129,8 @@ class SquareDriver {
   int loops_ = 1;
   double side_ = 2.0, settle_time_ = 2.0, timeout_ = 600.0;
   bool clockwise_ = false;
-  std::string pose_frame_, base_frame_, finish_service_;
+  std::string pose_frame_, base_frame_;
+  std::vector<std::string> finish_services_;
   std::atomic<bool> done_{false};
 };
 

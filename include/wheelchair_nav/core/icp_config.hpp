@@ -69,8 +69,8 @@ struct IcpConfig {
   int gicp_k_correspondences = 20;
 
   // Organised point-to-plane.
-  double convergence_translation_m = 2e-5;   ///< stop when one step moves less than this ...
-  double convergence_rotation_rad = 2e-5;    ///< ... and turns less than this
+  double convergence_translation_m = 1e-4;   ///< stop when one step moves less than this ...
+  double convergence_rotation_rad = 1e-4;    ///< ... and turns less than this
   double max_normal_angle_deg = 30.0;        ///< source and target normals must agree this well
   // Residual noise sigma(z) = floor + per_m2 * z^2: weights 1 / sigma^2, Huber beyond
   // huber_sigmas (see ResidualNoiseModel).

@@ -39,9 +39,13 @@ class PointToPlaneGaussNewton
                                    const pcl::Correspondences& correspondences,
                                    Matrix4& transformation_matrix) const override;
 
-  /// Of the last step: directions not stepped along, correspondences used.
+  // Of the last step, at its linearisation point: directions not stepped along,
+  // correspondences used, J^T W J (left perturbation, full), sum w r^2 and sum r^2.
   int lastFrozenDirections() const { return last_frozen_directions_; }
   size_t lastCorrespondences() const { return last_correspondences_; }
+  const Eigen::Matrix<double, 6, 6>& lastHessian() const { return last_hessian_; }
+  double lastWeightedSquaredResiduals() const { return last_weighted_sse_; }
+  double lastSquaredResiduals() const { return last_sse_; }
 
  private:
   template <typename PairAt>
@@ -53,6 +57,9 @@ class PointToPlaneGaussNewton
   // Diagnostics of the last (const) call.
   mutable int last_frozen_directions_ = 0;
   mutable size_t last_correspondences_ = 0;
+  mutable Eigen::Matrix<double, 6, 6> last_hessian_ = Eigen::Matrix<double, 6, 6>::Zero();
+  mutable double last_weighted_sse_ = 0.0;
+  mutable double last_sse_ = 0.0;
 };
 
 }  // namespace wheelchair_nav

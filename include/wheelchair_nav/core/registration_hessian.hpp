@@ -18,6 +18,9 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 class RegistrationHessian {
  public:
   explicit RegistrationHessian(const Eigen::Isometry3d& T_target_source);
+  /// From sums accumulated elsewhere (hessian: full symmetric J^T W J in this convention).
+  RegistrationHessian(const Eigen::Isometry3d& T_target_source, const Matrix6d& hessian, double weighted_sse,
+                      double sse, size_t residuals, size_t correspondences);
 
   /// r = n . (R p + t - q), n the target normal: J = [m^T, (p x m)^T] with m = R^T n.
   void addPointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n, double weight = 1.0);
