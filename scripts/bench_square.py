@@ -44,8 +44,9 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
     if platform:
         args["platform_file"] = pathlib.Path(platform).resolve()
     # Sim time per loop is about 50 s; allow generously for a loaded machine.
-    speed = rate if rate else (5.0 if not fused else (1.0 if mode == "online" else 2.0))
-    code, wall = wb.run_launch("bench_square.launch", args, run_dir / "roslaunch.log", 120 + 60 * loops / speed * 3)
+    # Offline runs in lockstep at about half real time on 2 cores.
+    speed = rate if rate else (5.0 if not fused else (1.0 if mode == "online" else 0.4))
+    code, wall = wb.run_launch("bench_square.launch", args, run_dir / "roslaunch.log", 120 + 60 * loops / speed * 2)
     if not json_path.exists():
         print(f"square: run failed (roslaunch exit {code}); see {run_dir / 'roslaunch.log'}", file=sys.stderr)
         return None, run_dir

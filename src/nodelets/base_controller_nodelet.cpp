@@ -32,12 +32,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    try {
-      config_ = readConfig(ParamReader(getPrivateNodeHandle()));
-    } catch (const std::exception& e) {
-      NODELET_FATAL("base_controller: %s", e.what());
-      throw;
-    }
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "base_controller", &readConfig);
     controller_ = std::make_unique<RotateTranslateController>(config_.control);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);

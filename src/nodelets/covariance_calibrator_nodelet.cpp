@@ -33,6 +33,9 @@ class CovarianceCalibratorNodelet : public nodelet::Nodelet {
     try {
       output_file_ = p.nonEmpty("output_file", "calibration.yaml");
       options_.min_samples = p.get("min_samples", options_.min_samples);
+      // The uncalibrated chair's error is mostly systematic: counting the bias in (mean squared
+      // error) is what makes the filter distrust the encoders where they are wrong.
+      options_.include_bias = p.get("include_bias", true);
       options_.motion_rule.rotation_threshold_rad_per_m =
           p.get("rotation_threshold_rad_per_m", options_.motion_rule.rotation_threshold_rad_per_m);
       options_.motion_rule.min_rotation_rad = p.get("min_rotation_rad", options_.motion_rule.min_rotation_rad);

@@ -40,12 +40,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    try {
-      config_ = readConfig(ParamReader(getPrivateNodeHandle()));
-    } catch (const std::exception& e) {
-      NODELET_FATAL("ekf_correction: %s", e.what());
-      throw;
-    }
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "ekf_correction", &readConfig);
     ekf_ = std::make_unique<IncrementEkf>(config_.ekf);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);

@@ -29,12 +29,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    try {
-      config_ = readConfig(ParamReader(getPrivateNodeHandle()));
-    } catch (const std::exception& e) {
-      NODELET_FATAL("encoder_odometry: %s", e.what());
-      throw;
-    }
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "encoder_odometry", &readConfig);
     odometry_ = std::make_unique<EncoderOdometry>(config_.odometry);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
     encoder_sub_ = nh.subscribe("wheel_encoders", 100, &EncoderOdometryNodelet::onEncoders, this);

@@ -57,12 +57,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
 
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    try {
-      config_ = readConfig(ParamReader(getPrivateNodeHandle()));
-    } catch (const std::exception& e) {
-      NODELET_FATAL("evaluator: %s", e.what());
-      throw;
-    }
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "evaluator", &readConfig);
     truth_sub_ = nh.subscribe<nav_msgs::Odometry>(config_.ground_truth_topic, 500,
                                                   [this](const nav_msgs::Odometry::ConstPtr& m) { record(m, truth_); });
     for (const auto& [name, topic] : config_.estimates) {

@@ -36,12 +36,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    try {
-      config_ = readConfig(ParamReader(getPrivateNodeHandle()));
-    } catch (const std::exception& e) {
-      NODELET_FATAL("icp_odometry: %s", e.what());
-      throw;
-    }
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "icp_odometry", &readConfig);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     increment_pub_ = nh.advertise<IcpIncrement>("icp_odometry/increment", 10);

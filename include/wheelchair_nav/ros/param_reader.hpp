@@ -63,4 +63,16 @@ class ParamReader {
   ros::NodeHandle nh_;
 };
 
+/// onInit's start-up step: `read` fills a config from the private parameters; an absurd one
+/// is logged as fatal, naming the parameter, and stops the nodelet from loading.
+template <typename ReadConfig>
+auto readConfigOrFail(const ros::NodeHandle& private_nh, const std::string& who, ReadConfig read) {
+  try {
+    return read(ParamReader(private_nh));
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s: %s", who.c_str(), e.what());
+    throw;
+  }
+}
+
 }  // namespace wheelchair_nav
