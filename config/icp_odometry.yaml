@@ -11,7 +11,7 @@ compute_normals: true
 max_iterations: 15
 max_correspondence_distance: 0.10   # m
 transformation_epsilon: 1.0e-8
-min_inlier_ratio: 0.25
+min_inlier_ratio: 0.5
 min_correspondences: 50
 target: previous            # previous (the paper) | keyframe
 keyframe_distance: 0.15     # m

@@ -242,6 +242,54 @@ TEST(IcpOdometry, RecoversSimulatedMotionFromAPerturbedPriorWithAVaryingCovarian
     EXPECT_GT((covariances[i] - covariances[0]).norm(), 0.01 * covariances[0].norm()) << "step " << i + 1;
 }
 
+TEST(IcpOdometry, EveryMethodRecoversASimulatedStep) {
+  SimulatedKinect kinect = makeKinect("mocap_lab.yaml");
+  const Pose2D before{1.0, 0.0, 0.0}, after{1.01, 0.0, -0.017};
+  const Cloud::Ptr first = capture(kinect, before), second = capture(kinect, after);
+  const Eigen::Isometry3d truth = cameraMotion(kinect, before, after);
+  // As the uncalibrated encoders would see it (the stock methods need a prior that close).
+  const Pose2D delta = before.inverse() * after;
+  const Eigen::Isometry3d prior = kinect.baseToOptical().inverse() *
+                                  planarToIsometry(Pose2D{1.02 * delta.x, 1.02 * delta.y, 0.92 * delta.yaw}) *
+                                  kinect.baseToOptical();
+  for (const IcpConfig& config : {IcpConfig(), IcpConfig::paperPointToPoint(), IcpConfig::pclPointToPlane(),
+                                  IcpConfig::pclGeneralized()}) {
+    IcpOdometry odometry(config);
+    odometry.registerCloud(first, Eigen::Isometry3d::Identity());
+    const RegistrationResult r = odometry.registerCloud(second, prior);
+    ASSERT_TRUE(r.converged) << toString(config.method) << ": " << r.failure;
+    const Eigen::Isometry3d error = truth.inverse() * r.T_prev_curr;
+    EXPECT_LT(error.translation().norm(), 0.01) << toString(config.method);
+    EXPECT_LT(angleDeg(error), 0.5) << toString(config.method);
+    expectSane(r);
+    EXPECT_GT(r.registration_ms, 0.0);
+    EXPECT_GT(r.inliers, 1000u);
+  }
+}
+
+TEST(IcpOdometry, IdentityPriorConvergesFromSeveralDegreesAndAWrongMinimumIsRejected) {
+  SimulatedKinect kinect = makeKinect("mocap_lab.yaml");
+  const Pose2D start{1.0, 0.0, 0.0};
+  const Cloud::Ptr first = capture(kinect, start);
+  // Without odometry (identity prior): 8 deg and 10 cm in one frame still converge ...
+  const Pose2D near{1.1, 0.0, -8.0 * kPi / 180.0};
+  IcpOdometry odometry{IcpConfig()};
+  odometry.registerCloud(first, Eigen::Isometry3d::Identity());
+  const RegistrationResult r = odometry.registerCloud(capture(kinect, near), Eigen::Isometry3d::Identity());
+  ASSERT_TRUE(r.converged) << r.failure;
+  const Eigen::Isometry3d error = cameraMotion(kinect, start, near).inverse() * r.T_prev_curr;
+  EXPECT_LT(error.translation().norm(), 0.003);
+  EXPECT_LT(angleDeg(error), 0.1);
+  // ... 12 deg and 10 cm end in a wrong minimum, which keeps too few inliers to be accepted.
+  const Pose2D far{1.1, 0.0, -12.0 * kPi / 180.0};
+  IcpOdometry too_far{IcpConfig()};
+  too_far.registerCloud(first, Eigen::Isometry3d::Identity());
+  const RegistrationResult wrong = too_far.registerCloud(capture(kinect, far), Eigen::Isometry3d::Identity());
+  EXPECT_FALSE(wrong.converged);
+  EXPECT_NE(wrong.failure.find("inlier ratio"), std::string::npos) << wrong.failure;
+  EXPECT_TRUE(wrong.T_prev_curr.isApprox(Eigen::Isometry3d::Identity()));
+}
+
 TEST(IcpOdometry, BlankWallLeavesTheInPlaneTranslationsUnconstrained) {
   // empty_wall: from (2, 0) facing +x the camera sees nothing but the wall x = 3.45.
   SimulatedKinect kinect = makeKinect("empty_wall.yaml");

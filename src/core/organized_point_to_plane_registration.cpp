@@ -151,7 +151,8 @@ void OrganizedPointToPlaneRegistration::computeTransformation(PointCloudSource& 
   const size_t inliers = gauss_newton_->lastCorrespondences();
   final_normal_equations_.reset(new RegistrationHessian(
       solution, adjoint.transpose() * gauss_newton_->lastHessian() * adjoint,
-      gauss_newton_->lastWeightedSquaredResiduals(), gauss_newton_->lastSquaredResiduals(), inliers, inliers));
+      gauss_newton_->lastWeightedSquaredResiduals(), gauss_newton_->lastSquaredResiduals(), inliers, inliers,
+      gauss_newton_->lastLeverArm()));
 
   // PCL's contract: output is the source moved by the final transformation.
   const Eigen::Matrix3f R_out = final_transformation_.topLeftCorner<3, 3>();

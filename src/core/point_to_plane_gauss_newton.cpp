@@ -18,7 +18,7 @@ void PointToPlaneGaussNewton::solve(size_t count, const pcl::PointCloud<pcl::Poi
   // fixed 6x6 matrices are several times slower in this loop.
   double h[21] = {0.0};
   double g[6] = {0.0};
-  double weighted_sse = 0.0, sse = 0.0;
+  double weighted_sse = 0.0, sse = 0.0, weighted_lever_sq = 0.0, weight_sum = 0.0;
   size_t used = 0;
   for (size_t k = 0; k < count; ++k) {
     const std::pair<int, int> pair = pair_at(k);
@@ -37,6 +37,8 @@ void PointToPlaneGaussNewton::solve(size_t count, const pcl::PointCloud<pcl::Poi
     const double w = noise_.weight(r, q.z);
     weighted_sse += w * r * r;
     sse += r * r;
+    weighted_lever_sq += w * (mx * mx + my * my + mz * mz);
+    weight_sum += w;
     int e = 0;
     for (int i = 0; i < 6; ++i) {
       const double wj = w * J[i];
@@ -56,7 +58,14 @@ void PointToPlaneGaussNewton::solve(size_t count, const pcl::PointCloud<pcl::Poi
   last_hessian_ = H;
   last_weighted_sse_ = weighted_sse;
   last_sse_ = sse;
+  last_lever_arm_ = weight_sum > 0.0 && weighted_lever_sq > 0.0 ? std::sqrt(weighted_lever_sq / weight_sum) : 1.0;
   if (used < 6) return;
+  // Solve in scaled unknowns (v, L omega): H' = S H S, g' = S g, delta = S delta'.
+  Eigen::Matrix<double, 6, 1> scale;
+  const double lever = last_lever_arm_;
+  scale << 1.0, 1.0, 1.0, 1.0 / lever, 1.0 / lever, 1.0 / lever;
+  H = scale.asDiagonal() * H * scale.asDiagonal();
+  gradient = scale.cwiseProduct(gradient);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(H);
   if (eigen.info() != Eigen::Success) return;
   const double largest = eigen.eigenvalues()(5);
@@ -73,6 +82,7 @@ void PointToPlaneGaussNewton::solve(size_t count, const pcl::PointCloud<pcl::Poi
     delta -= direction * (direction.dot(gradient) / lambda);
   }
   last_frozen_directions_ = frozen;
+  delta = scale.cwiseProduct(delta);
   if (!delta.allFinite()) return;
   const Eigen::Vector3d omega = delta.tail<3>();
   const double angle = omega.norm();

@@ -22,14 +22,21 @@ RegistrationHessian::RegistrationHessian(const Eigen::Isometry3d& T_target_sourc
     : R_(T_target_source.linear()), t_(T_target_source.translation()) {}
 
 RegistrationHessian::RegistrationHessian(const Eigen::Isometry3d& T_target_source, const Matrix6d& hessian,
-                                         double weighted_sse, double sse, size_t residuals, size_t correspondences)
+                                         double weighted_sse, double sse, size_t residuals, size_t correspondences,
+                                         double lever_arm_m)
     : R_(T_target_source.linear()),
       t_(T_target_source.translation()),
       hessian_(hessian),
       weighted_sse_(weighted_sse),
       sse_(sse),
       residuals_(residuals),
-      correspondences_(correspondences) {}
+      correspondences_(correspondences),
+      fixed_lever_arm_(lever_arm_m) {}
+
+double RegistrationHessian::leverArm() const {
+  if (fixed_lever_arm_ > 0.0) return fixed_lever_arm_;
+  return weight_sum_ > 0.0 && weighted_lever_sq_ > 0.0 ? std::sqrt(weighted_lever_sq_ / weight_sum_) : 1.0;
+}
 
 void RegistrationHessian::addPointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n,
                                           double weight) {
@@ -40,6 +47,8 @@ void RegistrationHessian::addPointToPlane(const Eigen::Vector3d& p, const Eigen:
   hessian_.selfadjointView<Eigen::Upper>().rankUpdate(J, weight);
   weighted_sse_ += weight * r * r;
   sse_ += r * r;
+  weighted_lever_sq_ += weight * p.squaredNorm();
+  weight_sum_ += weight;
   ++residuals_;
   ++correspondences_;
 }
@@ -53,6 +62,8 @@ void RegistrationHessian::addPointToPoint(const Eigen::Vector3d& p, const Eigen:
   hessian_ += weight * block;
   weighted_sse_ += weight * r.squaredNorm();
   sse_ += r.squaredNorm();
+  weighted_lever_sq_ += weight * p.squaredNorm();
+  weight_sum_ += weight;
   residuals_ += 3;
   ++correspondences_;
 }
@@ -82,9 +93,16 @@ RegistrationUncertainty computeUncertainty(const RegistrationHessian& normal_equ
   out.covariance = s2 * eigen.eigenvectors() * inverse.asDiagonal() * eigen.eigenvectors().transpose();
   out.covariance = 0.5 * (out.covariance + out.covariance.transpose());
   out.information = H / s2;
-  out.hessian_eigenvalues = lambda / static_cast<double>(normal_equations.correspondences());
+  Vector6d scale;
+  const double lever = normal_equations.leverArm();
+  scale << 1.0, 1.0, 1.0, 1.0 / lever, 1.0 / lever, 1.0 / lever;
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> scaled(scale.asDiagonal() * H * scale.asDiagonal(),
+                                                       Eigen::EigenvaluesOnly);
+  if (scaled.info() != Eigen::Success) return out;
+  const Vector6d mu = scaled.eigenvalues();
+  out.hessian_eigenvalues = mu / static_cast<double>(normal_equations.correspondences());
   out.degenerate_directions = 0;
-  for (int i = 0; i < 6; ++i) out.degenerate_directions += lambda(i) < degeneracy_ratio * largest;
+  for (int i = 0; i < 6; ++i) out.degenerate_directions += mu(i) < degeneracy_ratio * mu(5);
   return out;
 }
 

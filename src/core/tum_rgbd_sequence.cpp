@@ -106,6 +106,8 @@ TumRgbdSequence::TumRgbdSequence(const std::string& directory, double max_ground
 
 DepthImage TumRgbdSequence::loadDepth(size_t i) const {
   const std::string& path = frames_.at(i).depth_path;
+  // Checked first: OpenCV would also print a warning of its own.
+  if (!std::ifstream(path)) throw std::runtime_error("cannot read depth image " + path);
   const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (image.empty()) throw std::runtime_error("cannot read depth image " + path);
   if (image.type() != CV_16UC1) throw std::runtime_error(path + ": not a single-channel 16-bit image");

@@ -1,7 +1,7 @@
 // Benchmark of the Kinect ICP odometry against PCL's stock registrations, one thread.
 //
 //   bench_icp [--frames N] [--json F] [--tum DIR] [--intrinsics fx,fy,cx,cy] [--seed S]
-//             [--method icp,pcl_stock,pcl_gicp[,icp_keyframe,pcl_plane]]
+//             [--method icp,pcl_stock,pcl_gicp[,icp_keyframe,pcl_plane,prior]] [--write-tum DIR]
 //
 // Without --tum it renders N (default 150) consecutive 640x480 frames at 30 Hz from the
 // simulated odometry Kinect (mocap_lab world, mount xyz (0.30, 0, 1.10), rpy (0, 0.20, 0),
@@ -10,6 +10,8 @@
 // then registers the same frames with every method, each seeded with the true motion
 // perturbed like the uncalibrated encoders (rotation x 0.92, translation x 1.02). With
 // --tum DIR it reads a TUM RGB-D sequence instead (identity prior; --frames limits it).
+// --write-tum DIR also writes the frames used as a TUM RGB-D sequence (e.g. to replay the
+// simulated run with identity priors through --tum). Method `prior` chains the priors alone.
 // Per method: median and p95 time per frame (preprocessing included), drift of the chained
 // increments at the end (% of the camera's path length, mm, deg) and failures.
 #include <Eigen/Geometry>
@@ -23,12 +25,14 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "wheelchair_nav/core/icp_odometry.hpp"
 #include "wheelchair_nav/core/simulated_kinect.hpp"
 #include "wheelchair_nav/core/triangle_mesh.hpp"
 #include "wheelchair_nav/core/tum_rgbd_sequence.hpp"
+#include "wheelchair_nav/core/tum_rgbd_writer.hpp"
 #include "wheelchair_nav/core/world.hpp"
 
 using namespace wheelchair_nav;
@@ -51,12 +55,13 @@ struct Options {
   CameraIntrinsics intrinsics;
   uint64_t seed = 1;
   std::vector<std::string> methods{"icp", "pcl_stock", "pcl_gicp"};
+  std::string write_tum_directory;
 };
 
 [[noreturn]] void usage(const char* message) {
   if (message) std::cerr << "bench_icp: " << message << "\n";
   std::cerr << "usage: bench_icp [--frames N] [--json F] [--tum DIR] [--intrinsics fx,fy,cx,cy] [--seed S]\n"
-               "                 [--method icp,pcl_stock,pcl_gicp,icp_keyframe,pcl_plane]\n";
+               "                 [--method icp,pcl_stock,pcl_gicp,icp_keyframe,pcl_plane,prior] [--write-tum DIR]\n";
   std::exit(message ? 2 : 0);
 }
 
@@ -84,6 +89,8 @@ Options parseOptions(int argc, char** argv) {
       options.json_path = value;
     } else if (arg == "--tum") {
       options.tum_directory = value;
+    } else if (arg == "--write-tum") {
+      options.write_tum_directory = value;
     } else if (arg == "--seed") {
       options.seed = std::strtoull(value.c_str(), &end, 10);
       if (*end != '\0') usage("--seed needs an integer");
@@ -102,7 +109,7 @@ Options parseOptions(int argc, char** argv) {
     } else if (arg == "--method") {
       options.methods = split(value, ',');
       for (const std::string& m : options.methods)
-        if (m != "icp" && m != "icp_keyframe" && m != "pcl_stock" && m != "pcl_gicp" && m != "pcl_plane")
+        if (m != "icp" && m != "icp_keyframe" && m != "pcl_stock" && m != "pcl_gicp" && m != "pcl_plane" && m != "prior")
           usage(("unknown method " + m).c_str());
     } else {
       usage(("unknown option " + arg).c_str());
@@ -114,6 +121,8 @@ Options parseOptions(int argc, char** argv) {
 /// The same frames for every method: clouds, ground truth and the prior of each increment.
 struct Recording {
   std::vector<pcl::PointCloud<pcl::PointXYZ>::Ptr> clouds;
+  std::vector<DepthImage> depth;
+  std::vector<double> stamps;
   std::vector<Eigen::Isometry3d> T_world_camera;
   std::vector<Eigen::Isometry3d> priors;  ///< priors[i]: T_{i-1, i}; priors[0] unused
   std::string source;
@@ -162,6 +171,8 @@ Recording recordSimulation(const Options& options) {
     depth.units_per_metre = 1000.0;
     depth.values = kinect.capture(base);
     recording.clouds.push_back(depthImageToCloud(depth, intrinsics));
+    recording.depth.push_back(depth);
+    recording.stamps.push_back(t0 + i / kFrameRate);
     recording.T_world_camera.push_back(planarToIsometry(base) * kinect.baseToOptical());
     recording.priors.push_back(i == 0 ? Eigen::Isometry3d::Identity()
                                       : encoderLikePrior(previous, base, kinect.baseToOptical()));
@@ -178,7 +189,9 @@ Recording readTum(const Options& options) {
     if (options.frames_given && static_cast<int>(recording.clouds.size()) >= options.frames) break;
     const TumRgbdFrame& frame = sequence.frame(i);
     if (!frame.has_ground_truth) continue;  // drift needs it for every frame used
-    recording.clouds.push_back(depthImageToCloud(sequence.loadDepth(i), options.intrinsics));
+    recording.depth.push_back(sequence.loadDepth(i));
+    recording.clouds.push_back(depthImageToCloud(recording.depth.back(), options.intrinsics));
+    recording.stamps.push_back(frame.stamp);
     recording.T_world_camera.push_back(frame.T_world_camera);
     recording.priors.push_back(Eigen::Isometry3d::Identity());
   }
@@ -227,7 +240,31 @@ IcpConfig configFor(const std::string& method, const CameraIntrinsics& intrinsic
   return config;
 }
 
+/// Chains the priors alone: what the registrations are to improve on.
+MethodStats runPrior(const Recording& recording) {
+  MethodStats stats;
+  stats.name = "prior";
+  stats.description = "the priors chained, no registration";
+  Eigen::Isometry3d estimate = recording.T_world_camera.front();
+  for (size_t i = 1; i < recording.clouds.size(); ++i) {
+    estimate = estimate * recording.priors[i];
+    stats.path_m += (recording.T_world_camera[i].translation() - recording.T_world_camera[i - 1].translation()).norm();
+  }
+  const Eigen::Isometry3d& truth = recording.T_world_camera.back();
+  stats.end_drift_mm = 1000.0 * (estimate.translation() - truth.translation()).norm();
+  stats.end_drift_deg = Eigen::AngleAxisd(truth.linear().transpose() * estimate.linear()).angle() * 180.0 / kPi;
+  stats.drift_pct = stats.path_m > 0.0 ? 0.1 * stats.end_drift_mm / stats.path_m : 0.0;
+  return stats;
+}
+
+void writeTum(const std::string& directory, const Recording& recording) {
+  TumRgbdWriter writer(directory);
+  for (size_t i = 0; i < recording.depth.size(); ++i)
+    writer.addFrame(recording.stamps[i], recording.depth[i], recording.T_world_camera[i]);
+}
+
 MethodStats runMethod(const std::string& method, const CameraIntrinsics& intrinsics, const Recording& recording) {
+  if (method == "prior") return runPrior(recording);
   MethodStats stats;
   stats.name = method;
   IcpOdometry odometry(configFor(method, intrinsics, stats.description));
@@ -275,6 +312,12 @@ std::string jsonObject(const MethodStats& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // One thread: libgomp (linked in by PCL) reads OMP_NUM_THREADS when it loads, before main,
+  // so set it and start again.
+  if (!std::getenv("OMP_NUM_THREADS")) {
+    setenv("OMP_NUM_THREADS", "1", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
+  }
   const Options options = parseOptions(argc, argv);
   Recording recording;
   try {
@@ -282,6 +325,14 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "bench_icp: " << e.what() << "\n";
     return 1;
+  }
+  if (!options.write_tum_directory.empty()) {
+    try {
+      writeTum(options.write_tum_directory, recording);
+    } catch (const std::exception& e) {
+      std::cerr << "bench_icp: " << e.what() << "\n";
+      return 1;
+    }
   }
   std::vector<MethodStats> all;
   for (const std::string& method : options.methods) {

@@ -84,7 +84,9 @@ struct IcpConfig {
 
   // Acceptance (all methods).
   int min_correspondences = 50;
-  double min_inlier_ratio = 0.25;  ///< inliers / source points at convergence
+  /// Inliers / usable source points at convergence. A registration that slid into a wrong
+  /// minimum keeps few inliers (about 0.3 in the simulated lab, against 0.75-0.97 when right).
+  double min_inlier_ratio = 0.5;
 
   // Target policy.
   IcpTarget target = IcpTarget::kPreviousFrame;

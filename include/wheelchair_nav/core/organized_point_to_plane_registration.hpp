@@ -37,8 +37,9 @@ class OrganizedPointToPlaneRegistration : public pcl::Registration<pcl::PointNor
   void setMinimumCorrespondences(unsigned count) { min_number_correspondences_ = count; }
 
   // After align():
-  /// Normal equations at the solution over all usable source points (noise-model weights),
-  /// Jacobian with respect to a right-perturbation of the result.
+  /// Normal equations of the last step (all usable source points, noise-model weights; it
+  /// was below the convergence thresholds, so they are those at the solution), with the
+  /// Jacobian taken with respect to a right-perturbation of the result.
   const RegistrationHessian& finalNormalEquations() const { return *final_normal_equations_; }
   size_t usableSourcePoints() const { return usable_->size(); }
   int iterations() const { return nr_iterations_; }

@@ -13,9 +13,11 @@ namespace wheelchair_nav {
 /// Minimises sum_i w_i (n_i . (T p_i - q_i))^2 over a small T = (exp(omega), v) linearised at
 /// the identity (the source is expected already moved by the current estimate, as
 /// pcl::IterativeClosestPoint does), n_i the TARGET normal, w_i the noise model's weight of
-/// the residual at the target point's depth. Directions of the 6x6 normal equations whose eigenvalue is below
-/// degeneracy_ratio times the largest are not stepped along (a blank wall leaves sliding
-/// along it to the prior instead of to noise).
+/// the residual at the target point's depth. The rotation's lever arm is the midpoint of p_i
+/// and q_i (see the .cpp: it keeps depth noise from biasing the rotation). Directions of the
+/// 6x6 normal equations (rotation scaled by the weighted RMS lever arm L, so that it compares
+/// with translation) whose eigenvalue is below degeneracy_ratio times the largest are not
+/// stepped along (a blank wall leaves sliding along it to the prior instead of to noise).
 class PointToPlaneGaussNewton
     : public pcl::registration::TransformationEstimation<pcl::PointNormal, pcl::PointNormal, float> {
  public:
@@ -46,6 +48,7 @@ class PointToPlaneGaussNewton
   const Eigen::Matrix<double, 6, 6>& lastHessian() const { return last_hessian_; }
   double lastWeightedSquaredResiduals() const { return last_weighted_sse_; }
   double lastSquaredResiduals() const { return last_sse_; }
+  double lastLeverArm() const { return last_lever_arm_; }
 
  private:
   template <typename PairAt>
@@ -60,6 +63,7 @@ class PointToPlaneGaussNewton
   mutable Eigen::Matrix<double, 6, 6> last_hessian_ = Eigen::Matrix<double, 6, 6>::Zero();
   mutable double last_weighted_sse_ = 0.0;
   mutable double last_sse_ = 0.0;
+  mutable double last_lever_arm_ = 1.0;
 };
 
 }  // namespace wheelchair_nav

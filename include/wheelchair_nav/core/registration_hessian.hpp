@@ -20,7 +20,7 @@ class RegistrationHessian {
   explicit RegistrationHessian(const Eigen::Isometry3d& T_target_source);
   /// From sums accumulated elsewhere (hessian: full symmetric J^T W J in this convention).
   RegistrationHessian(const Eigen::Isometry3d& T_target_source, const Matrix6d& hessian, double weighted_sse,
-                      double sse, size_t residuals, size_t correspondences);
+                      double sse, size_t residuals, size_t correspondences, double lever_arm_m);
 
   /// r = n . (R p + t - q), n the target normal: J = [m^T, (p x m)^T] with m = R^T n.
   void addPointToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& n, double weight = 1.0);
@@ -32,6 +32,9 @@ class RegistrationHessian {
   double squaredResiduals() const { return sse_; }                   ///< sum r^2
   size_t residuals() const { return residuals_; }                    ///< scalar residuals
   size_t correspondences() const { return correspondences_; }
+  /// Weighted RMS distance of the points from the source origin [m] (1 without points):
+  /// the length that makes rotation and translation comparable.
+  double leverArm() const;
 
  private:
   Eigen::Matrix3d R_;
@@ -41,14 +44,20 @@ class RegistrationHessian {
   double sse_ = 0.0;
   size_t residuals_ = 0;
   size_t correspondences_ = 0;
+  double weighted_lever_sq_ = 0.0;  // sum w |p|^2
+  double weight_sum_ = 0.0;         // sum w
+  double fixed_lever_arm_ = 0.0;    // > 0: given by the sums constructor
 };
 
 /// What the normal equations say about the solution.
 struct RegistrationUncertainty {
   Matrix6d covariance;   ///< s^2 (J^T W J)^-1, s^2 = sum w r^2 / (residuals - 6)
   Matrix6d information;  ///< (J^T W J) / s^2, the inverse of `covariance` where that is finite
-  Vector6d hessian_eigenvalues;  ///< of J^T W J / correspondences, ascending
-  int degenerate_directions = 0; ///< eigenvalues below ratio * the largest
+  /// Of S J^T W J S / correspondences, ascending, S = diag(1, 1, 1, 1/L, 1/L, 1/L) with L
+  /// the lever arm: rotations measured as displacements at distance L, so that the six
+  /// eigenvalues compare (translations and rotations alike in units of the weights per m^2).
+  Vector6d hessian_eigenvalues;
+  int degenerate_directions = 0; ///< of those, below ratio * the largest
 };
 
 /// Eigenvalues are floored at 1e-12 of the largest (and at an absolute 1e-15) before

@@ -12,9 +12,12 @@ namespace wheelchair_nav {
 /// small right-perturbation of T_target_curr: the true pose is T_target_curr * exp(delta),
 /// i.e. translation and rotation vector in the CURRENT camera's optical frame. They come
 /// from the Gauss-Newton normal equations at convergence: covariance = s^2 (J^T W J)^-1 with
-/// s^2 = sum w r^2 / (residuals - 6), information = (J^T W J) / s^2 (W: Huber weights for
-/// the organised method, 1 otherwise). When the target is the previous frame they are also
-/// those of T_prev_curr; with a keyframe target they are of T_target_curr only.
+/// s^2 = sum w r^2 / (residuals - 6), information = (J^T W J) / s^2. Organised method: r the
+/// point-to-plane residuals, W = the ResidualNoiseModel weights (1 / sigma(z)^2, Huber
+/// beyond 3 sigma); stock PCL methods: the nearest-neighbour residuals at the solution
+/// (point-to-plane for kPointToPlane, point-to-point otherwise), W = 1. When the target is
+/// the previous frame they are also those of T_prev_curr; with a keyframe target they are
+/// of T_target_curr only.
 struct RegistrationResult {
   bool converged = false;
   bool first_frame = false;  ///< this frame became the first target; no motion estimated
@@ -31,8 +34,9 @@ struct RegistrationResult {
   /// When not converged: covariance = 1e6 * I, information = 0, 6 degenerate directions.
   Matrix6d covariance = 1e6 * Matrix6d::Identity();
   Matrix6d information = Matrix6d::Zero();
-  /// Eigenvalues of J^T W J / inliers, ascending (translation rows unitless, rotation m^2):
-  /// near zero along directions the scene does not constrain (a blank wall: sliding along it).
+  /// Eigenvalues of J^T W J / inliers, ascending (parameters in m and rad, so they mix
+  /// units; compare them with each other): near zero along directions the scene does not
+  /// constrain (a blank wall: sliding along it, turning about its normal).
   Vector6d hessian_eigenvalues = Vector6d::Zero();
   int degenerate_directions = 6;  ///< eigenvalues below degeneracy_eigenvalue_ratio * the largest
 
