@@ -15,8 +15,9 @@
   <arg name="scheme" default="encoder"/>
   <arg name="fused" default="$(eval scheme == 'fused')"/>
   <arg name="mode" default="online"/>
-  <arg name="calibration" default=""/>
+  <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_default.yaml"/>
   <arg name="icp_method" default="organized_point_to_plane"/>
+  <arg name="icp_target" default="keyframe"/>
   <arg name="rate" default="$(eval 5 if not fused else (1.0 if mode == 'online' else 3.0))"
        doc="real-time factor; online ICP needs 1.0"/>
   <arg name="output_dir" default=""/>
@@ -43,6 +44,7 @@
     <include file="$(find wheelchair_nav)/launch/icp_odometry.launch">
       <arg name="manager" value="$(arg manager)"/>
       <arg name="method" value="$(arg icp_method)"/>
+      <arg name="target" value="$(arg icp_target)"/>
     </include>
     <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
       <arg name="manager" value="$(arg manager)"/>

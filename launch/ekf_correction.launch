@@ -2,7 +2,7 @@
 <launch>
   <arg name="manager" default="wheelchair_nav_manager"/>
   <arg name="config" default="$(find wheelchair_nav)/config/ekf_correction.yaml"/>
-  <arg name="calibration" default="" doc="covariance YAML from the offline calibration (empty: built-in defaults)"/>
+  <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_default.yaml" doc="covariance YAML (the offline calibration writes one)"/>
   <node pkg="nodelet" type="nodelet" name="ekf_correction" args="load wheelchair_nav/ekf_correction $(arg manager)" output="screen">
     <rosparam command="load" file="$(arg config)"/>
     <param name="calibration_file" value="$(arg calibration)"/>
