@@ -28,6 +28,8 @@ constexpr double kStep45 = 4.5 * 4.5 * 0.125 / (580.0 * 0.075);
 constexpr float kMaxMeasurable = static_cast<float>(4.5 + 5 * 1.425e-3 * 4.5 * 4.5 + kStep45);
 constexpr float kMinMeasurable = static_cast<float>(0.5 - 5 * 1.425e-3 * 0.25 - 0.25 * 0.125 / (580.0 * 0.075));
 
+constexpr int kWarmupClouds = 10;
+
 struct CameraStats {
   int clouds = 0, images = 0;
   std::set<double> cloud_stamps, image_stamps;
@@ -86,7 +88,12 @@ TEST(DepthPipeline, BothKinectsDeliverOrganisedCloudsAt30Hz) {
     for (auto it = std::next(s.cloud_stamps.begin()); it != s.cloud_stamps.end(); ++it) gaps.push_back(*it - *std::prev(it));
     std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
     const double rate = 1.0 / gaps[gaps.size() / 2];
-    const double delivered = (s.clouds - 1) / ((s.last_stamp - s.first_stamp) * 30.0);
+    // Steady state only: the first clouds arrive while depth_image_proc (which subscribes
+    // lazily) and the test's subscriptions are still connecting.
+    const double window_start = *std::next(s.cloud_stamps.begin(), kWarmupClouds);
+    const auto in_window = [&](double t) { return t >= window_start && t <= s.last_stamp; };
+    const long clouds_in_window = std::count_if(s.cloud_stamps.begin(), s.cloud_stamps.end(), in_window);
+    const double delivered = (clouds_in_window - 1) / ((s.last_stamp - window_start) * 30.0);
     ROS_INFO("%s: %d clouds (%d images) at %.2f Hz of sim time, %.1f %% of frames delivered, %.1f %% valid points",
              cam.c_str(), s.clouds, s.images, rate, 100.0 * delivered, 100.0 * s.valid_fraction);
     EXPECT_TRUE(s.organised) << cam;
@@ -99,7 +106,7 @@ TEST(DepthPipeline, BothKinectsDeliverOrganisedCloudsAt30Hz) {
       // Once the pipeline is connected, every image the simulator rendered became a cloud.
       int lost = 0;
       for (double t : s.image_stamps)
-        if (t >= s.first_stamp && t <= s.last_stamp && !s.cloud_stamps.count(t)) ++lost;
+        if (in_window(t) && !s.cloud_stamps.count(t)) ++lost;
       EXPECT_EQ(lost, 0) << cam << ": frames lost despite lockstep";
     }
     // The extrinsic is on tf, as the rest of the stack needs it.
