@@ -17,7 +17,8 @@ endif()
 
 set(ROS_COMPONENTS
   roscpp nodelet pluginlib tf2 tf2_ros tf2_eigen tf2_geometry_msgs
-  geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs rosgraph_msgs topic_tools)
+  geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs rosgraph_msgs topic_tools
+  rosbag tf2_msgs)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -43,8 +44,8 @@ add_library(wheelchair_nav_core ${CORE_SOURCES})
 target_link_libraries(wheelchair_nav_core yaml-cpp ${PCL_LIBRARIES} ${OpenCV_LIBRARIES})
 target_compile_definitions(wheelchair_nav_core PUBLIC WHEELCHAIR_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Thin ROS wrappers around the core, one nodelet per file.
-file(GLOB NODELET_SOURCES CONFIGURE_DEPENDS src/nodelets/*.cpp)
+# Thin ROS wrappers around the core, one nodelet per file, and ROS helpers (src/ros).
+file(GLOB NODELET_SOURCES CONFIGURE_DEPENDS src/nodelets/*.cpp src/ros/*.cpp)
 add_library(wheelchair_nav_nodelets ${NODELET_SOURCES})
 add_dependencies(wheelchair_nav_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 target_link_libraries(wheelchair_nav_nodelets wheelchair_nav_core ${catkin_LIBRARIES})
@@ -60,12 +61,17 @@ endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  # Unit tests of the core: test/test_<unit>.cpp.
+  # Unit tests of the core: test/test_<unit>.cpp; of the ROS helpers (no master): test/test_ros_<unit>.cpp.
   file(GLOB UNIT_TESTS CONFIGURE_DEPENDS test/test_*.cpp)
   foreach(src ${UNIT_TESTS})
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(${name} ${src})
-    target_link_libraries(${name} wheelchair_nav_core)
+    if(name MATCHES "^test_ros_")
+      add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
+      target_link_libraries(${name} wheelchair_nav_nodelets wheelchair_nav_core ${catkin_LIBRARIES})
+    else()
+      target_link_libraries(${name} wheelchair_nav_core)
+    endif()
   endforeach()
 
   # Behaviour tests: test/<feature>.test launches the shared simulator fixture plus

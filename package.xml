@@ -28,6 +28,8 @@
   <depend>std_srvs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>topic_tools</depend>
+  <depend>rosbag</depend>
+  <depend>tf2_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libpcl-all-dev</depend>

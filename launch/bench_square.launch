@@ -25,6 +25,7 @@
   <arg name="json" default=""/>
   <arg name="manager" default="wheelchair_nav_manager"/>
   <arg name="calibrate_to" default="" doc="also run the covariance calibrator and write its YAML here"/>
+  <arg name="record" default="" doc="also record the run into this bag (launch/record.launch)"/>
   <arg name="pose_frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
@@ -69,6 +70,10 @@
         args="load wheelchair_nav/covariance_calibrator $(arg manager)" output="screen">
     <param name="output_file" value="$(arg calibrate_to)"/>
   </node>
+
+  <include if="$(eval record != '')" file="$(find wheelchair_nav)/launch/record.launch">
+    <arg name="bag" value="$(arg record)"/>
+  </include>
 
   <node pkg="wheelchair_nav" type="square_driver" name="square_driver" required="true" output="screen">
     <rosparam param="finish_services" subst_value="true">$(eval '[evaluator/finish, covariance_calibrator/finish]' if calibrate_to != '' else '[evaluator/finish]')</rosparam>

@@ -15,7 +15,7 @@ import wheelchair_bench as wb  # noqa: E402
 
 
 def run_square(results, loops, seed, direction, world=None, platform=None, rate=None, json_path=None, tag=None,
-               plots=True, scheme="encoder", mode=None, calibration=None, calibrate_to=None):
+               plots=True, scheme="encoder", mode=None, calibration=None, calibrate_to=None, record=None):
     """Runs one experiment; returns (figures dict or None, run directory).
 
     mode None: encoder odometry only. mode online|offline: the ICP odometry and the EKF run
@@ -39,6 +39,8 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
         args["calibration"] = pathlib.Path(calibration).resolve()
     if calibrate_to:
         args["calibrate_to"] = pathlib.Path(calibrate_to).resolve()
+    if record:
+        args["record"] = pathlib.Path(record).resolve()
     if world:
         args["world"] = pathlib.Path(world).resolve()
     if platform:
@@ -83,12 +85,15 @@ def main():
     parser.add_argument("--mode", choices=["online", "offline"],
                         help="run the ICP odometry and EKF: online in real time, offline in lockstep")
     parser.add_argument("--calibration", help="covariance YAML for the EKF (default: built-in)")
+    parser.add_argument("--record", help="also record the run into this bag (encoders, depth images, camera info, "
+                        "tf_static, ground truth, cmd_vel; lz4), for calibrate_from_bag and replay")
     parser.add_argument("--calibrate-to", help="also estimate the EKF's covariances from this run (paper V-A/B), write them here")
     parser.add_argument("--json", help="where to write the figures (default results/square.json)")
     a = parser.parse_args()
     json_path = a.json or str(pathlib.Path(a.results) / "square.json")
     figures, run_dir = run_square(a.results, a.loops, a.seed, a.direction, a.world, a.platform, a.rate, json_path,
-                                  scheme=a.scheme, mode=a.mode, calibration=a.calibration, calibrate_to=a.calibrate_to)
+                                  scheme=a.scheme, mode=a.mode, calibration=a.calibration, calibrate_to=a.calibrate_to,
+                                  record=a.record)
     if figures is None:
         return 1
     e = figures["encoder"]

@@ -46,7 +46,9 @@ TEST(DepthPipeline, BothKinectsDeliverOrganisedCloudsAt30Hz) {
   std::vector<ros::Subscriber> subs;
   for (const std::string cam : {"odom_camera", "obstacle_camera"}) {
     subs.push_back(nh.subscribe<sensor_msgs::PointCloud2>(
-        cam + "/depth/points", 10, [&, cam](const sensor_msgs::PointCloud2::ConstPtr& m) {
+        // A deep queue and cheap callbacks: at rate 0 the clouds come faster than real time, and
+        // a cloud this subscriber dropped would look like one the pipeline lost.
+        cam + "/depth/points", 200, [&, cam](const sensor_msgs::PointCloud2::ConstPtr& m) {
           std::lock_guard<std::mutex> lock(mutex);
           CameraStats& s = stats[cam];
           const double t = m->header.stamp.toSec();
@@ -56,6 +58,7 @@ TEST(DepthPipeline, BothKinectsDeliverOrganisedCloudsAt30Hz) {
           s.cloud_stamps.insert(t);
           s.organised = s.organised && m->width == 640 && m->height == 480 && !m->is_dense;
           s.frame_ok = s.frame_ok && m->header.frame_id == cam + "_depth_optical_frame";
+          if (s.clouds % 10 != 1) return;  // the points of every 10th cloud
           int valid = 0;
           for (sensor_msgs::PointCloud2ConstIterator<float> z(*m, "z"); z != z.end(); ++z) {
             if (!std::isfinite(*z)) continue;
@@ -64,7 +67,7 @@ TEST(DepthPipeline, BothKinectsDeliverOrganisedCloudsAt30Hz) {
           }
           s.valid_fraction = static_cast<double>(valid) / (m->width * m->height);
         }));
-    subs.push_back(nh.subscribe<sensor_msgs::Image>(cam + "/depth/image_raw", 10,
+    subs.push_back(nh.subscribe<sensor_msgs::Image>(cam + "/depth/image_raw", 200,
                                                     [&, cam](const sensor_msgs::Image::ConstPtr& m) {
                                                       std::lock_guard<std::mutex> lock(mutex);
                                                       ++stats[cam].images;

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <iostream>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -227,6 +228,44 @@ TEST(CovarianceCalibration, FloorMakesRankDeficientErrorsPositiveDefinite) {
   EXPECT_NEAR(c(0, 1) / c(0, 0), 1.0, 0.01);
   const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(c);
   EXPECT_NEAR(eig.eigenvalues().minCoeff(), 1e-8, 1e-12);
+}
+
+// Motion capture measures poses: its noise enters each truth increment twice but does not
+// grow with the interval, while the encoders' per-increment errors add up. Windows of 20
+// increments must then see through mocap noise four times the encoder noise.
+TEST(CovarianceCalibration, WindowsKeepMotionCaptureNoiseOut) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double sigma_encoder = 0.0005, sigma_mocap = 0.002;  // m per increment / per pose
+  std::vector<CalibrationSample> samples;
+  double mocap_noise_prev = sigma_mocap * normal(rng);
+  for (int k = 0; k < 4000; ++k) {
+    const bool rotation = k >= 2000;
+    const Vector6d truth = rotation ? vec6(0, 0, 0, 0, 0, 0.05) : vec6(0.015, 0, 0, 0, 0, 0);
+    const double mocap_noise = sigma_mocap * normal(rng);
+    CalibrationSample s;
+    s.t0 = k / 30.0;
+    s.t1 = (k + 1) / 30.0;
+    s.truth = truth + vec6(mocap_noise - mocap_noise_prev, 0, 0, 0, 0, 0);  // measured by mocap
+    s.encoder = truth + vec6(sigma_encoder * normal(rng), 0, 0, 0, 0, 0);
+    s.icp = truth + vec6(sigma_encoder * normal(rng), 0, 0, 0, 0, 0);
+    mocap_noise_prev = mocap_noise;
+    samples.push_back(s);
+  }
+  CovarianceCalibrationOptions options;
+  const double per_increment = calibrateMotionCovariances(samples, options).covariances.encoder_translation(0, 0);
+  options.window = 20;
+  const double windowed = calibrateMotionCovariances(samples, options).covariances.encoder_translation(0, 0);
+  const double truth_variance = sigma_encoder * sigma_encoder;
+  std::cout << "encoder x variance: true " << truth_variance << ", per increment " << per_increment << ", windows of 20 "
+            << windowed << "\n";
+  EXPECT_GT(per_increment, 10.0 * truth_variance);  // dominated by 2 sigma_mocap^2
+  EXPECT_NEAR(windowed / truth_variance, 1.0 + 2.0 * 16.0 / 20.0, 0.5);  // sigma_e^2 + 2 sigma_m^2 / 20
+  EXPECT_EQ(calibrateMotionCovariances(samples, options).encoder_translation.samples, 100);
+  // A window never spans a gap: a sample whose t0 is not its predecessor's t1 starts a new one
+  // (50 windows before it, the 10 samples up to it dropped, 49 after).
+  samples[1010].t0 += 1.0;
+  EXPECT_EQ(calibrateMotionCovariances(samples, options).encoder_translation.samples, 99);
 }
 
 TEST(TruthIncrement, InterpolatesAndExpressesInTheEarlierFrame) {

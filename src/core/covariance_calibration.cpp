@@ -73,6 +73,7 @@ std::string CovarianceCalibrationOptions::validate() const {
   const std::string rule = motion_rule.validate();
   if (!rule.empty()) return "motion_rule." + rule;
   if (min_samples < 2) return "min_samples: must be >= 2";
+  if (window < 1) return "window: must be >= 1";
   if (!(std::isfinite(translation_variance_floor) && translation_variance_floor > 0))
     return "translation_variance_floor: must be finite and > 0";
   if (!(std::isfinite(rotation_variance_floor) && rotation_variance_floor > 0))
@@ -87,19 +88,45 @@ CovarianceCalibration calibrateMotionCovariances(const std::vector<CalibrationSa
 
   CovarianceCalibration result;
   ErrorSet encoder_translation, encoder_rotation, icp_translation, icp_rotation;
+  // A window being composed: the increments of its samples, all of one motion type.
+  Eigen::Isometry3d encoder_sum = Eigen::Isometry3d::Identity(), icp_sum = encoder_sum, truth_sum = encoder_sum;
+  int in_window = 0;
+  bool window_icp_valid = true;
+  MotionType window_motion = MotionType::kTranslation;
+  double window_end = 0.0;
+  auto close_window = [&]() {
+    if (in_window == options.window) {
+      const bool rotation = window_motion == MotionType::kRotation;
+      const Vector6d truth = incrementFromIsometry(truth_sum);
+      (rotation ? encoder_rotation : encoder_translation)
+          .errors.push_back(incrementDifference(incrementFromIsometry(encoder_sum), truth));
+      if (window_icp_valid)
+        (rotation ? icp_rotation : icp_translation).errors.push_back(incrementDifference(incrementFromIsometry(icp_sum), truth));
+    }
+    encoder_sum = icp_sum = truth_sum = Eigen::Isometry3d::Identity();
+    in_window = 0;
+    window_icp_valid = true;
+  };
   for (const CalibrationSample& s : samples) {
     if (!s.encoder.allFinite() || !s.truth.allFinite()) {
       ++result.skipped_nonfinite;
+      close_window();
       continue;
     }
-    const bool rotation = options.motion_rule.classify(s.encoder) == MotionType::kRotation;
-    (rotation ? encoder_rotation : encoder_translation).errors.push_back(incrementDifference(s.encoder, s.truth));
-    if (!s.icp_valid) continue;
-    if (!s.icp.allFinite()) {
+    const MotionType motion = options.motion_rule.classify(s.encoder);
+    bool icp_valid = s.icp_valid;
+    if (icp_valid && !s.icp.allFinite()) {
       ++result.skipped_nonfinite;
-      continue;
+      icp_valid = false;
     }
-    (rotation ? icp_rotation : icp_translation).errors.push_back(incrementDifference(s.icp, s.truth));
+    if (in_window > 0 && (motion != window_motion || s.t0 != window_end)) close_window();
+    window_motion = motion;
+    window_end = s.t1;
+    encoder_sum = encoder_sum * isometryFromIncrement(s.encoder);
+    truth_sum = truth_sum * isometryFromIncrement(s.truth);
+    if (icp_valid) icp_sum = icp_sum * isometryFromIncrement(s.icp);
+    window_icp_valid = window_icp_valid && icp_valid;
+    if (++in_window == options.window) close_window();
   }
 
   Vector6d floor;
@@ -111,7 +138,8 @@ CovarianceCalibration calibrateMotionCovariances(const std::vector<CalibrationSa
       throw std::runtime_error(std::string("calibrateMotionCovariances: ") + name + ": " +
                                std::to_string(summary->samples) + " samples, need at least " +
                                std::to_string(options.min_samples));
-    *covariance = applyFloor(set.covariance(summary->mean_error, options.include_bias), floor);
+    *covariance = applyFloor(set.covariance(summary->mean_error, options.include_bias) / options.window, floor);
+    summary->mean_error /= options.window;  // per increment
   };
   MotionCovariances& c = result.covariances;
   estimate(encoder_translation, "encoder_translation", &result.encoder_translation, &c.encoder_translation);

@@ -30,6 +30,34 @@ bool parseIcpMethod(const std::string& name, IcpMethod& method) {
   return true;
 }
 
+bool parseDownsampleMode(const std::string& name, DownsampleMode& mode) {
+  if (name == "stride") mode = DownsampleMode::kOrganizedStride;
+  else if (name == "voxel") mode = DownsampleMode::kVoxel;
+  else if (name == "none") mode = DownsampleMode::kNone;
+  else return false;
+  return true;
+}
+
+const char* toString(DownsampleMode mode) {
+  switch (mode) {
+    case DownsampleMode::kOrganizedStride: return "stride";
+    case DownsampleMode::kVoxel: return "voxel";
+    case DownsampleMode::kNone: return "none";
+  }
+  return "unknown";
+}
+
+bool parseIcpTarget(const std::string& name, IcpTarget& target) {
+  if (name == "previous") target = IcpTarget::kPreviousFrame;
+  else if (name == "keyframe") target = IcpTarget::kKeyframe;
+  else return false;
+  return true;
+}
+
+const char* toString(IcpTarget target) {
+  return target == IcpTarget::kKeyframe ? "keyframe" : "previous";
+}
+
 std::string PreprocessConfig::validate() const {
   std::ostringstream why;
   const CameraIntrinsics& k = intrinsics;

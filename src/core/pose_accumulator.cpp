@@ -6,22 +6,6 @@
 namespace wheelchair_nav {
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-/// Adjoint of T = (R, t) acting on (rho, phi): T exp(xi) T^-1 = exp(Ad_T xi).
-Matrix6d adjoint(const Eigen::Isometry3d& T) {
-  const Eigen::Matrix3d R = T.linear();
-  Matrix6d ad = Matrix6d::Zero();
-  ad.topLeftCorner<3, 3>() = R;
-  ad.topRightCorner<3, 3>() = skew(T.translation()) * R;
-  ad.bottomRightCorner<3, 3>() = R;
-  return ad;
-}
-
 /// d(body perturbation of exp(increment)) / d(increment parameters): a translation change is
 /// seen in the new base's axes (R^T), and roll-pitch-yaw rates map to the body angular rate by
 /// E, for R = Rz(yaw) Ry(pitch) Rx(roll).

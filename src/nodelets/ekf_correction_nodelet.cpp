@@ -18,8 +18,8 @@
 
 #include "wheelchair_nav/IcpIncrement.h"
 #include "wheelchair_nav/IncrementFusion.h"
-#include "wheelchair_nav/core/increment_ekf.hpp"
-#include "wheelchair_nav/core/pose_accumulator.hpp"
+#include "wheelchair_nav/core/ekf_config_reader.hpp"
+#include "wheelchair_nav/core/odometry_corrector.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
 
@@ -41,7 +41,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     config_ = readConfigOrFail(getPrivateNodeHandle(), "ekf_correction", &readConfig);
-    ekf_ = std::make_unique<IncrementEkf>(config_.ekf);
+    corrector_ = std::make_unique<OdometryCorrector>(config_.ekf);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
@@ -56,27 +56,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
 
   static EkfCorrectionNodeConfig readConfig(const ParamReader& p) {
     EkfCorrectionNodeConfig c;
-    IncrementEkfConfig& e = c.ekf;
-    c.calibration_file = p.get("calibration_file", c.calibration_file);
-    if (!c.calibration_file.empty()) {
-      try {
-        e.covariances = loadMotionCovariancesYaml(c.calibration_file);
-      } catch (const std::exception& ex) {
-        p.fail("calibration_file", ex.what());
-      }
-    }
-    const std::string source = p.get<std::string>("measurement_covariance", measurementCovarianceSourceName(e.measurement_covariance));
-    if (!parseMeasurementCovarianceSource(source, &e.measurement_covariance))
-      p.fail("measurement_covariance", "must be calibrated, registration or max, got '" + source + "'");
-    e.registration_covariance_scale = p.get("registration_covariance_scale", e.registration_covariance_scale);
-    e.min_inlier_ratio = p.get("min_inlier_ratio", e.min_inlier_ratio);
-    e.max_fitness = p.get("max_fitness", e.max_fitness);
-    e.mahalanobis_gate = p.get("mahalanobis_gate", e.mahalanobis_gate);
-    e.gate_probability = p.get("gate_probability", e.gate_probability);
-    e.degeneracy_threshold = p.get("degeneracy_threshold", e.degeneracy_threshold);
-    e.motion_rule.rotation_threshold_rad_per_m = p.get("rotation_threshold_rad_per_m", e.motion_rule.rotation_threshold_rad_per_m);
-    e.motion_rule.min_rotation_rad = p.get("min_rotation_rad", e.motion_rule.min_rotation_rad);
-    p.require(e.validate());
+    c.ekf = readIncrementEkfConfig(p, &c.calibration_file);
     c.map_frame = p.nonEmpty("map_frame", c.map_frame);
     c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
     c.base_frame = p.nonEmpty("base_frame", c.base_frame);
@@ -101,30 +81,6 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
 
   void onIncrement(const IcpIncrement::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!last_stamp_.isZero() && msg->header.stamp < last_stamp_) {
-      NODELET_WARN("ekf_correction: increments went back in time by %.3f s (a looping bag?): starting over",
-                   (last_stamp_ - msg->header.stamp).toSec());
-      initialised_ = false;
-      last_sent_stamp_ = ros::Time();
-    }
-    const std::optional<Eigen::Isometry3d> odom_prev = odomPose(msg->previous_stamp);
-    const std::optional<Eigen::Isometry3d> odom_curr = odomPose(msg->header.stamp);
-    if (!odom_prev || !odom_curr) return;  // cannot place it; the next one will
-    if (!initialised_) {
-      // The ICP-updated pose starts where the odometry is at the first increment's start.
-      accumulator_.reset(*odom_prev);
-      fused_until_ = msg->previous_stamp;
-      initialised_ = true;
-    }
-    if (msg->previous_stamp != fused_until_) {
-      // A gap (dropped or failed clouds): bridge it with the encoders so nothing is lost.
-      const std::optional<Eigen::Isometry3d> odom_gap = odomPose(fused_until_);
-      if (odom_gap) {
-        const Vector6d bridge = incrementFromIsometry(odom_gap->inverse() * *odom_prev);
-        accumulator_.add(ekf_->predict(bridge));
-      }
-    }
-    const Vector6d encoder_increment = incrementFromIsometry(odom_prev->inverse() * *odom_curr);
     IcpMeasurement icp;
     icp.increment = incrementFromIsometry(toIsometry(msg->increment));
     icp.converged = msg->converged;
@@ -134,21 +90,24 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     icp.covariance = toMatrix6(msg->covariance);
     icp.has_information = true;
     icp.information = toMatrix6(msg->information);
-    const FusionResult fused = ekf_->fuse(encoder_increment, icp);
-    accumulator_.add(fused);
-    fused_until_ = msg->header.stamp;
-    last_stamp_ = msg->header.stamp;
+    const CorrectionStep step = corrector_->correct(msg->previous_stamp.toSec(), msg->header.stamp.toSec(), icp,
+                                                    [this](double t) { return odomPose(ros::Time(t)); });
+    if (step.restarted) {
+      NODELET_WARN("ekf_correction: increments went back in time (a looping bag?): starting over at %.3f",
+                   msg->header.stamp.toSec());
+      last_sent_stamp_ = ros::Time();
+    }
+    if (!step.placed) return;  // no odometry at its stamps (warned by odomPose); the next one will
+    const FusionResult& fused = step.fused;
     if (!fused.icp_used)
       NODELET_WARN_THROTTLE(2.0, "ekf_correction: ICP increment rejected (%s): encoder increment used",
                             fused.rejection.c_str());
-
-    map_to_odom_ = accumulator_.mapToOdom(*odom_curr);
     publishMapToOdom(msg->header.stamp);
 
     auto out = boost::make_shared<IncrementFusion>();
     out->header = msg->header;
     out->previous_stamp = msg->previous_stamp;
-    out->encoder_increment = toTransformMsg(isometryFromIncrement(encoder_increment));
+    out->encoder_increment = toTransformMsg(isometryFromIncrement(step.encoder_increment));
     out->icp_increment = msg->increment;
     out->fused_increment = toTransformMsg(isometryFromIncrement(fused.increment));
     out->motion = motionTypeName(fused.motion);
@@ -168,7 +127,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     last_sent_stamp_ = tf.header.stamp;
     tf.header.frame_id = config_.map_frame;
     tf.child_frame_id = config_.odom_frame;
-    tf.transform = toTransformMsg(map_to_odom_);
+    tf.transform = toTransformMsg(corrector_->mapToOdom());
     broadcaster_->sendTransform(tf);
     last_publish_ = ros::Time::now();
   }
@@ -189,8 +148,8 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     Matrix6d correction_covariance;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      map_to_odom = map_to_odom_;
-      correction_covariance = accumulator_.mapCovariance();
+      map_to_odom = corrector_->mapToOdom();
+      correction_covariance = corrector_->mapCovariance();
     }
     Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();
     const auto& p = odom->pose.pose;
@@ -211,11 +170,8 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
 
   EkfCorrectionNodeConfig config_;
   std::mutex mutex_;
-  std::unique_ptr<IncrementEkf> ekf_;
-  PoseAccumulator accumulator_;
-  Eigen::Isometry3d map_to_odom_ = Eigen::Isometry3d::Identity();
-  bool initialised_ = false;
-  ros::Time fused_until_, last_stamp_, last_publish_, last_sent_stamp_;
+  std::unique_ptr<OdometryCorrector> corrector_;
+  ros::Time last_publish_, last_sent_stamp_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;

@@ -11,7 +11,7 @@
 #include <memory>
 
 #include "wheelchair_nav/WheelEncoders.h"
-#include "wheelchair_nav/core/encoder_odometry.hpp"
+#include "wheelchair_nav/core/encoder_odometry_config_reader.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 
 namespace wheelchair_nav {
@@ -41,14 +41,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
 
   static EncoderOdometryNodeConfig readConfig(const ParamReader& p) {
     EncoderOdometryNodeConfig c;
-    EncoderOdometryConfig& o = c.odometry;
-    o.wheel_radius_m = p.get("wheel_radius", o.wheel_radius_m);
-    o.wheelbase_m = p.get("wheelbase", o.wheelbase_m);
-    o.counter_bits = p.get("counter_bits", o.counter_bits);
-    o.max_wheel_speed = p.get("max_wheel_speed", o.max_wheel_speed);
-    o.max_consecutive_rejections = p.get("max_consecutive_rejections", o.max_consecutive_rejections);
-    o.wheel_noise_coeff = p.get("wheel_noise_coeff", o.wheel_noise_coeff);
-    p.require(o.validate());
+    c.odometry = readEncoderOdometryConfig(p);
     c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
     c.base_frame = p.nonEmpty("base_frame", c.base_frame);
     ParamReader::requireUniqueFrames({{"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});

@@ -17,6 +17,8 @@ struct CalibrationSample {
   Vector6d icp = Vector6d::Zero();      ///< eqs. 3-4
   Vector6d truth = Vector6d::Zero();    ///< e.g. truthIncrement() from motion capture
   bool icp_valid = true;                ///< false: the registration failed; the sample counts for the encoder only
+  /// The interval [s]; only used to find consecutive samples when options.window > 1.
+  double t0 = 0.0, t1 = 0.0;
 };
 
 struct CovarianceCalibrationOptions {
@@ -33,6 +35,13 @@ struct CovarianceCalibrationOptions {
   /// false: covariance about the mean error (the bias is reported apart).
   /// true: mean square error E[e e^T], so a bias the filter cannot model is counted as noise.
   bool include_bias = false;
+  /// > 1: consecutive samples (t1 of one == t0 of the next) of one motion type are composed
+  /// over windows of this many and the covariances divided by it (independent per-increment
+  /// errors add up over a window). Errors that do not grow with the interval, such as the
+  /// motion capture's own noise, then weigh 1/window as much; a bias grows with the window,
+  /// so with include_bias it counts window times as much as per increment: the drift a
+  /// per-increment filter must be told about to keep the encoders' systematic error out.
+  int window = 1;
 
   /// "" when valid, else "name: why".
   std::string validate() const;

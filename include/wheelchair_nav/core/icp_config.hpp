@@ -31,6 +31,13 @@ enum class IcpTarget {
   kKeyframe,       ///< against a keyframe, replaced when the motion since it is large
 };
 
+/// "stride", "voxel", "none"; false for anything else.
+bool parseDownsampleMode(const std::string& name, DownsampleMode& mode);
+const char* toString(DownsampleMode mode);
+/// "previous", "keyframe"; false for anything else.
+bool parseIcpTarget(const std::string& name, IcpTarget& target);
+const char* toString(IcpTarget target);
+
 struct PreprocessConfig {
   /// Intrinsics of the input cloud's pixel grid (organised input must be width x height).
   CameraIntrinsics intrinsics;

@@ -73,4 +73,18 @@ inline Vector6d incrementDifference(const Vector6d& a, const Vector6d& b) {
   return d;
 }
 
+/// Adjoint of T for twists ordered (translation, rotation): maps a small right-perturbation of
+/// X into the frame in which T X T^-1 lives (eq. 4's change of frame of covariances).
+inline Matrix6d adjoint(const Eigen::Isometry3d& T) {
+  const Eigen::Matrix3d R = T.rotation();
+  const Eigen::Vector3d t = T.translation();
+  Eigen::Matrix3d t_hat;
+  t_hat << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+  Matrix6d Ad = Matrix6d::Zero();
+  Ad.topLeftCorner<3, 3>() = R;
+  Ad.topRightCorner<3, 3>() = t_hat * R;
+  Ad.bottomRightCorner<3, 3>() = R;
+  return Ad;
+}
+
 }  // namespace wheelchair_nav

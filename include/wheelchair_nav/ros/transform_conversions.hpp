@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <boost/array.hpp>
 
+#include "wheelchair_nav/core/increment.hpp"  // adjoint(), used with these conversions
+
 namespace wheelchair_nav {
 
 inline Eigen::Isometry3d toIsometry(const geometry_msgs::Transform& t) {
@@ -34,20 +36,6 @@ inline Eigen::Matrix<double, 6, 6> toMatrix6(const boost::array<double, 36>& a) 
 
 inline void toArray36(const Eigen::Matrix<double, 6, 6>& m, boost::array<double, 36>& a) {
   Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(a.data()) = m;
-}
-
-/// Adjoint of T for twists ordered (translation, rotation): maps a small right-perturbation of
-/// X into the frame in which T X T^-1 lives (used for eq. 4's change of frame of covariances).
-inline Eigen::Matrix<double, 6, 6> adjoint(const Eigen::Isometry3d& T) {
-  const Eigen::Matrix3d R = T.rotation();
-  const Eigen::Vector3d t = T.translation();
-  Eigen::Matrix3d t_hat;
-  t_hat << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-  Eigen::Matrix<double, 6, 6> Ad = Eigen::Matrix<double, 6, 6>::Zero();
-  Ad.topLeftCorner<3, 3>() = R;
-  Ad.topRightCorner<3, 3>() = t_hat * R;
-  Ad.bottomRightCorner<3, 3>() = R;
-  return Ad;
 }
 
 }  // namespace wheelchair_nav

@@ -1,0 +1,21 @@
+#pragma once
+// The encoder odometry's parameter names, shared by the nodelet and the offline tools.
+#include "wheelchair_nav/core/encoder_odometry.hpp"
+
+namespace wheelchair_nav {
+
+/// `Params` as for readIcpConfig().
+template <typename Params>
+EncoderOdometryConfig readEncoderOdometryConfig(const Params& p) {
+  EncoderOdometryConfig o;
+  o.wheel_radius_m = p.get("wheel_radius", o.wheel_radius_m);
+  o.wheelbase_m = p.get("wheelbase", o.wheelbase_m);
+  o.counter_bits = p.get("counter_bits", o.counter_bits);
+  o.max_wheel_speed = p.get("max_wheel_speed", o.max_wheel_speed);
+  o.max_consecutive_rejections = p.get("max_consecutive_rejections", o.max_consecutive_rejections);
+  o.wheel_noise_coeff = p.get("wheel_noise_coeff", o.wheel_noise_coeff);
+  p.require(o.validate());
+  return o;
+}
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,52 @@
+#pragma once
+// The correction loop of the ICP-updated odometry (paper IV-B), without ROS: each ICP increment
+// is fused with the encoder increment over the same interval (eqs. 5-8) and accumulated into
+// the corrected pose; intervals without an increment (dropped or failed clouds) are bridged
+// with the encoders, so nothing is lost. Shared by the ekf_correction nodelet (odometry from
+// tf) and the offline tools (odometry interpolated from a recording).
+#include <Eigen/Geometry>
+#include <functional>
+#include <optional>
+
+#include "wheelchair_nav/core/increment_ekf.hpp"
+#include "wheelchair_nav/core/pose_accumulator.hpp"
+
+namespace wheelchair_nav {
+
+/// T_odom_base at time t [s], or nothing when the odometry does not cover t.
+using OdometryLookup = std::function<std::optional<Eigen::Isometry3d>(double t)>;
+
+struct CorrectionStep {
+  bool placed = false;     ///< false: the odometry did not cover both stamps; nothing changed
+  bool restarted = false;  ///< the stamp went back (a looping bag): started over
+  bool bridged = false;    ///< a gap before previous_stamp was filled with the encoders
+  Vector6d encoder_increment = Vector6d::Zero();
+  FusionResult fused;
+};
+
+class OdometryCorrector {
+ public:
+  /// Throws std::invalid_argument with config.validate()'s message.
+  explicit OdometryCorrector(const IncrementEkfConfig& config) : ekf_(config) {}
+
+  /// One ICP increment from previous_stamp to stamp (base frame, in `icp`).
+  CorrectionStep correct(double previous_stamp, double stamp, const IcpMeasurement& icp, const OdometryLookup& odom);
+
+  /// T_map_odom after the last correction (identity before the first).
+  const Eigen::Isometry3d& mapToOdom() const { return map_to_odom_; }
+  /// T_map_base at the last correction's stamp.
+  const Eigen::Isometry3d& pose() const { return accumulator_.pose(); }
+  Matrix6d mapCovariance() const { return accumulator_.mapCovariance(); }
+  bool initialised() const { return initialised_; }
+  void reset();
+
+ private:
+  IncrementEkf ekf_;
+  PoseAccumulator accumulator_;
+  Eigen::Isometry3d map_to_odom_ = Eigen::Isometry3d::Identity();
+  bool initialised_ = false;
+  double fused_until_ = 0.0;
+  double last_stamp_ = 0.0;
+};
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,263 @@
+// Offline calibration from a recorded bag (paper V-A/B): searches the ICP parameters for the
+// lowest drift against ground truth, then estimates the EKF's four covariance matrices from
+// the encoder and ICP increment errors, and writes both as YAML the nodelets load.
+//
+//   calibrate_from_bag BAG [--icp-params F] [--ekf-params F] [--encoder-params F]
+//                      [--calibration F] [--search] [--search-frames N] [--budget-ms MS]
+//                      [--window N] [--output-covariances F] [--output-icp F] [--json F]
+//
+// Every frame is registered, none dropped (offline). The search is a coordinate descent over
+// stride, correspondence distance, iterations, convergence thresholds and keyframe policy on
+// the first N frames (default 900, 30 s), scoring the ICP-only trajectory by its relative
+// errors per metre against the encoders' (lower is better), among settings whose p95 time
+// per frame stays within the budget (default 15 ms: the Kinect's 30 Hz on one core, online).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "wheelchair_nav/core/covariance_calibration.hpp"
+#include "wheelchair_nav/core/ekf_config_reader.hpp"
+#include "wheelchair_nav/core/encoder_odometry_config_reader.hpp"
+#include "wheelchair_nav/core/icp_config_reader.hpp"
+#include "wheelchair_nav/core/offline_odometry.hpp"
+#include "wheelchair_nav/core/yaml_param_reader.hpp"
+#include "wheelchair_nav/ros/bag_run_reader.hpp"
+
+using namespace wheelchair_nav;
+
+namespace {
+
+struct Options {
+  std::string bag;
+  std::string icp_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/icp_odometry.yaml";
+  std::string ekf_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/ekf_correction.yaml";
+  std::string encoder_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/encoder_odometry.yaml";
+  std::string calibration = WHEELCHAIR_NAV_SOURCE_DIR "/config/covariances_default.yaml";
+  bool search = false;
+  size_t search_frames = 900;
+  double budget_ms = 15.0;
+  int window = 15;
+  std::string output_covariances, output_icp, json_path;
+};
+
+[[noreturn]] void usage(const char* message) {
+  if (message) std::cerr << "calibrate_from_bag: " << message << "\n";
+  std::cerr << "usage: calibrate_from_bag BAG [--icp-params F] [--ekf-params F] [--encoder-params F]\n"
+               "         [--calibration F] [--search] [--search-frames N] [--budget-ms MS] [--window N]\n"
+               "         [--output-covariances F] [--output-icp F] [--json F]\n";
+  std::exit(message ? 2 : 0);
+}
+
+Options parseOptions(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") usage(nullptr);
+    if (arg == "--search") {
+      o.search = true;
+      continue;
+    }
+    if (arg.rfind("--", 0) != 0) {
+      if (!o.bag.empty()) usage("one bag only");
+      o.bag = arg;
+      continue;
+    }
+    if (i + 1 >= argc) usage(("missing value after " + arg).c_str());
+    const std::string value = argv[++i];
+    if (arg == "--icp-params") o.icp_params = value;
+    else if (arg == "--ekf-params") o.ekf_params = value;
+    else if (arg == "--encoder-params") o.encoder_params = value;
+    else if (arg == "--calibration") o.calibration = value;
+    else if (arg == "--search-frames") o.search_frames = std::stoul(value);
+    else if (arg == "--budget-ms") o.budget_ms = std::stod(value);
+    else if (arg == "--window") o.window = std::stoi(value);
+    else if (arg == "--output-covariances") o.output_covariances = value;
+    else if (arg == "--output-icp") o.output_icp = value;
+    else if (arg == "--json") o.json_path = value;
+    else usage(("unknown option " + arg).c_str());
+  }
+  if (o.bag.empty()) usage("no bag given");
+  if (o.window < 1) usage("--window must be >= 1");
+  if (!(o.budget_ms > 0.0)) usage("--budget-ms must be > 0");
+  return o;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+/// One candidate of the search: its score and cost.
+struct Trial {
+  double score = INFINITY;  ///< ICP-only relative errors / the encoders' (translation + rotation)
+  double ms_p95 = NAN;
+  double rpe_trans = NAN, rpe_rot = NAN;
+};
+
+Trial evaluateIcp(const RecordedRun& run, const EncoderOdometryConfig& enc, const IcpConfig& icp,
+                  const IncrementEkfConfig& ekf, size_t frames) {
+  Trial t;
+  OfflineOdometryOptions options;
+  options.max_frames = frames;
+  const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, options);
+  t.ms_p95 = percentile(r.icp_ms, 0.95);
+  const OfflineEvaluation e = evaluateOffline(run, r);
+  t.rpe_trans = e.icp_only.rpe_trans_per_m;
+  t.rpe_rot = e.icp_only.rpe_rot_deg_per_m;
+  t.score = e.icp_only.rpe_trans_per_m / e.encoder.rpe_trans_per_m + e.icp_only.rpe_rot_deg_per_m / e.encoder.rpe_rot_deg_per_m;
+  if (!std::isfinite(t.score)) t.score = INFINITY;
+  return t;
+}
+
+/// One searched parameter: its name in icp_odometry.yaml, the values tried, and how to set it.
+struct Dimension {
+  std::string name;
+  std::vector<double> values;
+  std::function<void(IcpConfig&, double)> set;
+  std::function<double(const IcpConfig&)> get;
+};
+
+std::vector<Dimension> searchDimensions() {
+  return {
+      {"stride", {2, 3, 4, 6}, [](IcpConfig& c, double v) { c.preprocess.stride = static_cast<int>(v); },
+       [](const IcpConfig& c) { return double(c.preprocess.stride); }},
+      {"max_correspondence_distance", {0.05, 0.1, 0.2}, [](IcpConfig& c, double v) { c.max_correspondence_distance_m = v; },
+       [](const IcpConfig& c) { return c.max_correspondence_distance_m; }},
+      {"max_iterations", {8, 15, 25}, [](IcpConfig& c, double v) { c.max_iterations = static_cast<int>(v); },
+       [](const IcpConfig& c) { return double(c.max_iterations); }},
+      {"convergence_translation", {1e-5, 1e-4, 1e-3}, [](IcpConfig& c, double v) { c.convergence_translation_m = v; c.convergence_rotation_rad = v; },
+       [](const IcpConfig& c) { return c.convergence_translation_m; }},
+      {"keyframe_distance", {0.1, 0.15, 0.3}, [](IcpConfig& c, double v) { c.keyframe_distance_m = v; },
+       [](const IcpConfig& c) { return c.keyframe_distance_m; }},
+      {"keyframe_angle_deg", {5, 8, 15}, [](IcpConfig& c, double v) { c.keyframe_angle_deg = v; },
+       [](const IcpConfig& c) { return c.keyframe_angle_deg; }},
+  };
+}
+
+IcpConfig searchIcp(const RecordedRun& run, const EncoderOdometryConfig& enc, IcpConfig best,
+                    const IncrementEkfConfig& ekf, const Options& o, std::ostream& log) {
+  Trial best_trial = evaluateIcp(run, enc, best, ekf, o.search_frames);
+  log << "search on " << std::min(o.search_frames, run.frames.size()) << " frames, budget p95 <= " << o.budget_ms
+      << " ms; start: score " << best_trial.score << ", p95 " << best_trial.ms_p95 << " ms\n";
+  for (const Dimension& d : searchDimensions()) {
+    const double current = d.get(best);
+    for (double v : d.values) {
+      if (v == current) continue;
+      IcpConfig candidate = best;
+      d.set(candidate, v);
+      if (!candidate.validate().empty()) continue;
+      const Trial t = evaluateIcp(run, enc, candidate, ekf, o.search_frames);
+      const bool within = t.ms_p95 <= o.budget_ms;
+      const bool better = within && t.score < best_trial.score;
+      char line[200];
+      std::snprintf(line, sizeof line, "  %-28s %-8g score %.4f (rpe %.4f m/m, %.3f deg/m), p95 %5.1f ms%s\n",
+                    d.name.c_str(), v, t.score, t.rpe_trans, t.rpe_rot, t.ms_p95,
+                    better ? "  <- best" : (within ? "" : "  (over budget)"));
+      log << line;
+      if (better) {
+        best = candidate;
+        best_trial = t;
+      }
+    }
+  }
+  return best;
+}
+
+void writeIcpYaml(const std::string& path, const IcpConfig& c, const std::string& source) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << "# ICP odometry parameters from calibrate_from_bag (" << source << ").\n"
+    << "# Load after config/icp_odometry.yaml (launch arg icp_params) to override its registration keys.\n"
+    << "method: " << toString(c.method) << "\n"
+    << "min_range: " << c.preprocess.min_range_m << "\nmax_range: " << c.preprocess.max_range_m << "\n"
+    << "downsample: " << toString(c.preprocess.downsample) << "\nstride: " << c.preprocess.stride << "\n"
+    << "voxel_size: " << c.preprocess.voxel_size_m << "\ncompute_normals: " << (c.preprocess.compute_normals ? "true" : "false") << "\n"
+    << "max_iterations: " << c.max_iterations << "\nmax_correspondence_distance: " << c.max_correspondence_distance_m << "\n"
+    << "transformation_epsilon: " << c.transformation_epsilon << "\n"
+    << "convergence_translation: " << c.convergence_translation_m << "\nconvergence_rotation: " << c.convergence_rotation_rad << "\n"
+    << "min_inlier_ratio: " << c.min_inlier_ratio << "\nmin_correspondences: " << c.min_correspondences << "\n"
+    << "target: " << toString(c.target) << "\nkeyframe_distance: " << c.keyframe_distance_m << "\n"
+    << "keyframe_angle_deg: " << c.keyframe_angle_deg << "\n";
+}
+
+std::string describe(const char* name, const TrajectoryErrors& e) {
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-12s final %.3f m (%.2f %%), heading %.2f deg (%.2f %%), RPE %.4f m/m %.3f deg/m\n",
+                name, e.final_pos_err_m, e.pos_err_pct, e.heading_err_deg, e.heading_err_pct, e.rpe_trans_per_m,
+                e.rpe_rot_deg_per_m);
+  return line;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parseOptions(argc, argv);
+  try {
+    const EncoderOdometryConfig enc = readEncoderOdometryConfig(YamlParamReader(o.encoder_params));
+    IcpConfig icp = readIcpConfig(YamlParamReader(o.icp_params));
+    const IncrementEkfConfig ekf = readIncrementEkfConfig(YamlParamReader(o.ekf_params), nullptr, o.calibration);
+    std::cout << "reading " << o.bag << " ...\n";
+    const RecordedRun run = readBagRun(o.bag);
+    if (run.truth.size() < 2) throw std::runtime_error(o.bag + ": no ground truth: nothing to calibrate against");
+    std::cout << "  " << run.encoders.size() << " encoder readings, " << run.frames.size() << " depth frames "
+              << run.intrinsics.width << "x" << run.intrinsics.height << ", " << run.truth.size() << " truth poses\n";
+
+    if (o.search) icp = searchIcp(run, enc, icp, ekf, o, std::cout);
+
+    const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf);
+    const OfflineEvaluation e = evaluateOffline(run, r);
+    std::cout << "all " << r.frames << " frames, " << r.registered << " registered, " << r.fused_icp
+              << " fused; ICP p50 " << percentile(r.icp_ms, 0.5) << " ms, p95 " << percentile(r.icp_ms, 0.95) << " ms\n"
+              << describe("encoder", e.encoder) << describe("ICP alone", e.icp_only) << describe("ICP-updated", e.fused);
+
+    CovarianceCalibrationOptions copt;
+    copt.motion_rule = ekf.motion_rule;
+    copt.include_bias = true;
+    copt.window = o.window;
+    const CovarianceCalibration cal = calibrateMotionCovariances(r.samples, copt);
+    std::cout << "covariances from " << r.samples.size() << " increments in windows of " << o.window << ": "
+              << cal.encoder_translation.samples << " / " << cal.encoder_rotation.samples << " encoder, "
+              << cal.icp_translation.samples << " / " << cal.icp_rotation.samples << " ICP (translation / rotation)\n";
+    const auto sigma = [](const Matrix6d& m, int i) { return std::sqrt(m(i, i)); };
+    const MotionCovariances& c = cal.covariances;
+    std::printf("  sigma per increment: encoder yaw %.2f mrad (translating) %.2f mrad (turning); ICP yaw %.2f / %.2f mrad,"
+                " ICP x %.2f / %.2f mm\n",
+                1e3 * sigma(c.encoder_translation, kIncYaw), 1e3 * sigma(c.encoder_rotation, kIncYaw),
+                1e3 * sigma(c.icp_translation, kIncYaw), 1e3 * sigma(c.icp_rotation, kIncYaw),
+                1e3 * sigma(c.icp_translation, kIncX), 1e3 * sigma(c.icp_rotation, kIncX));
+    char stamp[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%d", std::gmtime(&now));
+    const std::string source = std::string("bag ") + o.bag + ", " + stamp + ", window " + std::to_string(o.window);
+    if (!o.output_covariances.empty()) {
+      CovarianceMetadata meta;
+      meta["source"] = "calibrate_from_bag: " + source;
+      saveMotionCovariancesYaml(o.output_covariances, c, meta);
+      std::cout << "wrote " << o.output_covariances << "\n";
+    }
+    if (!o.output_icp.empty()) {
+      writeIcpYaml(o.output_icp, icp, source);
+      std::cout << "wrote " << o.output_icp << "\n";
+    }
+    if (!o.json_path.empty()) {
+      std::ofstream j(o.json_path);
+      j << "{\"frames\": " << r.frames << ", \"registered\": " << r.registered << ", \"fused\": " << r.fused_icp
+        << ", \"icp\": {\"ms_p50\": " << percentile(r.icp_ms, 0.5) << ", \"ms_p95\": " << percentile(r.icp_ms, 0.95) << "}"
+        << ", \"encoder\": {\"final_pos_err_m\": " << e.encoder.final_pos_err_m << ", \"heading_err_deg\": " << e.encoder.heading_err_deg << "}"
+        << ", \"icp_only\": {\"final_pos_err_m\": " << e.icp_only.final_pos_err_m << ", \"heading_err_deg\": " << e.icp_only.heading_err_deg << "}"
+        << ", \"fused\": {\"final_pos_err_m\": " << e.fused.final_pos_err_m << ", \"heading_err_deg\": " << e.fused.heading_err_deg << "}}\n";
+    }
+  } catch (const std::exception& ex) {
+    std::cerr << "calibrate_from_bag: " << ex.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
