@@ -1,5 +1,6 @@
-# Increment EKF (paper eqs. 5-8). The four covariance matrices come from the offline
-# calibration (calibration_file); these are the gates and frames.
+# Increment EKF (paper eqs. 5-8): the gates and frames. The four covariance matrices come from
+# calibration_file, set by ekf_correction.launch's `calibration` arg (default
+# config/covariances_calibrated.yaml, written by `./wheelchair calibrate`).
 measurement_covariance: calibrated   # calibrated | registration | max
 registration_covariance_scale: 1.0
 min_inlier_ratio: 0.3

@@ -15,9 +15,10 @@
   <arg name="scheme" default="encoder"/>
   <arg name="fused" default="$(eval scheme == 'fused')"/>
   <arg name="mode" default="online"/>
-  <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_default.yaml"/>
-  <arg name="icp_method" default="organized_point_to_plane"/>
-  <arg name="icp_target" default="keyframe"/>
+  <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_calibrated.yaml"/>
+  <arg name="icp_calibrated" default="$(find wheelchair_nav)/config/icp_calibrated.yaml"/>
+  <arg name="icp_method" default="" doc="empty: from the ICP parameter files"/>
+  <arg name="icp_target" default="" doc="empty: from the ICP parameter files"/>
   <arg name="rate" default="$(eval 5 if not fused else (1.0 if mode == 'online' else 3.0))"
        doc="real-time factor; online ICP needs 1.0"/>
   <arg name="output_dir" default=""/>
@@ -44,6 +45,7 @@
   <group if="$(arg fused)">
     <include file="$(find wheelchair_nav)/launch/icp_odometry.launch">
       <arg name="manager" value="$(arg manager)"/>
+      <arg name="calibrated" value="$(arg icp_calibrated)"/>
       <arg name="method" value="$(arg icp_method)"/>
       <arg name="target" value="$(arg icp_target)"/>
     </include>

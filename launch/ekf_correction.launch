@@ -2,7 +2,7 @@
 <launch>
   <arg name="manager" default="wheelchair_nav_manager"/>
   <arg name="config" default="$(find wheelchair_nav)/config/ekf_correction.yaml"/>
-  <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_default.yaml" doc="covariance YAML (the offline calibration writes one)"/>
+  <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_calibrated.yaml" doc="the four covariance matrices (calibrate_from_bag writes them)"/>
   <node pkg="nodelet" type="nodelet" name="ekf_correction" args="load wheelchair_nav/ekf_correction $(arg manager)" output="screen">
     <rosparam command="load" file="$(arg config)"/>
     <param name="calibration_file" value="$(arg calibration)"/>

@@ -1,10 +1,13 @@
 #!/usr/bin/python3
 """./wheelchair demo: the paper's experiments that exist so far, headless.
 
-Today: the uncalibrated platform's encoder-only drift over one 2 x 2 m square loop
-(paper V-A/B), UMBmark style (CW and CCW separately), seeds 1-5, beside the paper's figures;
-and the depth-rendering cost of the simulated Kinect. Writes results/summary.json, the
-per-run trajectories and Fig. 6/7-style plots under results/.
+1. The uncalibrated platform's encoder-only drift over one 2 x 2 m square loop (paper V-A/B),
+   UMBmark style (CW and CCW separately), seeds 1-5, beside the paper's figures.
+2. Encoder-only vs ICP-updated odometry over 5 CCW loops, seeds 1-5, offline (lockstep: every
+   frame registered) and online (real time, frames dropped when late), beside the paper's
+   15x / 13x offline and 4x online (paper V-B).
+3. The depth-rendering cost of the simulated Kinect.
+Writes results/summary.json, the per-run trajectories and Fig. 6/7-style plots under results/.
 """
 import argparse
 import json
@@ -18,7 +21,9 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import wheelchair_bench as wb  # noqa: E402
 from bench_square import run_square  # noqa: E402
 
-PAPER = {"encoder": {"pos_err_pct": 10.0, "heading_err_pct": 7.5, "final_pos_err_m": 0.8, "heading_err_deg": 27.0}}
+PAPER = {"encoder": {"pos_err_pct": 10.0, "heading_err_pct": 7.5, "final_pos_err_m": 0.8, "heading_err_deg": 27.0},
+         # ICP-updated odometry's improvement over encoder-only (paper V-B)
+         "offline": {"position": 15.0, "heading": 13.0}, "online": {"position": 4.0, "heading": 4.0}}
 KEYS = ["final_pos_err_m", "pos_err_pct", "heading_err_deg", "heading_err_pct", "ate_rmse_m"]
 
 
@@ -27,11 +32,70 @@ def median_of(runs, estimate, key):
     return statistics.median(values) if values else None
 
 
+def run_icp_updated(results, loops, seeds, modes):
+    """Encoder-only control, both estimates evaluated against truth, per mode: the medians."""
+    out = {}
+    for mode in modes:
+        print(f"\nEncoder-only vs ICP-updated odometry, {loops} CCW loops, {mode}, seeds 1-{seeds} (paper V-B)")
+        runs = []
+        for seed in range(1, seeds + 1):
+            figures, run_dir = run_square(results, loops, seed, "ccw", mode=mode, plots=(seed == 1))
+            if figures is None or "fused" not in figures:
+                print(f"  seed {seed}: FAILED (see {run_dir}/roslaunch.log)")
+                continue
+            e, f, imp = figures["encoder"], figures["fused"], figures["improvement"]
+            print(f"  seed {seed}: encoder {e['final_pos_err_m']:.3f} m {e['heading_err_deg']:.1f} deg, "
+                  f"ICP-updated {f['final_pos_err_m']:.3f} m {f['heading_err_deg']:.2f} deg: "
+                  f"x{imp['position']:.1f} / x{imp['heading']:.1f}; frames {figures['frames_registered']} / "
+                  f"{figures['frames_received']} registered; ICP p95 {figures['icp']['ms_p95']:.1f} ms")
+            runs.append(figures)
+            if seed == 1:
+                for png in run_dir.glob("*.png"):
+                    shutil.copy(png, results / f"icp_{mode}_{png.name.replace('square_', '')}")
+        med = lambda values: statistics.median(values) if values else None  # noqa: E731
+        out[mode] = {
+            "runs": len(runs), "loops": loops, "seeds": [r["experiment"]["seed"] for r in runs],
+            "median": {
+                "encoder": {k: median_of(runs, "encoder", k) for k in KEYS},
+                "fused": {k: median_of(runs, "fused", k) for k in KEYS},
+                "improvement": {k: med([r["improvement"][k] for r in runs]) for k in ["position", "heading"]},
+                "registered_ratio": med([r["frames_registered"] / r["frames_received"] for r in runs]),
+                "icp_ms_p95": med([r["icp"]["ms_p95"] for r in runs]),
+            },
+            "per_seed": [{"seed": r["experiment"]["seed"], "improvement": r["improvement"],
+                          "registered_ratio": r["frames_registered"] / r["frames_received"]} for r in runs],
+        }
+    return out
+
+
+def print_icp_table(icp, loops):
+    print()
+    print(f"| {loops} square loops, CCW, median of seeds | encoder-only | ICP-updated | improvement (position / heading) "
+          "| frames registered | ICP ms p95 |")
+    print("|---|---|---|---|---|---|")
+    for mode in ["offline", "online"]:
+        p = PAPER[mode]
+        what = "15x / 13x" if mode == "offline" else "4x"
+        print(f"| paper, {mode} (one loop) | 10 % / 7.5 % | | {what} | | |")
+        if mode not in icp:
+            continue
+        m = icp[mode]["median"]
+        e, f = m["encoder"], m["fused"]
+        print(f"| this stack, {mode} | {wb.fmt(e['final_pos_err_m'])} m, {wb.fmt(e['heading_err_deg'], 1)} deg | "
+              f"{wb.fmt(f['final_pos_err_m'], 3)} m, {wb.fmt(f['heading_err_deg'], 2)} deg | "
+              f"x{wb.fmt(m['improvement']['position'], 1)} / x{wb.fmt(m['improvement']['heading'], 1)} "
+              f"(paper x{p['position']:.0f} / x{p['heading']:.0f}) | {wb.fmt(100 * m['registered_ratio'], 1)} % | "
+              f"{wb.fmt(m['icp_ms_p95'], 1)} |")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--results", default="results")
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--rate", type=float, default=5.0)
+    parser.add_argument("--icp-loops", type=int, default=5, help="loops of the ICP-updated runs (0: skip them)")
+    parser.add_argument("--icp-seeds", type=int, default=5)
+    parser.add_argument("--modes", default="offline,online", help="ICP-updated runs: offline, online or both")
     a = parser.parse_args()
     results = pathlib.Path(a.results)
     results.mkdir(parents=True, exist_ok=True)
@@ -60,6 +124,9 @@ def main():
             "seeds": [r["experiment"]["seed"] for r in runs],
         }
 
+    if a.icp_loops > 0:
+        summary["icp_updated"] = run_icp_updated(results, a.icp_loops, a.icp_seeds, a.modes.split(","))
+
     render_json = results / "render.json"
     render = subprocess.run([str(pathlib.Path(sys.argv[0]).resolve().parent.parent / ".ws/devel/lib/wheelchair_nav/bench_render"),
                              "--frames", "200", "--json", str(render_json)], capture_output=True, text=True)
@@ -76,12 +143,15 @@ def main():
         m = summary["square_loop"][direction]["median"]["encoder"]
         print(f"| this simulator, {direction.upper()} | {wb.fmt(m['final_pos_err_m'])} m | {wb.fmt(m['pos_err_pct'], 1)} % | "
               f"{wb.fmt(m['heading_err_deg'], 1)} deg | {wb.fmt(m['heading_err_pct'], 1)} % |")
+    if "icp_updated" in summary:
+        print_icp_table(summary["icp_updated"], a.icp_loops)
     if "render" in summary:
         r = summary["render"]
         print(f"\nKinect depth render + noise, 640 x 480: median {r['total_ms_p50']:.2f} ms, p95 {r['total_ms_p95']:.2f} ms")
     (results / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     print(f"\nwrote {results / 'summary.json'} and plots {results}/square_*_trajectory.png, square_*_errors.png")
     ok = all(summary["square_loop"][d]["runs"] == a.seeds for d in ["ccw", "cw"])
+    ok = ok and all(m["runs"] == a.icp_seeds for m in summary.get("icp_updated", {}).values())
     return 0 if ok else 1
 
 

@@ -70,9 +70,9 @@ class OfflineOdometryTest : public ::testing::Test {
  protected:
   // The shipped configuration files, as the nodelets load them.
   EncoderOdometryConfig encoder_ = readEncoderOdometryConfig(YamlParamReader(configPath("encoder_odometry.yaml")));
-  IcpConfig icp_ = readIcpConfig(YamlParamReader(configPath("icp_odometry.yaml")));
-  IncrementEkfConfig ekf_ =
-      readIncrementEkfConfig(YamlParamReader(configPath("ekf_correction.yaml")), nullptr, configPath("covariances_default.yaml"));
+  IcpConfig icp_ = readIcpConfig(YamlParamReader({configPath("icp_odometry.yaml"), configPath("icp_calibrated.yaml")}));
+  IncrementEkfConfig ekf_ = readIncrementEkfConfig(YamlParamReader(configPath("ekf_correction.yaml")), nullptr,
+                                                   configPath("covariances_calibrated.yaml"));
   const RecordedRun* run_ = &sharedRun();
 };
 

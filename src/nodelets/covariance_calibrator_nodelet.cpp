@@ -36,6 +36,7 @@ class CovarianceCalibratorNodelet : public nodelet::Nodelet {
       // The uncalibrated chair's error is mostly systematic: counting the bias in (mean squared
       // error) is what makes the filter distrust the encoders where they are wrong.
       options_.include_bias = p.get("include_bias", true);
+      options_.window = p.get("window", 15);  // increments; see CovarianceCalibrationOptions::window
       options_.motion_rule.rotation_threshold_rad_per_m =
           p.get("rotation_threshold_rad_per_m", options_.motion_rule.rotation_threshold_rad_per_m);
       options_.motion_rule.min_rotation_rad = p.get("min_rotation_rad", options_.motion_rule.min_rotation_rad);
@@ -78,6 +79,8 @@ class CovarianceCalibratorNodelet : public nodelet::Nodelet {
         c.encoder = s.encoder;
         c.icp = s.icp;
         c.icp_valid = s.icp_valid;
+        c.t0 = s.t0;
+        c.t1 = s.t1;
         c.truth = truthIncrement(truth_, s.t0, s.t1);
         samples.push_back(c);
       }

@@ -2,7 +2,7 @@
 // lowest drift against ground truth, then estimates the EKF's four covariance matrices from
 // the encoder and ICP increment errors, and writes both as YAML the nodelets load.
 //
-//   calibrate_from_bag BAG [--icp-params F] [--ekf-params F] [--encoder-params F]
+//   calibrate_from_bag BAG [--icp-params F] [--icp-calibrated F] [--ekf-params F] [--encoder-params F]
 //                      [--calibration F] [--search] [--search-frames N] [--budget-ms MS]
 //                      [--window N] [--output-covariances F] [--output-icp F] [--json F]
 //
@@ -39,7 +39,8 @@ struct Options {
   std::string icp_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/icp_odometry.yaml";
   std::string ekf_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/ekf_correction.yaml";
   std::string encoder_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/encoder_odometry.yaml";
-  std::string calibration = WHEELCHAIR_NAV_SOURCE_DIR "/config/covariances_default.yaml";
+  std::string icp_calibrated = WHEELCHAIR_NAV_SOURCE_DIR "/config/icp_calibrated.yaml";
+  std::string calibration = WHEELCHAIR_NAV_SOURCE_DIR "/config/covariances_calibrated.yaml";
   bool search = false;
   size_t search_frames = 900;
   double budget_ms = 15.0;
@@ -49,7 +50,7 @@ struct Options {
 
 [[noreturn]] void usage(const char* message) {
   if (message) std::cerr << "calibrate_from_bag: " << message << "\n";
-  std::cerr << "usage: calibrate_from_bag BAG [--icp-params F] [--ekf-params F] [--encoder-params F]\n"
+  std::cerr << "usage: calibrate_from_bag BAG [--icp-params F] [--icp-calibrated F|\"\"] [--ekf-params F] [--encoder-params F]\n"
                "         [--calibration F] [--search] [--search-frames N] [--budget-ms MS] [--window N]\n"
                "         [--output-covariances F] [--output-icp F] [--json F]\n";
   std::exit(message ? 2 : 0);
@@ -72,6 +73,7 @@ Options parseOptions(int argc, char** argv) {
     if (i + 1 >= argc) usage(("missing value after " + arg).c_str());
     const std::string value = argv[++i];
     if (arg == "--icp-params") o.icp_params = value;
+    else if (arg == "--icp-calibrated") o.icp_calibrated = value;
     else if (arg == "--ekf-params") o.ekf_params = value;
     else if (arg == "--encoder-params") o.encoder_params = value;
     else if (arg == "--calibration") o.calibration = value;
@@ -175,7 +177,7 @@ void writeIcpYaml(const std::string& path, const IcpConfig& c, const std::string
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "# ICP odometry parameters from calibrate_from_bag (" << source << ").\n"
-    << "# Load after config/icp_odometry.yaml (launch arg icp_params) to override its registration keys.\n"
+    << "# Loaded after config/icp_odometry.yaml (icp_odometry.launch arg calibrated), overriding its keys.\n"
     << "method: " << toString(c.method) << "\n"
     << "min_range: " << c.preprocess.min_range_m << "\nmax_range: " << c.preprocess.max_range_m << "\n"
     << "downsample: " << toString(c.preprocess.downsample) << "\nstride: " << c.preprocess.stride << "\n"
@@ -202,7 +204,8 @@ int main(int argc, char** argv) {
   const Options o = parseOptions(argc, argv);
   try {
     const EncoderOdometryConfig enc = readEncoderOdometryConfig(YamlParamReader(o.encoder_params));
-    IcpConfig icp = readIcpConfig(YamlParamReader(o.icp_params));
+    // As icp_odometry.launch loads them: the defaults, then the calibrated registration keys.
+    IcpConfig icp = readIcpConfig(YamlParamReader(std::vector<std::string>{o.icp_params, o.icp_calibrated}));
     const IncrementEkfConfig ekf = readIncrementEkfConfig(YamlParamReader(o.ekf_params), nullptr, o.calibration);
     std::cout << "reading " << o.bag << " ...\n";
     const RecordedRun run = readBagRun(o.bag);

@@ -1,8 +1,10 @@
 #pragma once
-// Reads a flat ROS-parameter YAML file (key: value) with the interface of ParamReader, so the
-// offline tools load the very files the nodelets get through rosparam.
+// Reads flat ROS-parameter YAML files (key: value) with the interface of ParamReader, so the
+// offline tools load the very files the nodelets get through rosparam: like a launch file's
+// successive <rosparam load>, a later file's key overrides an earlier one's.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,38 +12,56 @@ namespace wheelchair_nav {
 
 class YamlParamReader {
  public:
-  /// Throws std::runtime_error naming the file when it cannot be read or is not a map.
-  explicit YamlParamReader(const std::string& path) : path_(path) {
-    try {
-      root_ = YAML::LoadFile(path);
-    } catch (const YAML::Exception& e) {
-      throw std::runtime_error(path + ": " + e.what());
+  /// Throws std::runtime_error naming the file when one cannot be read or is not a map.
+  /// Empty paths are skipped.
+  explicit YamlParamReader(const std::vector<std::string>& paths) {
+    for (const std::string& path : paths) {
+      if (path.empty()) continue;
+      YAML::Node root;
+      try {
+        root = YAML::LoadFile(path);
+      } catch (const YAML::Exception& e) {
+        throw std::runtime_error(path + ": " + e.what());
+      }
+      if (!root.IsMap()) throw std::runtime_error(path + ": expected a map of parameters");
+      files_.push_back({path, root});
     }
-    if (!root_.IsMap()) throw std::runtime_error(path + ": expected a map of parameters");
   }
+  explicit YamlParamReader(const std::string& path) : YamlParamReader(std::vector<std::string>{path}) {}
 
   template <typename T>
   T get(const std::string& name, const T& fallback) const {
-    const YAML::Node node = root_[name];
-    if (!node) return fallback;
-    try {
-      return node.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(name, "has the wrong type");
+    for (auto file = files_.rbegin(); file != files_.rend(); ++file) {
+      const YAML::Node node = file->root[name];
+      if (!node) continue;
+      try {
+        return node.as<T>();
+      } catch (const YAML::Exception&) {
+        throw std::invalid_argument("parameter '" + name + "' has the wrong type (in " + file->path + ")");
+      }
     }
+    return fallback;
   }
 
   [[noreturn]] void fail(const std::string& name, const std::string& why) const {
-    throw std::invalid_argument("parameter '" + name + "' " + why + " (in " + path_ + ")");
+    throw std::invalid_argument("parameter '" + name + "' " + why + " (in " + paths() + ")");
   }
 
   void require(const std::string& problem) const {
-    if (!problem.empty()) throw std::invalid_argument("parameter " + problem + " (in " + path_ + ")");
+    if (!problem.empty()) throw std::invalid_argument("parameter " + problem + " (in " + paths() + ")");
   }
 
  private:
-  std::string path_;
-  YAML::Node root_;
+  struct File {
+    std::string path;
+    YAML::Node root;
+  };
+  std::string paths() const {
+    std::string out;
+    for (const File& f : files_) out += (out.empty() ? "" : " + ") + f.path;
+    return out;
+  }
+  std::vector<File> files_;
 };
 
 }  // namespace wheelchair_nav
