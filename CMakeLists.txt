@@ -23,6 +23,8 @@ find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io filters features registration kdtree search)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+find_package(octomap REQUIRED)  # OCTOMAP_INCLUDE_DIRS, OCTOMAP_LIBRARIES
+find_package(ompl REQUIRED)     # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES (Debian's omplConfig.cmake)
 
 add_message_files(FILES WheelEncoders.msg TrajectoryEvaluation.msg ControllerState.msg IcpIncrement.msg IncrementFusion.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
@@ -31,16 +33,16 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wheelchair_nav_core wheelchair_nav_nodelets
   CATKIN_DEPENDS ${ROS_COMPONENTS} message_runtime
-  DEPENDS EIGEN3 PCL)
+  DEPENDS EIGEN3 PCL OCTOMAP OMPL)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
-include_directories(SYSTEM ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+include_directories(SYSTEM ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 add_definitions(${PCL_DEFINITIONS})
 
-# ROS-free core: algorithms only (Eigen, yaml-cpp; later PCL, OMPL, OctoMap), time as seconds.
+# ROS-free core: algorithms only (Eigen, yaml-cpp, PCL, OpenCV, OctoMap, OMPL), time as seconds.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(wheelchair_nav_core ${CORE_SOURCES})
-target_link_libraries(wheelchair_nav_core yaml-cpp ${PCL_LIBRARIES} ${OpenCV_LIBRARIES})
+target_link_libraries(wheelchair_nav_core yaml-cpp ${PCL_LIBRARIES} ${OpenCV_LIBRARIES} ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES})
 target_compile_definitions(wheelchair_nav_core PUBLIC WHEELCHAIR_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Thin ROS wrappers around the core, one nodelet per file.

@@ -33,6 +33,8 @@
   <depend>libpcl-all-dev</depend>
   <depend>pcl_conversions</depend>
   <depend>libopencv-dev</depend>
+  <depend>octomap</depend>
+  <depend>ompl</depend>
 
   <build_depend>message_generation</build_depend>
   <build_export_depend>message_runtime</build_export_depend>

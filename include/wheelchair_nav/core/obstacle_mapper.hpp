@@ -1,0 +1,64 @@
+#pragma once
+// The obstacle Kinect's 3-D memory: an OctoMap occupancy octree updated with every cloud by
+// ray casting, so that space seen through becomes free again when an obstacle moves away.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace octomap {
+class OcTree;
+class Pointcloud;
+}
+
+namespace wheelchair_nav {
+
+struct ObstacleMapperConfig {
+  double resolution = 0.05;  ///< octree voxel side [m]
+  /// Rays are cast at most this far [m]: end points beyond it are not marked, the ray
+  /// only clears up to it (the Kinect's depth noise grows with z^2). <= 0: unlimited.
+  double max_range = 4.5;
+  // Sensor model (OctoMap's defaults).
+  double prob_hit = 0.7;
+  double prob_miss = 0.4;
+  double clamping_min = 0.12;
+  double clamping_max = 0.97;
+  /// OctoMap's `discretize`: end points falling in one voxel share one ray (a 640 x 480
+  /// Kinect cloud has ~10-30 points per 5 cm voxel at 1-3 m), a large speed-up for a
+  /// difference only within a voxel.
+  bool discretize = true;
+  /// Empty when valid, else "name: why".
+  std::string validate() const;
+};
+
+class ObstacleMapper {
+ public:
+  /// Throws std::invalid_argument naming the bad parameter.
+  explicit ObstacleMapper(ObstacleMapperConfig config);
+  ~ObstacleMapper();
+  ObstacleMapper(const ObstacleMapper&) = delete;
+  ObstacleMapper& operator=(const ObstacleMapper&) = delete;
+
+  /// Integrates one cloud (points and origin in the map frame): each ray from the origin
+  /// clears the voxels it crosses and marks its end voxel occupied (see max_range).
+  /// Non-finite points are skipped. Returns the number of points inserted.
+  size_t insertCloud(const std::vector<Eigen::Vector3f>& points_in_map, const Eigen::Vector3f& sensor_origin);
+  /// Same, one point per column.
+  size_t insertCloud(const Eigen::Matrix3Xf& points_in_map, const Eigen::Vector3f& sensor_origin);
+
+  /// Forgets everything seen.
+  void clear();
+
+  const octomap::OcTree& tree() const { return *tree_; }
+  octomap::OcTree& tree() { return *tree_; }
+  const ObstacleMapperConfig& config() const { return config_; }
+
+ private:
+  size_t insertBuffered(const Eigen::Vector3f& sensor_origin);
+
+  ObstacleMapperConfig config_;
+  std::unique_ptr<octomap::OcTree> tree_;
+  std::unique_ptr<octomap::Pointcloud> scan_;  ///< reused between clouds
+};
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,62 @@
+#pragma once
+// Turns A*'s staircase of cell centres into few, straight-ish legs for the rotate-translate
+// controller (paper V-C: "A-star ... combined with a path smoother"): OMPL's shortcutting,
+// then B-spline smoothing, each result kept only if it stays collision-free on the grid.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "wheelchair_nav/core/cell_traversability.hpp"
+#include "wheelchair_nav/core/grid2d.hpp"
+
+namespace wheelchair_nav {
+
+struct PathSmootherConfig {
+  CellTraversability traversability;  ///< must match the planner's
+  /// OMPL checks motions every this many cells (DiscreteMotionValidator).
+  double motion_resolution_cells = 0.5;
+  bool bspline = true;             ///< smoothBSpline after shortcutting
+  unsigned int bspline_steps = 5;  ///< smoothBSpline's maxSteps
+  /// > 0 [m]: drop vertices so that consecutive waypoints are at most this far apart along
+  /// the path (a leg that is longer stays whole) and each chord stays collision-free;
+  /// 0 keeps every vertex (B-splines leave many).
+  double waypoint_spacing = 0.0;
+  /// Step of the final dense collision check [m]; 0: a quarter cell (kPathCheckStepCells).
+  double check_step = 0.0;
+  /// Empty when valid, else "name: why".
+  std::string validate() const;
+};
+
+struct SmoothedPath {
+  enum class Stage {
+    kBSpline,   ///< shortcut + B-spline result
+    kShortcut,  ///< the B-spline result collided (or was off), the shortcut one did not
+    kInput,     ///< nothing better was collision-free (or the input itself collides)
+  };
+  std::vector<Eigen::Vector2d> waypoints;  ///< from the input's first point to its last
+  Stage stage = Stage::kInput;
+  bool input_free = false;  ///< whether the input path passed the dense check
+  double input_length = 0.0;
+  double length = 0.0;
+};
+const char* toString(SmoothedPath::Stage stage);
+
+class PathSmoother {
+ public:
+  /// Throws std::invalid_argument naming the bad parameter.
+  explicit PathSmoother(PathSmootherConfig config);
+
+  /// Smooths `path` (world coordinates, e.g. AStarResult::path) on `grid` (the inflated one
+  /// the path was planned on). The end points are kept exactly. Randomised (OMPL's
+  /// shortcutting samples): the result varies between calls, never its validity.
+  SmoothedPath smooth(const Grid2D& grid, const std::vector<Eigen::Vector2d>& path) const;
+
+  const PathSmootherConfig& config() const { return config_; }
+
+ private:
+  std::vector<Eigen::Vector2d> thinned(const Grid2D& grid, const std::vector<Eigen::Vector2d>& path) const;
+
+  PathSmootherConfig config_;
+};
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,18 @@
+#pragma once
+// The simulator world seen from above: obstacle footprints as a grid (ground truth for the
+// planners' tests and benchmarks) and the exact distance of a point to them (clearance).
+#include <Eigen/Core>
+
+#include "wheelchair_nav/core/grid2d.hpp"
+#include "wheelchair_nav/core/world.hpp"
+
+namespace wheelchair_nav {
+
+/// Marks Grid2D::kOccupied every cell whose centre lies inside (or on) a box's or cylinder's
+/// footprint, whatever its height; other cells keep their value.
+void rasterizeFootprints(const World& world, Grid2D& grid);
+
+/// Distance [m] from a point to the nearest footprint (0 inside one); +infinity without any.
+double footprintClearance(const World& world, const Eigen::Vector2d& point);
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,79 @@
+#include "wheelchair_nav/core/obstacle_mapper.hpp"
+
+#include <octomap/OcTree.h>
+#include <octomap/Pointcloud.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace wheelchair_nav {
+
+namespace {
+
+bool isProbability(double p) { return p > 0.0 && p < 1.0; }
+
+ObstacleMapperConfig validated(ObstacleMapperConfig config) {
+  const std::string why = config.validate();
+  if (!why.empty()) throw std::invalid_argument("ObstacleMapperConfig: " + why);
+  return config;
+}
+
+}  // namespace
+
+std::string ObstacleMapperConfig::validate() const {
+  std::ostringstream why;
+  if (!(resolution >= 1e-3 && resolution <= 10.0)) why << "resolution: must be in [0.001, 10] m, got " << resolution;
+  else if (std::isnan(max_range)) why << "max_range: must not be NaN";
+  else if (!(prob_hit > 0.5 && prob_hit < 1.0)) why << "prob_hit: must be in (0.5, 1), got " << prob_hit;
+  else if (!(prob_miss > 0.0 && prob_miss < 0.5)) why << "prob_miss: must be in (0, 0.5), got " << prob_miss;
+  else if (!isProbability(clamping_min)) why << "clamping_min: must be in (0, 1), got " << clamping_min;
+  else if (!(isProbability(clamping_max) && clamping_max > clamping_min))
+    why << "clamping_max: must be in (clamping_min, 1), got " << clamping_max;
+  return why.str();
+}
+
+ObstacleMapper::ObstacleMapper(ObstacleMapperConfig config)
+    : config_(validated(config)), scan_(std::make_unique<octomap::Pointcloud>()) {
+  clear();
+}
+
+ObstacleMapper::~ObstacleMapper() = default;
+
+void ObstacleMapper::clear() {
+  tree_ = std::make_unique<octomap::OcTree>(config_.resolution);
+  tree_->setProbHit(config_.prob_hit);
+  tree_->setProbMiss(config_.prob_miss);
+  tree_->setClampingThresMin(config_.clamping_min);
+  tree_->setClampingThresMax(config_.clamping_max);
+}
+
+size_t ObstacleMapper::insertCloud(const std::vector<Eigen::Vector3f>& points_in_map,
+                                   const Eigen::Vector3f& sensor_origin) {
+  scan_->clear();
+  scan_->reserve(points_in_map.size());
+  for (const Eigen::Vector3f& p : points_in_map)
+    if (p.allFinite()) scan_->push_back(p.x(), p.y(), p.z());
+  return insertBuffered(sensor_origin);
+}
+
+size_t ObstacleMapper::insertCloud(const Eigen::Matrix3Xf& points_in_map, const Eigen::Vector3f& sensor_origin) {
+  scan_->clear();
+  scan_->reserve(static_cast<size_t>(points_in_map.cols()));
+  for (Eigen::Index i = 0; i < points_in_map.cols(); ++i) {
+    const auto p = points_in_map.col(i);
+    if (p.allFinite()) scan_->push_back(p.x(), p.y(), p.z());
+  }
+  return insertBuffered(sensor_origin);
+}
+
+size_t ObstacleMapper::insertBuffered(const Eigen::Vector3f& sensor_origin) {
+  if (!sensor_origin.allFinite()) throw std::invalid_argument("ObstacleMapper::insertCloud: sensor_origin must be finite");
+  if (scan_->size() == 0) return 0;
+  const double max_range = config_.max_range > 0.0 ? config_.max_range : -1.0;
+  tree_->insertPointCloud(*scan_, octomap::point3d(sensor_origin.x(), sensor_origin.y(), sensor_origin.z()), max_range,
+                          /*lazy_eval=*/false, config_.discretize);
+  return scan_->size();
+}
+
+}  // namespace wheelchair_nav

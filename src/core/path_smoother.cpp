@@ -1,0 +1,129 @@
+#include "wheelchair_nav/core/path_smoother.hpp"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "wheelchair_nav/core/grid_path_check.hpp"
+#include "wheelchair_nav/core/grid_state_validity_checker.hpp"
+
+namespace wheelchair_nav {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+PathSmootherConfig validated(PathSmootherConfig config) {
+  const std::string why = config.validate();
+  if (!why.empty()) throw std::invalid_argument("PathSmootherConfig: " + why);
+  return config;
+}
+
+og::PathGeometric toOmpl(const ob::SpaceInformationPtr& si, const std::vector<Eigen::Vector2d>& points) {
+  og::PathGeometric path(si);
+  ob::State* state = si->allocState();
+  for (const Eigen::Vector2d& p : points) {
+    auto* xy = state->as<ob::RealVectorStateSpace::StateType>();
+    xy->values[0] = p.x();
+    xy->values[1] = p.y();
+    path.append(state);  // copies the state
+  }
+  si->freeState(state);
+  return path;
+}
+
+std::vector<Eigen::Vector2d> fromOmpl(const og::PathGeometric& path) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(path.getStateCount());
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    const auto* xy = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
+    points.emplace_back(xy->values[0], xy->values[1]);
+  }
+  return points;
+}
+
+}  // namespace
+
+const char* toString(SmoothedPath::Stage stage) {
+  switch (stage) {
+    case SmoothedPath::Stage::kBSpline: return "bspline";
+    case SmoothedPath::Stage::kShortcut: return "shortcut";
+    case SmoothedPath::Stage::kInput: return "input";
+  }
+  return "unknown";
+}
+
+std::string PathSmootherConfig::validate() const {
+  const std::string rule = traversability.validate();
+  if (!rule.empty()) return "traversability." + rule;
+  std::ostringstream why;
+  if (!(motion_resolution_cells > 0.0 && motion_resolution_cells <= 10.0))
+    why << "motion_resolution_cells: must be in (0, 10], got " << motion_resolution_cells;
+  else if (bspline_steps > 100) why << "bspline_steps: must be <= 100, got " << bspline_steps;
+  else if (!(waypoint_spacing >= 0.0 && std::isfinite(waypoint_spacing)))
+    why << "waypoint_spacing: must be >= 0 and finite, got " << waypoint_spacing;
+  else if (!(check_step >= 0.0 && std::isfinite(check_step))) why << "check_step: must be >= 0, got " << check_step;
+  return why.str();
+}
+
+PathSmoother::PathSmoother(PathSmootherConfig config) : config_(validated(config)) {}
+
+SmoothedPath PathSmoother::smooth(const Grid2D& grid, const std::vector<Eigen::Vector2d>& path) const {
+  SmoothedPath result;
+  result.waypoints = path;
+  result.input_length = result.length = pathLength(path);
+  const CellTraversability& rule = config_.traversability;
+  result.input_free = pathIsFree(grid, rule, path, config_.check_step);
+  if (!result.input_free || path.size() < 3) return result;  // nothing to shorten, or nothing safe to start from
+
+  const ob::SpaceInformationPtr si = makeGridSpaceInformation(grid, rule, config_.motion_resolution_cells);
+  og::PathSimplifier simplifier(si);
+  og::PathGeometric omplPath = toOmpl(si, path);
+  simplifier.reduceVertices(omplPath);
+  simplifier.shortcutPath(omplPath);
+  const std::vector<Eigen::Vector2d> shortcut = fromOmpl(omplPath);
+  // OMPL checks motions at its own resolution; the dense check is the final word.
+  const bool shortcut_free = pathIsFree(grid, rule, shortcut, config_.check_step);
+  if (shortcut_free) {
+    result.waypoints = shortcut;
+    result.stage = SmoothedPath::Stage::kShortcut;
+  }
+  if (config_.bspline && shortcut_free) {
+    simplifier.smoothBSpline(omplPath, config_.bspline_steps);
+    std::vector<Eigen::Vector2d> spline = fromOmpl(omplPath);
+    if (pathIsFree(grid, rule, spline, config_.check_step) && pathLength(spline) <= pathLength(shortcut) + 1e-9) {
+      result.waypoints = std::move(spline);
+      result.stage = SmoothedPath::Stage::kBSpline;
+    }
+  }
+  if (config_.waypoint_spacing > 0.0) result.waypoints = thinned(grid, result.waypoints);
+  result.length = pathLength(result.waypoints);
+  return result;
+}
+
+std::vector<Eigen::Vector2d> PathSmoother::thinned(const Grid2D& grid, const std::vector<Eigen::Vector2d>& path) const {
+  if (path.size() < 3) return path;
+  std::vector<Eigen::Vector2d> kept{path.front()};
+  size_t anchor = 0;
+  while (anchor + 1 < path.size()) {
+    // Farthest vertex within the spacing (along the path) whose chord from the anchor is free;
+    // the next vertex always qualifies: its chord is a leg of the (free) path.
+    size_t best = anchor + 1;
+    double along = (path[anchor + 1] - path[anchor]).norm();
+    for (size_t j = anchor + 2; j < path.size(); ++j) {
+      along += (path[j] - path[j - 1]).norm();
+      if (along > config_.waypoint_spacing) break;
+      if (segmentIsFree(grid, config_.traversability, path[anchor], path[j], config_.check_step)) best = j;
+    }
+    kept.push_back(path[best]);
+    anchor = best;
+  }
+  return kept;
+}
+
+}  // namespace wheelchair_nav
