@@ -10,6 +10,10 @@ namespace wheelchair_nav {
 namespace {
 
 constexpr float kSqrt2 = 1.41421356237f;
+// Weight of h in f: among the many equal-cost paths of open space, prefer the cells nearer
+// the goal instead of flooding the whole parallelogram between start and goal (float
+// rounding defeats exact ties). Costs stay within 1e-5 of optimal (relative).
+constexpr float kTieBreak = 1.0f + 1e-5f;
 
 /// Octile distance: the exact cost between two cells on an obstacle-free 8-connected grid.
 float octile(int dx, int dy) {
@@ -118,7 +122,7 @@ AStarResult AStarPlanner::plan(const Grid2D& grid, const Eigen::Vector2d& start,
       g_[next] = g_next;
       parent_[next] = current;
       const float h = octile(gx - nx, gy - ny);
-      heap_.push_back({g_next + h, h, next});
+      heap_.push_back({g_next + h * kTieBreak, h, next});
       std::push_heap(heap_.begin(), heap_.end(), heap_order);
     }
   }

@@ -4,6 +4,8 @@
 
 #include <memory>
 
+#include "wheelchair_nav/core/grid_motion_validator.hpp"
+
 namespace wheelchair_nav {
 
 namespace ob = ompl::base;
@@ -18,7 +20,7 @@ bool GridStateValidityChecker::isValid(const ob::State* state) const {
 }
 
 ob::SpaceInformationPtr makeGridSpaceInformation(const Grid2D& grid, const CellTraversability& rule,
-                                                 double motion_resolution_cells) {
+                                                 GridMotionCheck motion_check, double motion_resolution_cells) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   const Eigen::Vector2d max = grid.maxCorner();
@@ -31,6 +33,8 @@ ob::SpaceInformationPtr makeGridSpaceInformation(const Grid2D& grid, const CellT
   si->setStateValidityChecker(std::make_shared<GridStateValidityChecker>(si, grid, rule));
   // OMPL's resolution is a fraction of the space's extent (its diagonal here).
   si->setStateValidityCheckingResolution(motion_resolution_cells * grid.resolution / space->getMaximumExtent());
+  if (motion_check == GridMotionCheck::kExact)
+    si->setMotionValidator(std::make_shared<GridMotionValidator>(si, grid, rule, motion_resolution_cells));
   si->setup();
   return si;
 }

@@ -67,7 +67,6 @@ std::string PathSmootherConfig::validate() const {
   else if (bspline_steps > 100) why << "bspline_steps: must be <= 100, got " << bspline_steps;
   else if (!(waypoint_spacing >= 0.0 && std::isfinite(waypoint_spacing)))
     why << "waypoint_spacing: must be >= 0 and finite, got " << waypoint_spacing;
-  else if (!(check_step >= 0.0 && std::isfinite(check_step))) why << "check_step: must be >= 0, got " << check_step;
   return why.str();
 }
 
@@ -78,17 +77,17 @@ SmoothedPath PathSmoother::smooth(const Grid2D& grid, const std::vector<Eigen::V
   result.waypoints = path;
   result.input_length = result.length = pathLength(path);
   const CellTraversability& rule = config_.traversability;
-  result.input_free = pathIsFree(grid, rule, path, config_.check_step);
+  result.input_free = pathIsFree(grid, rule, path);
   if (!result.input_free || path.size() < 3) return result;  // nothing to shorten, or nothing safe to start from
 
-  const ob::SpaceInformationPtr si = makeGridSpaceInformation(grid, rule, config_.motion_resolution_cells);
+  const ob::SpaceInformationPtr si = makeGridSpaceInformation(grid, rule, config_.motion_check, config_.motion_resolution_cells);
   og::PathSimplifier simplifier(si);
   og::PathGeometric omplPath = toOmpl(si, path);
   simplifier.reduceVertices(omplPath);
   simplifier.shortcutPath(omplPath);
   const std::vector<Eigen::Vector2d> shortcut = fromOmpl(omplPath);
-  // OMPL checks motions at its own resolution; the dense check is the final word.
-  const bool shortcut_free = pathIsFree(grid, rule, shortcut, config_.check_step);
+  // The grid check is the final word (OMPL's may be the sampled one).
+  const bool shortcut_free = pathIsFree(grid, rule, shortcut);
   if (shortcut_free) {
     result.waypoints = shortcut;
     result.stage = SmoothedPath::Stage::kShortcut;
@@ -96,7 +95,7 @@ SmoothedPath PathSmoother::smooth(const Grid2D& grid, const std::vector<Eigen::V
   if (config_.bspline && shortcut_free) {
     simplifier.smoothBSpline(omplPath, config_.bspline_steps);
     std::vector<Eigen::Vector2d> spline = fromOmpl(omplPath);
-    if (pathIsFree(grid, rule, spline, config_.check_step) && pathLength(spline) <= pathLength(shortcut) + 1e-9) {
+    if (pathIsFree(grid, rule, spline) && pathLength(spline) <= pathLength(shortcut) + 1e-9) {
       result.waypoints = std::move(spline);
       result.stage = SmoothedPath::Stage::kBSpline;
     }
@@ -118,7 +117,7 @@ std::vector<Eigen::Vector2d> PathSmoother::thinned(const Grid2D& grid, const std
     for (size_t j = anchor + 2; j < path.size(); ++j) {
       along += (path[j] - path[j - 1]).norm();
       if (along > config_.waypoint_spacing) break;
-      if (segmentIsFree(grid, config_.traversability, path[anchor], path[j], config_.check_step)) best = j;
+      if (segmentIsFree(grid, config_.traversability, path[anchor], path[j])) best = j;
     }
     kept.push_back(path[best]);
     anchor = best;

@@ -14,6 +14,7 @@
 
 #include "wheelchair_nav/core/grid_state_validity_checker.hpp"
 
+
 namespace wheelchair_nav {
 
 namespace ob = ompl::base;
@@ -59,7 +60,7 @@ RrtStarResult RrtStarPlanner::plan(const Grid2D& grid, const Eigen::Vector2d& st
     return result;
   }
 
-  const ob::SpaceInformationPtr si = makeGridSpaceInformation(grid, rule, config_.motion_resolution_cells);
+  const ob::SpaceInformationPtr si = makeGridSpaceInformation(grid, rule, config_.motion_check, config_.motion_resolution_cells);
   og::SimpleSetup setup(si);
   ob::ScopedState<ob::RealVectorStateSpace> start_state(si->getStateSpace()), goal_state(si->getStateSpace());
   start_state[0] = start.x();

@@ -1,6 +1,11 @@
 #pragma once
-// Collision checks of straight segments and polylines on a grid by dense sampling: the
-// final, planner-independent word on whether a path may be driven.
+// Collision checks of straight segments and polylines on a grid: the final,
+// planner-independent word on whether a path may be driven.
+//
+// Exact rather than sampled: a segment is free when every cell it touches is free, corners
+// and borders included (within 1e-9 cell), so that no sample of it, however dense, can land
+// on a blocked cell. A step between two diagonal cell centres therefore needs the two cells
+// beside the shared corner free, exactly A*'s no-corner-cutting rule.
 #include <Eigen/Core>
 #include <vector>
 
@@ -9,19 +14,12 @@
 
 namespace wheelchair_nav {
 
-/// Default sampling step of the checks as a fraction of the grid resolution: a quarter cell
-/// cannot step over a cell (a segment crosses a cell's corner region over at least ~0 length,
-/// so this is dense, not exact; corners grazed by less than a quarter cell may be missed).
-constexpr double kPathCheckStepCells = 0.25;
-
-/// Every sample a, a + step * d, ..., b (both ends included) lies on a free cell.
-/// step <= 0 uses kPathCheckStepCells * grid.resolution.
+/// Every cell the closed segment [a, b] touches is on the map and free.
 bool segmentIsFree(const Grid2D& grid, const CellTraversability& rule, const Eigen::Vector2d& a,
-                   const Eigen::Vector2d& b, double step = 0.0);
+                   const Eigen::Vector2d& b);
 
 /// segmentIsFree for every consecutive pair; a single point is checked alone; empty -> false.
-bool pathIsFree(const Grid2D& grid, const CellTraversability& rule, const std::vector<Eigen::Vector2d>& path,
-                double step = 0.0);
+bool pathIsFree(const Grid2D& grid, const CellTraversability& rule, const std::vector<Eigen::Vector2d>& path);
 
 /// Sum of segment lengths [m].
 double pathLength(const std::vector<Eigen::Vector2d>& path);

@@ -1,11 +1,12 @@
 #pragma once
 // The inflated grid as OMPL sees it: a 2-D real-vector space bounded by the grid, a state is
-// valid on a free cell, motions are checked every half cell (DiscreteMotionValidator).
+// valid on a free cell.
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 
 #include "wheelchair_nav/core/cell_traversability.hpp"
 #include "wheelchair_nav/core/grid2d.hpp"
+#include "wheelchair_nav/core/grid_motion_check.hpp"
 
 namespace wheelchair_nav {
 
@@ -21,10 +22,12 @@ class GridStateValidityChecker : public ompl::base::StateValidityChecker {
   CellTraversability rule_;
 };
 
-/// A set-up SpaceInformation on RealVectorStateSpace(2) with the grid's bounds and a
-/// GridStateValidityChecker; motions are checked at motion_resolution_cells * resolution.
+/// A set-up SpaceInformation on RealVectorStateSpace(2) with the grid's bounds, a
+/// GridStateValidityChecker and the chosen motion check (its resolution, also OMPL's state
+/// checking resolution, is motion_resolution_cells * grid.resolution).
 /// References `grid`: it must outlive the result.
 ompl::base::SpaceInformationPtr makeGridSpaceInformation(const Grid2D& grid, const CellTraversability& rule,
+                                                         GridMotionCheck motion_check = GridMotionCheck::kExact,
                                                          double motion_resolution_cells = 0.5);
 
 }  // namespace wheelchair_nav

@@ -1,19 +1,23 @@
 #pragma once
 // Turns A*'s staircase of cell centres into few, straight-ish legs for the rotate-translate
 // controller (paper V-C: "A-star ... combined with a path smoother"): OMPL's shortcutting,
-// then B-spline smoothing, each result kept only if it stays collision-free on the grid.
+// then B-spline smoothing, each result kept only if every segment passes the exact grid
+// check (segmentIsFree: every touched cell free), else the previous stage's result.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
 #include "wheelchair_nav/core/cell_traversability.hpp"
 #include "wheelchair_nav/core/grid2d.hpp"
+#include "wheelchair_nav/core/grid_motion_check.hpp"
 
 namespace wheelchair_nav {
 
 struct PathSmootherConfig {
   CellTraversability traversability;  ///< must match the planner's
-  /// OMPL checks motions every this many cells (DiscreteMotionValidator).
+  /// How OMPL checks shortcuts: exactly (the final check's rule, default) or sampled every
+  /// motion_resolution_cells.
+  GridMotionCheck motion_check = GridMotionCheck::kExact;
   double motion_resolution_cells = 0.5;
   bool bspline = true;             ///< smoothBSpline after shortcutting
   unsigned int bspline_steps = 5;  ///< smoothBSpline's maxSteps
@@ -21,8 +25,6 @@ struct PathSmootherConfig {
   /// the path (a leg that is longer stays whole) and each chord stays collision-free;
   /// 0 keeps every vertex (B-splines leave many).
   double waypoint_spacing = 0.0;
-  /// Step of the final dense collision check [m]; 0: a quarter cell (kPathCheckStepCells).
-  double check_step = 0.0;
   /// Empty when valid, else "name: why".
   std::string validate() const;
 };
@@ -30,12 +32,12 @@ struct PathSmootherConfig {
 struct SmoothedPath {
   enum class Stage {
     kBSpline,   ///< shortcut + B-spline result
-    kShortcut,  ///< the B-spline result collided (or was off), the shortcut one did not
+    kShortcut,  ///< the B-spline result collided (or was off or longer), the shortcut one did not
     kInput,     ///< nothing better was collision-free (or the input itself collides)
   };
   std::vector<Eigen::Vector2d> waypoints;  ///< from the input's first point to its last
   Stage stage = Stage::kInput;
-  bool input_free = false;  ///< whether the input path passed the dense check
+  bool input_free = false;  ///< whether the input path passed the grid check
   double input_length = 0.0;
   double length = 0.0;
 };

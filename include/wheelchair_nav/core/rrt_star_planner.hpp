@@ -7,6 +7,7 @@
 
 #include "wheelchair_nav/core/cell_traversability.hpp"
 #include "wheelchair_nav/core/grid2d.hpp"
+#include "wheelchair_nav/core/grid_motion_check.hpp"
 #include "wheelchair_nav/core/plan_status.hpp"
 
 namespace wheelchair_nav {
@@ -16,7 +17,8 @@ struct RrtStarConfig {
   double time_limit = 0.2;  ///< s of planning; RRT* uses all of it to shorten its path
   double range = 0.0;       ///< m, longest tree edge; 0: OMPL's default (a fifth of the grid's diagonal)
   double goal_bias = 0.05;  ///< fraction of samples drawn at the goal
-  double motion_resolution_cells = 0.5;  ///< motion checks every this many cells
+  GridMotionCheck motion_check = GridMotionCheck::kExact;  ///< as PathSmootherConfig
+  double motion_resolution_cells = 0.5;
   /// Empty when valid, else "name: why".
   std::string validate() const;
 };
