@@ -4,6 +4,7 @@
 #include <octomap/Pointcloud.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -41,6 +42,7 @@ ObstacleMapper::ObstacleMapper(ObstacleMapperConfig config)
 ObstacleMapper::~ObstacleMapper() = default;
 
 void ObstacleMapper::clear() {
+  last_bounds_.setEmpty();
   tree_ = std::make_unique<octomap::OcTree>(config_.resolution);
   tree_->setProbHit(config_.prob_hit);
   tree_->setProbMiss(config_.prob_miss);
@@ -69,8 +71,21 @@ size_t ObstacleMapper::insertCloud(const Eigen::Matrix3Xf& points_in_map, const 
 
 size_t ObstacleMapper::insertBuffered(const Eigen::Vector3f& sensor_origin) {
   if (!sensor_origin.allFinite()) throw std::invalid_argument("ObstacleMapper::insertCloud: sensor_origin must be finite");
+  last_bounds_.setEmpty();
   if (scan_->size() == 0) return 0;
   const double max_range = config_.max_range > 0.0 ? config_.max_range : -1.0;
+  last_bounds_.extend(sensor_origin);
+  const float range = static_cast<float>(max_range);
+  const float range2 = range > 0.0f ? range * range : std::numeric_limits<float>::infinity();
+  for (const octomap::point3d& p : *scan_) {
+    Eigen::Vector3f end(p.x(), p.y(), p.z());
+    const float distance2 = (end - sensor_origin).squaredNorm();
+    if (distance2 > range2) end = sensor_origin + (end - sensor_origin) * (range / std::sqrt(distance2));
+    last_bounds_.extend(end);
+  }
+  const float pad = static_cast<float>(config_.resolution);
+  last_bounds_.min().array() -= pad;
+  last_bounds_.max().array() += pad;
   tree_->insertPointCloud(*scan_, octomap::point3d(sensor_origin.x(), sensor_origin.y(), sensor_origin.z()), max_range,
                           /*lazy_eval=*/false, config_.discretize);
   return scan_->size();

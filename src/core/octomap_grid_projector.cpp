@@ -51,30 +51,32 @@ OctomapGridProjector::OctomapGridProjector(GridProjectionConfig config)
 Grid2D OctomapGridProjector::projectOccupancy(const octomap::OcTree& tree, const Eigen::Vector2d& min,
                                               const Eigen::Vector2d& max) const {
   Grid2D grid = Grid2D::covering(min, max, config_.resolution, Grid2D::kUnknown);
-  if (tree.size() == 0) return grid;
+  projectCells(tree, grid, Eigen::Vector2i(0, 0), Eigen::Vector2i(grid.width - 1, grid.height - 1));
+  return grid;
+}
 
-  // Keys of the voxels overlapping the grid's area and the open height band.
+void OctomapGridProjector::projectCells(const octomap::OcTree& tree, Grid2D& grid, const Eigen::Vector2i& first,
+                                        const Eigen::Vector2i& last) const {
+  for (int cy = first.y(); cy <= last.y(); ++cy)
+    std::fill_n(grid.cells.begin() + grid.index(first.x(), cy), last.x() - first.x() + 1, Grid2D::kUnknown);
+  if (tree.size() == 0) return;
+
+  // Keys of the voxels overlapping the cells' area and the open height band.
   const double res = tree.getResolution();
-  const Eigen::Vector2d grid_max = grid.maxCorner();
-  const auto kx = overlappingKeys(grid.origin.x(), grid_max.x(), res);
-  const auto ky = overlappingKeys(grid.origin.y(), grid_max.y(), res);
+  const Eigen::Vector2d area_min = grid.origin + grid.resolution * first.cast<double>();
+  const Eigen::Vector2d area_max = grid.origin + grid.resolution * (last + Eigen::Vector2i(1, 1)).cast<double>();
+  const auto kx = overlappingKeys(area_min.x(), area_max.x(), res);
+  const auto ky = overlappingKeys(area_min.y(), area_max.y(), res);
   const auto kz = overlappingKeys(config_.height_min, config_.height_max, res);
-  if (kz.second < kz.first) return grid;  // a band thinner than the border tolerance
+  if (kz.second < kz.first) return;  // a band thinner than the border tolerance
   const octomap::OcTreeKey min_key(kx.first, ky.first, kz.first);
   const octomap::OcTreeKey max_key(kx.second, ky.second, kz.second);
 
-  const double inv_res = 1.0 / grid.resolution;
-  for (auto it = tree.begin_leafs_bbx(min_key, max_key), end = tree.end_leafs_bbx(); it != end; ++it) {
-    const bool occupied = tree.isNodeOccupied(*it);
-    // Cells overlapped by the leaf's footprint (leaves of a pruned tree span several voxels).
-    const double half = 0.5 * it.getSize();
-    const double x = it.getX(), y = it.getY();
-    const int x0 = std::max(0, static_cast<int>(std::floor((x - half - grid.origin.x()) * inv_res + kBorderTolerance)));
-    const int x1 = std::min(grid.width - 1,
-                            static_cast<int>(std::ceil((x + half - grid.origin.x()) * inv_res - kBorderTolerance)) - 1);
-    const int y0 = std::max(0, static_cast<int>(std::floor((y - half - grid.origin.y()) * inv_res + kBorderTolerance)));
-    const int y1 = std::min(grid.height - 1,
-                            static_cast<int>(std::ceil((y + half - grid.origin.y()) * inv_res - kBorderTolerance)) - 1);
+  const auto mark = [&](bool occupied, int x0, int x1, int y0, int y1) {
+    x0 = std::max(x0, first.x());
+    x1 = std::min(x1, last.x());
+    y0 = std::max(y0, first.y());
+    y1 = std::min(y1, last.y());
     for (int cy = y0; cy <= y1; ++cy) {
       int8_t* row = grid.cells.data() + static_cast<size_t>(cy) * grid.width;
       for (int cx = x0; cx <= x1; ++cx) {
@@ -82,8 +84,48 @@ Grid2D OctomapGridProjector::projectOccupancy(const octomap::OcTree& tree, const
         else if (row[cx] == Grid2D::kUnknown) row[cx] = Grid2D::kFree;
       }
     }
+  };
+
+  // Fast path, the usual case: cells are the octree's voxel columns, so a leaf's cells follow
+  // from its key by integer arithmetic.
+  const Eigen::Vector2d origin_voxels = grid.origin / res;
+  const bool aligned = std::abs(grid.resolution - res) <= 1e-9 * res &&
+                       (origin_voxels - origin_voxels.array().round().matrix()).cwiseAbs().maxCoeff() < 1e-6;
+  const int key_of_cell0_x = static_cast<int>(std::lround(origin_voxels.x())) + 32768;
+  const int key_of_cell0_y = static_cast<int>(std::lround(origin_voxels.y())) + 32768;
+  const unsigned tree_depth = tree.getTreeDepth();
+
+  const double inv_res = 1.0 / grid.resolution;
+  for (auto it = tree.begin_leafs_bbx(min_key, max_key), end = tree.end_leafs_bbx(); it != end; ++it) {
+    const bool occupied = tree.isNodeOccupied(*it);
+    if (aligned) {
+      // A leaf at depth d spans 2^(16 - d) voxels per axis; its key is the first voxel of its
+      // upper half (the voxel itself at full depth).
+      const int size = 1 << (tree_depth - it.getDepth());
+      const octomap::OcTreeKey key = it.getKey();
+      const int x0 = key[0] - size / 2 - key_of_cell0_x, y0 = key[1] - size / 2 - key_of_cell0_y;
+      mark(occupied, x0, x0 + size - 1, y0, y0 + size - 1);
+      continue;
+    }
+    // General case: cells overlapped by the leaf's footprint.
+    const double half = 0.5 * it.getSize();
+    const double x = it.getX(), y = it.getY();
+    mark(occupied, static_cast<int>(std::floor((x - half - grid.origin.x()) * inv_res + kBorderTolerance)),
+         static_cast<int>(std::ceil((x + half - grid.origin.x()) * inv_res - kBorderTolerance)) - 1,
+         static_cast<int>(std::floor((y - half - grid.origin.y()) * inv_res + kBorderTolerance)),
+         static_cast<int>(std::ceil((y + half - grid.origin.y()) * inv_res - kBorderTolerance)) - 1);
   }
-  return grid;
+}
+
+void OctomapGridProjector::update(const octomap::OcTree& tree, ProjectedGrids& grids, const Eigen::Vector2d& min,
+                                  const Eigen::Vector2d& max) const {
+  Grid2D& grid = grids.occupancy;
+  if (grid.size() == 0 || std::abs(grid.resolution - config_.resolution) > 1e-12)
+    throw std::invalid_argument("OctomapGridProjector::update: grids were not made by this projector");
+  const Eigen::Vector2i first = grid.cellOf(min).cwiseMax(Eigen::Vector2i(0, 0));
+  const Eigen::Vector2i last = grid.cellOf(max).cwiseMin(Eigen::Vector2i(grid.width - 1, grid.height - 1));
+  if ((first.array() <= last.array()).all()) projectCells(tree, grid, first, last);
+  grids.inflated = inflator_.inflate(grid);
 }
 
 ProjectedGrids OctomapGridProjector::project(const octomap::OcTree& tree, const Eigen::Vector2d& min,

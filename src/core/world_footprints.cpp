@@ -25,16 +25,29 @@ double cylinderDistance(const Cylinder& cylinder, const Eigen::Vector2d& point) 
   return std::max(0.0, (point - cylinder.center).norm() - cylinder.radius);
 }
 
-/// Applies mark(cell) to every cell whose centre lies in the axis-aligned box [lo, hi].
+/// Applies mark(cell) to every cell overlapping the axis-aligned box [lo, hi].
 template <typename Mark>
-void forCellsIn(const Grid2D& grid, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, Mark mark) {
-  const Eigen::Vector2d a = (lo - grid.origin) / grid.resolution - Eigen::Vector2d::Constant(0.5);
-  const Eigen::Vector2d b = (hi - grid.origin) / grid.resolution - Eigen::Vector2d::Constant(0.5);
-  const int x0 = std::max(0, static_cast<int>(std::ceil(a.x()))), y0 = std::max(0, static_cast<int>(std::ceil(a.y())));
-  const int x1 = std::min(grid.width - 1, static_cast<int>(std::floor(b.x())));
-  const int y1 = std::min(grid.height - 1, static_cast<int>(std::floor(b.y())));
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) mark(Eigen::Vector2i(x, y));
+void forCellsOverlapping(const Grid2D& grid, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, Mark mark) {
+  const Eigen::Vector2i a = grid.cellOf(lo).cwiseMax(Eigen::Vector2i(0, 0));
+  const Eigen::Vector2i b = grid.cellOf(hi).cwiseMin(Eigen::Vector2i(grid.width - 1, grid.height - 1));
+  for (int y = a.y(); y <= b.y(); ++y)
+    for (int x = a.x(); x <= b.x(); ++x) mark(Eigen::Vector2i(x, y));
+}
+
+/// Whether the footprint's interior and the cell's interior intersect (separating axes).
+bool overlaps(const Box& box, const Grid2D& grid, const Eigen::Vector2i& cell) {
+  const double h = 0.5 * grid.resolution;
+  const Eigen::Vector2d center = grid.cellCenter(cell);
+  const double c = std::cos(box.yaw), s = std::sin(box.yaw);
+  const Eigen::Vector2d half = 0.5 * box.size.head<2>();
+  const Eigen::Vector2d d = center - box.center.head<2>();
+  // World axes: the box's extent against the cell's.
+  if (std::abs(d.x()) >= h + half.x() * std::abs(c) + half.y() * std::abs(s)) return false;
+  if (std::abs(d.y()) >= h + half.x() * std::abs(s) + half.y() * std::abs(c)) return false;
+  // Box axes: the cell's extent against the box's.
+  const Eigen::Vector2d local = inBoxFrame(box, center).cwiseAbs();
+  const double cell_extent = h * (std::abs(c) + std::abs(s));
+  return local.x() < half.x() + cell_extent && local.y() < half.y() + cell_extent;
 }
 
 }  // namespace
@@ -44,15 +57,17 @@ void rasterizeFootprints(const World& world, Grid2D& grid) {
     const double c = std::abs(std::cos(box.yaw)), s = std::abs(std::sin(box.yaw));
     const Eigen::Vector2d half(0.5 * (box.size.x() * c + box.size.y() * s), 0.5 * (box.size.x() * s + box.size.y() * c));
     const Eigen::Vector2d center = box.center.head<2>();
-    forCellsIn(grid, center - half, center + half, [&](const Eigen::Vector2i& cell) {
-      const Eigen::Vector2d local = inBoxFrame(box, grid.cellCenter(cell)).cwiseAbs();
-      if (local.x() <= 0.5 * box.size.x() && local.y() <= 0.5 * box.size.y()) grid.at(cell) = Grid2D::kOccupied;
+    forCellsOverlapping(grid, center - half, center + half, [&](const Eigen::Vector2i& cell) {
+      if (overlaps(box, grid, cell)) grid.at(cell) = Grid2D::kOccupied;
     });
   }
   for (const Cylinder& cylinder : world.cylinders) {
     const Eigen::Vector2d r = Eigen::Vector2d::Constant(cylinder.radius);
-    forCellsIn(grid, cylinder.center - r, cylinder.center + r, [&](const Eigen::Vector2i& cell) {
-      if ((grid.cellCenter(cell) - cylinder.center).norm() <= cylinder.radius) grid.at(cell) = Grid2D::kOccupied;
+    forCellsOverlapping(grid, cylinder.center - r, cylinder.center + r, [&](const Eigen::Vector2i& cell) {
+      // Distance from the axis to the nearest point of the cell square.
+      const Eigen::Vector2d lo = grid.cellCenter(cell) - Eigen::Vector2d::Constant(0.5 * grid.resolution);
+      const Eigen::Vector2d nearest = cylinder.center.cwiseMax(lo).cwiseMin(lo + Eigen::Vector2d::Constant(grid.resolution));
+      if ((nearest - cylinder.center).norm() < cylinder.radius) grid.at(cell) = Grid2D::kOccupied;
     });
   }
 }

@@ -2,6 +2,7 @@
 // The obstacle Kinect's 3-D memory: an OctoMap occupancy octree updated with every cloud by
 // ray casting, so that space seen through becomes free again when an obstacle moves away.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,8 +17,11 @@ namespace wheelchair_nav {
 struct ObstacleMapperConfig {
   double resolution = 0.05;  ///< octree voxel side [m]
   /// Rays are cast at most this far [m]: end points beyond it are not marked, the ray
-  /// only clears up to it (the Kinect's depth noise grows with z^2). <= 0: unlimited.
-  double max_range = 4.5;
+  /// only clears up to it. <= 0: unlimited. 3.5 m: past it the Kinect v1's depth steps
+  /// (z^2 / (f b) * 1/8 px) exceed 3.5 cm and its noise 1.7 cm, i.e. most of a 5 cm voxel,
+  /// and the cleared volume (the cost of an update) grows with range^3; the chair (<= 0.6
+  /// m/s) sees everything nearer again long before it gets there.
+  double max_range = 3.5;
   // Sensor model (OctoMap's defaults).
   double prob_hit = 0.7;
   double prob_miss = 0.4;
@@ -49,6 +53,11 @@ class ObstacleMapper {
   /// Forgets everything seen.
   void clear();
 
+  /// Map-frame box holding every voxel the last insertCloud() may have changed (its rays,
+  /// clipped at max_range, padded by a voxel); empty before the first or after an empty cloud.
+  /// Feed its x, y to OctomapGridProjector::update() to re-project only that area.
+  const Eigen::AlignedBox3f& lastUpdateBounds() const { return last_bounds_; }
+
   const octomap::OcTree& tree() const { return *tree_; }
   octomap::OcTree& tree() { return *tree_; }
   const ObstacleMapperConfig& config() const { return config_; }
@@ -59,6 +68,7 @@ class ObstacleMapper {
   ObstacleMapperConfig config_;
   std::unique_ptr<octomap::OcTree> tree_;
   std::unique_ptr<octomap::Pointcloud> scan_;  ///< reused between clouds
+  Eigen::AlignedBox3f last_bounds_;
 };
 
 }  // namespace wheelchair_nav

@@ -50,9 +50,19 @@ class OctomapGridProjector {
   /// The occupancy grid alone (no inflation).
   Grid2D projectOccupancy(const octomap::OcTree& tree, const Eigen::Vector2d& min, const Eigen::Vector2d& max) const;
 
+  /// After an insertion that changed the tree only within [min, max] (x, y; e.g.
+  /// ObstacleMapper::lastUpdateBounds()): re-projects the cells overlapping that area, the
+  /// same as a full project() there, and re-inflates. `grids` must come from project().
+  void update(const octomap::OcTree& tree, ProjectedGrids& grids, const Eigen::Vector2d& min,
+              const Eigen::Vector2d& max) const;
+
   const GridProjectionConfig& config() const { return config_; }
 
  private:
+  /// Re-projects cells first..last (inclusive, on the grid) from scratch.
+  void projectCells(const octomap::OcTree& tree, Grid2D& grid, const Eigen::Vector2i& first,
+                    const Eigen::Vector2i& last) const;
+
   GridProjectionConfig config_;
   GridInflator inflator_;
 };

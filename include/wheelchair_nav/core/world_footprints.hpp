@@ -8,8 +8,10 @@
 
 namespace wheelchair_nav {
 
-/// Marks Grid2D::kOccupied every cell whose centre lies inside (or on) a box's or cylinder's
-/// footprint, whatever its height; other cells keep their value.
+/// Marks Grid2D::kOccupied every cell whose square overlaps (with positive area) a box's or
+/// cylinder's footprint, whatever its height; other cells keep their value. Conservative
+/// like the octree projection (a cell holding any surface point is occupied), so that every
+/// footprint point lies in an occupied cell.
 void rasterizeFootprints(const World& world, Grid2D& grid);
 
 /// Distance [m] from a point to the nearest footprint (0 inside one); +infinity without any.
