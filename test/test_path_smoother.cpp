@@ -150,9 +150,24 @@ TEST(PathSmoother, SampledMotionChecksAndSpacingStayFree) {
       EXPECT_LE(result.length, result.input_length + 1e-9);
       EXPECT_TRUE(denselyFree(grid, result.waypoints, 0.002)) << "seed " << seed;
     }
-    // Thinning leaves far fewer waypoints than A*'s one per cell.
-    EXPECT_LT(spaced_smoother.smooth(grid, plan.path).waypoints.size(), plan.path.size());
+    // Re-spacing leaves far fewer waypoints than A*'s one per cell, none farther apart than asked.
+    const SmoothedPath spaced_path = spaced_smoother.smooth(grid, plan.path);
+    EXPECT_LT(spaced_path.waypoints.size(), plan.path.size() / 3);
+    for (size_t i = 1; i < spaced_path.waypoints.size(); ++i)
+      EXPECT_LE((spaced_path.waypoints[i] - spaced_path.waypoints[i - 1]).norm(), spaced.waypoint_spacing + 1e-9);
   }
+}
+
+TEST(PathSmoother, StraightTwoPointPathIsOnlyRespaced) {
+  const Grid2D grid(40, 20, 0.1, Eigen::Vector2d(0.0, 0.0), Grid2D::kFree);
+  PathSmootherConfig config;
+  config.waypoint_spacing = 0.7;
+  const SmoothedPath result = PathSmoother(config).smooth(grid, {{0.25, 1.0}, {3.75, 1.0}});
+  EXPECT_EQ(result.stage, SmoothedPath::Stage::kInput);
+  ASSERT_EQ(result.waypoints.size(), 6u);  // 3.5 m in five 0.7 m legs
+  EXPECT_NEAR(result.waypoints[1].x(), 0.95, 1e-12);
+  EXPECT_EQ(result.waypoints.back(), Eigen::Vector2d(3.75, 1.0));
+  EXPECT_NEAR(result.length, 3.5, 1e-12);
 }
 
 TEST(PathSmoother, CollidingInputIsReturnedUnchanged) {

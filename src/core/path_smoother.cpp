@@ -4,6 +4,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -78,35 +79,36 @@ SmoothedPath PathSmoother::smooth(const Grid2D& grid, const std::vector<Eigen::V
   result.input_length = result.length = pathLength(path);
   const CellTraversability& rule = config_.traversability;
   result.input_free = pathIsFree(grid, rule, path);
-  if (!result.input_free || path.size() < 3) return result;  // nothing to shorten, or nothing safe to start from
-
-  const ob::SpaceInformationPtr si = makeGridSpaceInformation(grid, rule, config_.motion_check, config_.motion_resolution_cells);
-  og::PathSimplifier simplifier(si);
-  og::PathGeometric omplPath = toOmpl(si, path);
-  simplifier.reduceVertices(omplPath);
-  simplifier.shortcutPath(omplPath);
-  const std::vector<Eigen::Vector2d> shortcut = fromOmpl(omplPath);
-  // The grid check is the final word (OMPL's may be the sampled one).
-  const bool shortcut_free = pathIsFree(grid, rule, shortcut);
-  if (shortcut_free) {
-    result.waypoints = shortcut;
-    result.stage = SmoothedPath::Stage::kShortcut;
-  }
-  if (config_.bspline && shortcut_free) {
-    simplifier.smoothBSpline(omplPath, config_.bspline_steps);
-    std::vector<Eigen::Vector2d> spline = fromOmpl(omplPath);
-    if (pathIsFree(grid, rule, spline) && pathLength(spline) <= pathLength(shortcut) + 1e-9) {
-      result.waypoints = std::move(spline);
-      result.stage = SmoothedPath::Stage::kBSpline;
-    }
-  }
+  if (!result.input_free) return result;  // nothing safe to start from
+  if (path.size() >= 3) shortenAndSmooth(grid, result);
   if (config_.waypoint_spacing > 0.0) result.waypoints = thinned(grid, result.waypoints);
   result.length = pathLength(result.waypoints);
   return result;
 }
 
+void PathSmoother::shortenAndSmooth(const Grid2D& grid, SmoothedPath& result) const {
+  const CellTraversability& rule = config_.traversability;
+  const ob::SpaceInformationPtr si = makeGridSpaceInformation(grid, rule, config_.motion_check, config_.motion_resolution_cells);
+  og::PathSimplifier simplifier(si);
+  og::PathGeometric omplPath = toOmpl(si, result.waypoints);
+  simplifier.reduceVertices(omplPath);
+  simplifier.shortcutPath(omplPath);
+  const std::vector<Eigen::Vector2d> shortcut = fromOmpl(omplPath);
+  // The grid check is the final word (OMPL's may be the sampled one).
+  if (!pathIsFree(grid, rule, shortcut)) return;
+  result.waypoints = shortcut;
+  result.stage = SmoothedPath::Stage::kShortcut;
+  if (!config_.bspline) return;
+  simplifier.smoothBSpline(omplPath, config_.bspline_steps);
+  std::vector<Eigen::Vector2d> spline = fromOmpl(omplPath);
+  if (pathIsFree(grid, rule, spline) && pathLength(spline) <= pathLength(shortcut) + 1e-9) {
+    result.waypoints = std::move(spline);
+    result.stage = SmoothedPath::Stage::kBSpline;
+  }
+}
+
 std::vector<Eigen::Vector2d> PathSmoother::thinned(const Grid2D& grid, const std::vector<Eigen::Vector2d>& path) const {
-  if (path.size() < 3) return path;
+  if (path.size() < 2) return path;
   std::vector<Eigen::Vector2d> kept{path.front()};
   size_t anchor = 0;
   while (anchor + 1 < path.size()) {
@@ -122,7 +124,15 @@ std::vector<Eigen::Vector2d> PathSmoother::thinned(const Grid2D& grid, const std
     kept.push_back(path[best]);
     anchor = best;
   }
-  return kept;
+  // Cut legs longer than the spacing (straight shortcuts): points on a free leg are free.
+  std::vector<Eigen::Vector2d> spaced{kept.front()};
+  for (size_t i = 1; i < kept.size(); ++i) {
+    const Eigen::Vector2d leg = kept[i] - kept[i - 1];
+    const int parts = std::max(1, static_cast<int>(std::ceil(leg.norm() / config_.waypoint_spacing - 1e-9)));
+    for (int k = 1; k < parts; ++k) spaced.push_back(kept[i - 1] + leg * (static_cast<double>(k) / parts));
+    spaced.push_back(kept[i]);
+  }
+  return spaced;
 }
 
 }  // namespace wheelchair_nav

@@ -21,9 +21,10 @@ struct PathSmootherConfig {
   double motion_resolution_cells = 0.5;
   bool bspline = true;             ///< smoothBSpline after shortcutting
   unsigned int bspline_steps = 5;  ///< smoothBSpline's maxSteps
-  /// > 0 [m]: drop vertices so that consecutive waypoints are at most this far apart along
-  /// the path (a leg that is longer stays whole) and each chord stays collision-free;
-  /// 0 keeps every vertex (B-splines leave many).
+  /// > 0 [m]: the waypoints are re-spaced for the waypoint controller: vertices are dropped
+  /// while the path between kept ones stays within this length and their chord collision-
+  /// free (B-splines leave a vertex every few cm), then legs still longer are cut into equal
+  /// parts, so that no two consecutive waypoints are farther apart. 0 keeps every vertex.
   double waypoint_spacing = 0.0;
   /// Empty when valid, else "name: why".
   std::string validate() const;
@@ -33,7 +34,7 @@ struct SmoothedPath {
   enum class Stage {
     kBSpline,   ///< shortcut + B-spline result
     kShortcut,  ///< the B-spline result collided (or was off or longer), the shortcut one did not
-    kInput,     ///< nothing better was collision-free (or the input itself collides)
+    kInput,     ///< nothing better was collision-free, the input collides, or it has < 3 points
   };
   std::vector<Eigen::Vector2d> waypoints;  ///< from the input's first point to its last
   Stage stage = Stage::kInput;
@@ -56,6 +57,8 @@ class PathSmoother {
   const PathSmootherConfig& config() const { return config_; }
 
  private:
+  /// OMPL stages on result.waypoints (>= 3 points, free); sets waypoints and stage.
+  void shortenAndSmooth(const Grid2D& grid, SmoothedPath& result) const;
   std::vector<Eigen::Vector2d> thinned(const Grid2D& grid, const std::vector<Eigen::Vector2d>& path) const;
 
   PathSmootherConfig config_;
