@@ -204,6 +204,42 @@ TEST(GridProjection, InflatedSceneGrowsTheFaceByTheRadius) {
   }
 }
 
+TEST(GridProjection, IncrementalUpdateEqualsFullProjection) {
+  ObstacleMapper mapper(mapperConfig());
+  mapper.insertCloud(syntheticScene(), kSensor);
+  const OctomapGridProjector projector(projectionConfig(0.3));
+  const Eigen::Vector2d min(-0.5, -2.0), max(4.5, 2.0);
+  ProjectedGrids grids = projector.project(mapper.tree(), min, max);
+  // A second view from elsewhere: a post at (1.0, 1.5) seen from (0.5, 0.5) clears and marks
+  // part of the area again.
+  std::vector<Eigen::Vector3f> post;
+  for (float a = 0.0f; a < 6.3f; a += 0.05f)
+    for (float z = 0.0f; z < 1.2f; z += 0.02f) post.emplace_back(1.0f + 0.1f * std::cos(a), 1.5f + 0.1f * std::sin(a), z);
+  mapper.insertCloud(post, Eigen::Vector3f(0.5f, 0.5f, 1.0f));
+  const Eigen::AlignedBox3f& changed = mapper.lastUpdateBounds();
+  ASSERT_FALSE(changed.isEmpty());
+  EXPECT_LT(changed.max().x(), 1.3f);  // far smaller than the grid
+  projector.update(mapper.tree(), grids, changed.min().head<2>().cast<double>(), changed.max().head<2>().cast<double>());
+  const ProjectedGrids full = projector.project(mapper.tree(), min, max);
+  EXPECT_EQ(grids.occupancy.cells, full.occupancy.cells);
+  EXPECT_EQ(grids.inflated.cells, full.inflated.cells);
+  EXPECT_EQ(valueAt(grids.occupancy, 1.0, 1.41), Grid2D::kOccupied);
+}
+
+TEST(GridProjection, CoarserGridMarksEveryCellALeafTouches) {
+  ObstacleMapper mapper(mapperConfig());
+  mapper.insertCloud(syntheticScene(), kSensor);
+  GridProjectionConfig config = projectionConfig(0.0);
+  config.resolution = 0.1;  // two voxel columns per cell: the general (non-key) path
+  const Grid2D grid = OctomapGridProjector(config).projectOccupancy(mapper.tree(), Eigen::Vector2d(-0.5, -2.0),
+                                                                    Eigen::Vector2d(4.5, 2.0));
+  for (int i = 0; i < static_cast<int>(grid.size()); ++i) {
+    const Eigen::Vector2d c = grid.cellCenter(i);
+    const bool face = c.x() > 2.0 && c.x() < 2.1 && std::abs(c.y()) < 0.2;  // cells [2.0, 2.1) x [-0.2, 0.2)
+    EXPECT_EQ(grid.cells[i] == Grid2D::kOccupied, face) << c.transpose();
+  }
+}
+
 TEST(GridInflator, RadiusIsExactToACell) {
   // One obstacle cell in the middle: the inflated disc is every cell with dx^2 + dy^2 <= r^2.
   for (const double radius_cells : {0.0, 1.0, 3.0, 5.0, 5.4, 7.5}) {
