@@ -75,8 +75,8 @@ def print_icp_table(icp, loops):
     print("|---|---|---|---|---|---|")
     for mode in ["offline", "online"]:
         p = PAPER[mode]
-        what = "15x / 13x" if mode == "offline" else "4x"
-        print(f"| paper, {mode} (one loop) | 10 % / 7.5 % | | {what} | | |")
+        what = "x15 / x13" if mode == "offline" else "x4"
+        print(f"| paper, {mode} | 10 % of distance, 7.5 % of rotation | | {what} | | |")
         if mode not in icp:
             continue
         m = icp[mode]["median"]
