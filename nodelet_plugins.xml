@@ -20,4 +20,10 @@
   <class name="wheelchair_nav/covariance_calibrator" type="wheelchair_nav::CovarianceCalibratorNodelet" base_class_type="nodelet::Nodelet">
     <description>Offline calibration (paper V-A/B): estimates the EKF's four covariance matrices from increment errors against motion capture.</description>
   </class>
+  <class name="wheelchair_nav/obstacle_mapper" type="wheelchair_nav::ObstacleMapperNodelet" base_class_type="nodelet::Nodelet">
+    <description>OctoMap of the obstacle Kinect's clouds in the map frame, projected to an inflated 2D occupancy grid; saves .bt and map_server files.</description>
+  </class>
+  <class name="wheelchair_nav/path_planner" type="wheelchair_nav::PathPlannerNodelet" base_class_type="nodelet::Nodelet">
+    <description>A* on the inflated grid plus OMPL smoothing; goals from move_base_simple/goal or ~make_plan; waypoints to the base controller; replans around new obstacles.</description>
+  </class>
 </library>

@@ -30,6 +30,7 @@
   <depend>topic_tools</depend>
   <depend>rosbag</depend>
   <depend>tf2_msgs</depend>
+  <depend>visualization_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libpcl-all-dev</depend>

@@ -1,0 +1,17 @@
+<!-- Obstacle avoidance (paper V-C): the OctoMap mapper on the obstacle Kinect's clouds and the
+     A* + OMPL planner, whose waypoints drive the base controller. Goals: rviz's 2D Nav Goal
+     (move_base_simple/goal) or ~make_plan. -->
+<launch>
+  <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="camera" default="obstacle_camera"/>
+  <arg name="map_frame" default="map" doc="map (ICP-updated pose places obstacles) or odom (encoders only)"/>
+  <node pkg="nodelet" type="nodelet" name="obstacle_mapper" args="load wheelchair_nav/obstacle_mapper $(arg manager)" output="screen">
+    <rosparam command="load" file="$(find wheelchair_nav)/config/obstacle_mapper.yaml"/>
+    <param name="map_frame" value="$(arg map_frame)"/>
+    <remap from="points" to="$(arg camera)/depth/points"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="path_planner" args="load wheelchair_nav/path_planner $(arg manager)" output="screen">
+    <rosparam command="load" file="$(find wheelchair_nav)/config/path_planner.yaml"/>
+    <param name="map_frame" value="$(arg map_frame)"/>
+  </node>
+</launch>

@@ -1,0 +1,190 @@
+// Obstacle mapping (paper V-C): the obstacle Kinect's clouds go into an OctoMap in the map
+// frame, placed through tf at each cloud's stamp (so the ICP-updated pose places obstacles),
+// with ray casting clearing free space; a height band is projected into an occupancy grid and
+// inflated by the chair's footprint for the planner. Publishes both grids and the occupied
+// voxels for rviz; ~save_map writes the OctoMap (.bt) and the grid as map_server's yaml + pgm.
+#include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/nodelet.h>
+#include <octomap/OcTree.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <mutex>
+
+#include "wheelchair_nav/core/obstacle_mapper.hpp"
+#include "wheelchair_nav/core/octomap_grid_projector.hpp"
+#include "wheelchair_nav/ros/grid_conversions.hpp"
+#include "wheelchair_nav/ros/param_reader.hpp"
+#include "wheelchair_nav/ros/transform_conversions.hpp"
+
+namespace wheelchair_nav {
+
+struct ObstacleMapperNodeConfig {
+  ObstacleMapperConfig mapper;
+  GridProjectionConfig projection;
+  Eigen::Vector2d map_min{-6.0, -6.0}, map_max{6.0, 6.0};  // extent of the grid in the map frame [m]
+  int stride = 2;                  // every stride-th pixel of every stride-th row of the organised cloud
+  std::string map_frame = "map";
+  double tf_timeout = 0.1;         // s to wait for the cloud's pose at its stamp
+  double publish_period = 0.5;     // s between grid publications (rviz, the planner)
+  std::string save_prefix = "/tmp/wheelchair_nav_map";
+};
+
+class ObstacleMapperNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "obstacle_mapper", &readConfig);
+    mapper_ = std::make_unique<ObstacleMapper>(config_.mapper);
+    projector_ = std::make_unique<OctomapGridProjector>(config_.projection);
+    grids_ = projector_->project(mapper_->tree(), config_.map_min, config_.map_max);
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    occupancy_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_map/occupancy", 1, true);
+    inflated_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_map/inflated", 1, true);
+    voxels_pub_ = nh.advertise<visualization_msgs::MarkerArray>("obstacle_map/occupied_voxels", 1, true);
+    save_srv_ = getPrivateNodeHandle().advertiseService("save_map", &ObstacleMapperNodelet::onSave, this);
+    cloud_sub_ = nh.subscribe("points", 1, &ObstacleMapperNodelet::onCloud, this);
+    publish_timer_ = nh.createTimer(ros::Duration(config_.publish_period), &ObstacleMapperNodelet::onPublish, this);
+    NODELET_INFO("obstacle_mapper: %.2f m voxels, band %.2f-%.2f m, inflation %.2f m, grid %dx%d in %s",
+                 config_.mapper.resolution, config_.projection.height_min, config_.projection.height_max,
+                 config_.projection.inflation_radius, grids_.inflated.width, grids_.inflated.height,
+                 config_.map_frame.c_str());
+  }
+
+  static ObstacleMapperNodeConfig readConfig(const ParamReader& p) {
+    ObstacleMapperNodeConfig c;
+    ObstacleMapperConfig& m = c.mapper;
+    m.resolution = p.positive("resolution", m.resolution);
+    m.max_range = p.get("max_range", m.max_range);
+    m.prob_hit = p.get("prob_hit", m.prob_hit);
+    m.prob_miss = p.get("prob_miss", m.prob_miss);
+    m.discretize = p.get("discretize", m.discretize);
+    p.require(m.validate());
+    GridProjectionConfig& g = c.projection;
+    g.height_min = p.get("height_min", g.height_min);
+    g.height_max = p.get("height_max", g.height_max);
+    g.resolution = m.resolution;
+    g.inflation_radius = p.get("inflation_radius", g.inflation_radius);
+    p.require(g.validate());
+    c.map_min = {p.get("map_min_x", c.map_min.x()), p.get("map_min_y", c.map_min.y())};
+    c.map_max = {p.get("map_max_x", c.map_max.x()), p.get("map_max_y", c.map_max.y())};
+    if (!(c.map_max.array() > c.map_min.array()).all()) p.fail("map_max_x", "the map extent must have max > min");
+    c.stride = p.get("stride", c.stride);
+    if (c.stride < 1) p.fail("stride", "must be >= 1");
+    c.map_frame = p.nonEmpty("map_frame", c.map_frame);
+    c.tf_timeout = p.nonNegative("tf_timeout", c.tf_timeout);
+    c.publish_period = p.positive("publish_period", c.publish_period);
+    c.save_prefix = p.nonEmpty("save_prefix", c.save_prefix);
+    return c;
+  }
+
+  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    Eigen::Isometry3d T_map_cloud;
+    try {
+      T_map_cloud = toIsometry(tf_buffer_->lookupTransform(config_.map_frame, msg->header.frame_id, msg->header.stamp,
+                                                           ros::Duration(config_.tf_timeout)).transform);
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(2.0, "obstacle_mapper: cloud not placed (no %s -> %s at %.3f): %s", config_.map_frame.c_str(),
+                            msg->header.frame_id.c_str(), msg->header.stamp.toSec(), e.what());
+      return;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const Eigen::Isometry3f T = T_map_cloud.cast<float>();
+    std::vector<Eigen::Vector3f> points;
+    points.reserve(msg->width * msg->height / (config_.stride * config_.stride) + 1);
+    sensor_msgs::PointCloud2ConstIterator<float> it(*msg, "x");
+    const uint32_t width = msg->width, height = msg->height;
+    for (uint32_t v = 0; v < height; ++v) {
+      for (uint32_t u = 0; u < width; ++u, ++it) {
+        if (height > 1 && (u % config_.stride != 0 || v % config_.stride != 0)) continue;
+        const Eigen::Vector3f p(it[0], it[1], it[2]);
+        if (p.allFinite()) points.push_back(T * p);
+      }
+    }
+    if (points.empty()) {
+      NODELET_WARN_THROTTLE(5.0, "obstacle_mapper: cloud at %.3f has no finite point", msg->header.stamp.toSec());
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    mapper_->insertCloud(points, T.translation());
+    const Eigen::AlignedBox3f& box = mapper_->lastUpdateBounds();
+    if (!box.isEmpty())
+      projector_->update(mapper_->tree(), grids_, box.min().head<2>().cast<double>(), box.max().head<2>().cast<double>());
+    stamp_ = msg->header.stamp;
+    dirty_ = true;
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    NODELET_DEBUG_THROTTLE(5.0, "obstacle_mapper: %zu points in %.1f ms", points.size(), ms);
+  }
+
+  void onPublish(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!dirty_ && published_once_) return;
+    const ros::Time stamp = stamp_.isZero() ? ros::Time::now() : stamp_;
+    occupancy_pub_.publish(toOccupancyGridMsg(grids_.occupancy, config_.map_frame, stamp));
+    inflated_pub_.publish(toOccupancyGridMsg(grids_.inflated, config_.map_frame, stamp));
+    if (voxels_pub_.getNumSubscribers() > 0) voxels_pub_.publish(occupiedVoxels(stamp));
+    dirty_ = false;
+    published_once_ = true;
+  }
+
+  /// Occupied leaves in the height band as one cube list, like octomap_server's.
+  visualization_msgs::MarkerArray occupiedVoxels(const ros::Time& stamp) const {
+    visualization_msgs::Marker m;
+    m.header.frame_id = config_.map_frame;
+    m.header.stamp = stamp;
+    m.ns = "occupied";
+    m.type = visualization_msgs::Marker::CUBE_LIST;
+    m.scale.x = m.scale.y = m.scale.z = config_.mapper.resolution;
+    m.color.r = 0.2f, m.color.g = 0.4f, m.color.b = 1.0f, m.color.a = 0.8f;
+    m.pose.orientation.w = 1.0;
+    const octomap::OcTree& tree = mapper_->tree();
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+      if (!tree.isNodeOccupied(*it) || it.getZ() < config_.projection.height_min) continue;
+      geometry_msgs::Point p;
+      p.x = it.getX(), p.y = it.getY(), p.z = it.getZ();
+      m.points.push_back(p);
+    }
+    visualization_msgs::MarkerArray out;
+    out.markers.push_back(m);
+    return out;
+  }
+
+  bool onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::string bt = config_.save_prefix + ".bt";
+    res.success = mapper_->tree().writeBinaryConst(bt) && saveMapServerFiles(grids_.occupancy, config_.save_prefix);
+    res.message = res.success ? "wrote " + bt + ", " + config_.save_prefix + ".yaml and .pgm"
+                              : "could not write " + config_.save_prefix + ".*";
+    if (res.success) NODELET_INFO("obstacle_mapper: %s", res.message.c_str());
+    else NODELET_ERROR("obstacle_mapper: %s", res.message.c_str());
+    return true;
+  }
+
+  ObstacleMapperNodeConfig config_;
+  std::mutex mutex_;
+  std::unique_ptr<ObstacleMapper> mapper_;
+  std::unique_ptr<OctomapGridProjector> projector_;
+  ProjectedGrids grids_;
+  ros::Time stamp_;
+  bool dirty_ = false, published_once_ = false;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Publisher occupancy_pub_, inflated_pub_, voxels_pub_;
+  ros::ServiceServer save_srv_;
+  ros::Subscriber cloud_sub_;
+  ros::Timer publish_timer_;
+};
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::ObstacleMapperNodelet, nodelet::Nodelet)

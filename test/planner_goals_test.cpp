@@ -1,0 +1,127 @@
+// The planner's answers to goals, through the whole ROS path (grid topic, goal topic, tf,
+// waypoints to the controller, the chair's motion by ground truth).
+#include <geometry_msgs/PoseStamped.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "rostest_utils.hpp"
+
+namespace wheelchair_nav {
+namespace {
+
+/// 8 x 8 m at 5 cm around the start, in odom: a 2 m wall at x = 1.5 (y in [-1, 1]) in front
+/// of the chair, and a closed 1 x 1 m box of walls around (3, 3).
+nav_msgs::OccupancyGrid testGrid() {
+  nav_msgs::OccupancyGrid g;
+  g.header.frame_id = "odom";
+  g.info.resolution = 0.05f;
+  g.info.width = g.info.height = 160;
+  g.info.origin.position.x = g.info.origin.position.y = -4.0;
+  g.info.origin.orientation.w = 1.0;
+  g.data.assign(160 * 160, 0);
+  const auto mark = [&](double x0, double y0, double x1, double y1) {
+    for (double x = x0; x <= x1 + 1e-9; x += 0.025)
+      for (double y = y0; y <= y1 + 1e-9; y += 0.025)
+        g.data[static_cast<int>((y + 4.0) / 0.05) * 160 + static_cast<int>((x + 4.0) / 0.05)] = 100;
+  };
+  mark(1.4, -1.0, 1.6, 1.0);                                          // the wall ahead
+  mark(2.4, 2.4, 3.6, 2.5), mark(2.4, 3.5, 3.6, 3.6);                 // the box: bottom, top
+  mark(2.4, 2.4, 2.5, 3.6), mark(3.5, 2.4, 3.6, 3.6);                 // left, right
+  return g;
+}
+
+class PlannerGoals : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    truth_sub_ = nh_.subscribe<nav_msgs::Odometry>("ground_truth", 10, [this](const nav_msgs::Odometry::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      truth_ = *m;
+    });
+    status_sub_ = nh_.subscribe<std_msgs::String>("planner/status", 10, [this](const std_msgs::String::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      status_ = m->data;
+      ++statuses_;
+    });
+    waypoints_sub_ = nh_.subscribe<nav_msgs::Path>("waypoints", 10, [this](const nav_msgs::Path::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      waypoints_ = *m;
+    });
+    grid_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("obstacle_map/inflated", 1, true);
+    goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base_simple/goal", 1);
+    grid_pub_.publish(testGrid());
+    ASSERT_TRUE(testing_utils::waitFor([this] { return goal_pub_.getNumSubscribers() > 0; }, 30.0));
+    testing_utils::waitFor([] { return false; }, 1.0);  // the planner gets the grid and the odometry
+  }
+
+  /// Sends a goal, waits for the planner's answer; returns it.
+  std::string sendGoal(double x, double y) {
+    int before;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      before = statuses_;
+    }
+    geometry_msgs::PoseStamped goal;
+    goal.header.frame_id = "odom";
+    goal.header.stamp = ros::Time::now();
+    goal.pose.position.x = x;
+    goal.pose.position.y = y;
+    goal.pose.orientation.w = 1.0;
+    goal_pub_.publish(goal);
+    EXPECT_TRUE(testing_utils::waitFor([&] {
+      std::lock_guard<std::mutex> lock(mutex_);
+      return statuses_ > before;
+    }, 10.0));
+    std::lock_guard<std::mutex> lock(mutex_);
+    return status_;
+  }
+
+  double distanceFromStart() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::hypot(truth_.pose.pose.position.x, truth_.pose.pose.position.y);
+  }
+
+  ros::NodeHandle nh_;
+  std::mutex mutex_;
+  nav_msgs::Odometry truth_;
+  nav_msgs::Path waypoints_;
+  std::string status_;
+  int statuses_ = 0;
+  ros::Subscriber truth_sub_, status_sub_, waypoints_sub_;
+  ros::Publisher grid_pub_, goal_pub_;
+};
+
+TEST_F(PlannerGoals, RefusesBadGoalsWithoutMovingThenDrivesAroundTheWall) {
+  EXPECT_EQ(sendGoal(1.5, 0.0), "failed: goal_in_obstacle");
+  EXPECT_EQ(sendGoal(3.0, 3.0), "failed: no_path");  // inside the closed box
+  EXPECT_EQ(sendGoal(20.0, 0.0), "failed: goal_invalid");  // off the map
+  testing_utils::waitFor([] { return false; }, 2.0);
+  EXPECT_LT(distanceFromStart(), 0.01) << "the chair moved on a goal that was refused";
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_TRUE(waypoints_.poses.empty()) << "a refused goal must cancel, not drive";
+  }
+
+  const std::string status = sendGoal(3.0, 0.0);  // behind the wall
+  EXPECT_EQ(status.rfind("planned", 0), 0u) << status;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ASSERT_GE(waypoints_.poses.size(), 2u);
+    // Around the wall: some waypoint passes beyond its end (|y| > 1 m + inflation).
+    double max_abs_y = 0.0;
+    for (const auto& p : waypoints_.poses) max_abs_y = std::max(max_abs_y, std::abs(p.pose.position.y));
+    EXPECT_GT(max_abs_y, 1.0);
+  }
+  EXPECT_TRUE(testing_utils::waitFor([this] { return distanceFromStart() > 0.3; }, 30.0)) << "the chair never drove";
+}
+
+}  // namespace
+}  // namespace wheelchair_nav
+
+int main(int argc, char** argv) { return wheelchair_nav::testing_utils::runRosTests(argc, argv, "planner_goals_test", 2); }
