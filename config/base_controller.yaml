@@ -15,3 +15,16 @@ final_heading_tolerance: 0.01
 control_rate: 20.0
 pose_timeout: 0.5
 base_frame: base_link
+# Obstacle stop (with the launch arg obstacle_points): forward motion stops when the obstacle
+# Kinect sees something within stop_distance ahead of the footprint, in a corridor of the
+# chair's width (held until a new goal), or when its cloud is older than obstacle_timeout.
+# The Kinect (0.4 m ahead of base_link) is blind nearer than 0.5 m, i.e. 0.45 m ahead of the
+# footprint: stop_distance must exceed that by the braking distance (0.15 m at 0.3 m/s).
+stop_distance: 0.65
+footprint_front: 0.45
+corridor_half_width: 0.40
+obstacle_height_min: 0.10
+obstacle_height_max: 1.50
+obstacle_min_points: 15
+obstacle_timeout: 0.5
+obstacle_stride: 4

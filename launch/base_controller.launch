@@ -4,8 +4,10 @@
   <arg name="manager" default="wheelchair_nav_manager"/>
   <arg name="config" default="$(find wheelchair_nav)/config/base_controller.yaml"/>
   <arg name="pose_frame" default="odom"/>
+  <arg name="obstacle_points" default="" doc="the obstacle Kinect's cloud (e.g. obstacle_camera/depth/points): stop before obstacles and when it goes stale; empty: no obstacle stop"/>
   <node pkg="nodelet" type="nodelet" name="base_controller" args="load wheelchair_nav/base_controller $(arg manager)" output="screen">
     <rosparam command="load" file="$(arg config)"/>
     <param name="pose_frame" value="$(arg pose_frame)"/>
+    <param name="obstacle_points" value="$(arg obstacle_points)"/>
   </node>
 </launch>

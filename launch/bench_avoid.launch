@@ -44,6 +44,7 @@
   <include file="$(find wheelchair_nav)/launch/base_controller.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="pose_frame" value="$(arg frame)"/>
+    <arg name="obstacle_points" value="obstacle_camera/depth/points"/>
   </include>
   <node pkg="wheelchair_nav" type="avoid_driver" name="avoid_driver" required="true" output="screen">
     <param name="world_file" value="$(arg world)"/>

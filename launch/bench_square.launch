@@ -38,6 +38,8 @@
     <arg name="cameras" value="$(arg fused)"/>
     <arg name="lockstep" value="$(eval fused and mode == 'offline')"/>
     <arg name="lockstep_topics" value="[ekf_correction/fusion]"/>
+    <!-- offline: every frame registered, however loaded the machine is -->
+    <arg name="lockstep_timeout" value="10.0"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
     <arg name="manager" value="$(arg manager)"/>

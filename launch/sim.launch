@@ -15,6 +15,7 @@
   <arg name="glitch_time" default="-1" doc="sim seconds at which one absurd encoder jump is injected"/>
   <arg name="lockstep" default="false" doc="wait after each camera frame until lockstep_topics caught up"/>
   <arg name="lockstep_topics" default="[odom_camera/depth/points, obstacle_camera/depth/points]"/>
+  <arg name="lockstep_timeout" default="1.0" doc="wall s to wait for the lockstep topics before going on"/>
 
   <param name="/use_sim_time" value="true"/>
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
@@ -31,6 +32,7 @@
     <param name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
     <param name="glitch_time" value="$(arg glitch_time)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <rosparam param="lockstep_topics" subst_value="true">$(arg lockstep_topics)</rosparam>
   </node>
 

@@ -12,6 +12,7 @@
   <arg name="world" default="$(find wheelchair_nav)/worlds/mocap_lab.yaml"/>
   <arg name="fused" default="false" doc="run the ICP odometry and the EKF (needs cameras)"/>
   <arg name="pose_frame" default="odom"/>
+  <arg name="obstacle_points" default="" doc="the controller's obstacle stop on this cloud (needs cameras)"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
     <arg name="rate" value="$(arg rate)"/>
@@ -33,6 +34,7 @@
   <group if="$(arg with_controller)">
     <include file="$(find wheelchair_nav)/launch/base_controller.launch">
       <arg name="pose_frame" value="$(arg pose_frame)"/>
+      <arg name="obstacle_points" value="$(arg obstacle_points)"/>
     </include>
     <include file="$(find wheelchair_nav)/launch/evaluator.launch">
       <arg name="estimates" value="$(eval '[encoder:odom, fused:odom_corrected]' if fused else '[encoder:odom]')"/>

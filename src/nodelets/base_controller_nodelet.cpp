@@ -1,6 +1,11 @@
 // Rotate-then-translate base controller (paper IV-A / IV-B) closed on a pose read from tf:
 // `pose_frame` -> `base_frame`, i.e. odom (encoder-only scheme) or map (ICP-updated scheme).
-// Safety: no pose, or a pose older than `pose_timeout`, stops the chair at once.
+// Safety: no pose, or a pose older than `pose_timeout`, stops the chair at once. With
+// `obstacle_points` set (the obstacle Kinect's cloud), forward motion also stops when
+// something is inside `stop_distance` ahead of the footprint, and when that cloud is older
+// than `obstacle_timeout` (a blind chair does not drive). An obstacle stop holds until a new
+// goal (the planner replans around it): the Kinect is blind nearer than 0.5 m, so "no longer
+// seen" does not mean "gone". A stale cloud stops only until the cloud is fresh again.
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
@@ -11,11 +16,19 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+#include <cmath>
+#include <limits>
 #include <memory>
+#include <mutex>
 
 #include "wheelchair_nav/ControllerState.h"
+#include "wheelchair_nav/core/obstacle_stop.hpp"
 #include "wheelchair_nav/core/rotate_translate_controller.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
+#include "wheelchair_nav/ros/transform_conversions.hpp"
 
 namespace wheelchair_nav {
 
@@ -26,6 +39,10 @@ struct BaseControllerNodeConfig {
   double control_rate = 20.0;   // Hz
   double pose_timeout = 0.5;    // s: older pose = stale = stop
   double transform_timeout = 0.1;  // s to wait for a goal's frame transform
+  std::string obstacle_points;      // the obstacle Kinect's cloud topic; empty: no obstacle stop
+  ObstacleStopConfig obstacle;
+  double obstacle_timeout = 0.5;    // s: an older obstacle cloud stops forward motion
+  int obstacle_stride = 4;          // every n-th pixel of every n-th row is checked
 };
 
 class BaseControllerNodelet : public nodelet::Nodelet {
@@ -39,6 +56,8 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     state_pub_ = nh.advertise<ControllerState>("controller_state", 10, true);
     goal_sub_ = nh.subscribe("waypoints", 2, &BaseControllerNodelet::onWaypoints, this);
+    if (!config_.obstacle_points.empty())
+      obstacle_sub_ = nh.subscribe(config_.obstacle_points, 1, &BaseControllerNodelet::onObstacleCloud, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / config_.control_rate), &BaseControllerNodelet::onTimer, this);
     publishState(ros::Time::now());
     NODELET_INFO("base_controller: pose from %s -> %s at %.0f Hz, stops on pose older than %.2f s",
@@ -68,11 +87,27 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     c.control_rate = p.positive("control_rate", c.control_rate);
     c.pose_timeout = p.positive("pose_timeout", c.pose_timeout);
     c.transform_timeout = p.nonNegative("transform_timeout", c.transform_timeout);
+    c.obstacle_points = p.get("obstacle_points", c.obstacle_points);
+    ObstacleStopConfig& o = c.obstacle;
+    o.stop_distance = p.get("stop_distance", o.stop_distance);
+    o.front_offset = p.get("footprint_front", o.front_offset);
+    o.half_width = p.get("corridor_half_width", o.half_width);
+    o.height_min = p.get("obstacle_height_min", o.height_min);
+    o.height_max = p.get("obstacle_height_max", o.height_max);
+    o.min_points = p.get("obstacle_min_points", o.min_points);
+    p.require(o.validate());
+    c.obstacle_timeout = p.positive("obstacle_timeout", c.obstacle_timeout);
+    c.obstacle_stride = p.get("obstacle_stride", c.obstacle_stride);
+    if (c.obstacle_stride < 1) p.fail("obstacle_stride", "must be >= 1");
     return c;
   }
 
   void onWaypoints(const nav_msgs::Path::ConstPtr& path) {
     ++goal_id_;
+    {
+      std::lock_guard<std::mutex> lock(obstacle_mutex_);
+      obstacle_hold_.clear();  // a new goal: the planner has seen the obstacle
+    }
     if (path->poses.empty()) {
       controller_->cancel();
       reason_ = "cancelled";
@@ -116,6 +151,42 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     publishState(path->header.stamp);
   }
 
+  void onObstacleCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    Eigen::Isometry3f T_base_cloud;
+    try {  // the extrinsic: static
+      T_base_cloud = toIsometry(tf_buffer_->lookupTransform(config_.base_frame, msg->header.frame_id, ros::Time(0)).transform).cast<float>();
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(2.0, "base_controller: obstacle cloud not placed: %s", e.what());
+      return;
+    }
+    std::vector<Eigen::Vector3f> points;
+    sensor_msgs::PointCloud2ConstIterator<float> it(*msg, "x");
+    const int stride = config_.obstacle_stride;
+    for (uint32_t v = 0; v < msg->height; ++v)
+      for (uint32_t u = 0; u < msg->width; ++u, ++it)
+        if (msg->height == 1 || (u % stride == 0 && v % stride == 0)) {
+          const Eigen::Vector3f p(it[0], it[1], it[2]);
+          if (p.allFinite()) points.push_back(T_base_cloud * p);
+        }
+    const double distance = obstacleDistanceAhead(points, config_.obstacle);
+    std::lock_guard<std::mutex> lock(obstacle_mutex_);
+    obstacle_distance_ = distance;
+    obstacle_stamp_ = msg->header.stamp;
+  }
+
+  /// Why forward motion must stop now ("" when it may go on).
+  std::string obstacleStopReason(const ros::Time& now) {
+    if (config_.obstacle_points.empty()) return "";
+    std::lock_guard<std::mutex> lock(obstacle_mutex_);
+    if (obstacle_stamp_.isZero() || (now - obstacle_stamp_).toSec() > config_.obstacle_timeout) return "stale obstacle camera";
+    if (obstacle_distance_ < config_.obstacle.stop_distance && obstacle_hold_.empty()) {
+      char why[96];
+      std::snprintf(why, sizeof why, "obstacle %.2f m ahead (held until a new goal)", obstacle_distance_);
+      obstacle_hold_ = why;
+    }
+    return obstacle_hold_;
+  }
+
   void onTimer(const ros::TimerEvent& event) {
     const ros::Time now = event.current_real;
     const ControllerPhase before = controller_->phase();
@@ -155,12 +226,22 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       stopNow();
       return;
     }
-    const bool resumed = !reason_.empty();
+    const std::string previous_reason = reason_;
     reason_.clear();
-    if (resumed || stale_changed) publishState(now);
     const double dt = last_update_.isZero() ? 1.0 / config_.control_rate : (now - last_update_).toSec();
     last_update_ = now;
     const VelocityCommand cmd = controller_->update(pose, std::max(dt, 0.0));
+    const std::string blocked = cmd.linear > 0.0 ? obstacleStopReason(now) : "";
+    if (!blocked.empty()) {
+      // Turning in place stays allowed (the footprint is round); driving ahead does not.
+      NODELET_WARN_THROTTLE(1.0, "base_controller: %s: stopping", blocked.c_str());
+      reason_ = blocked;
+      stopNow();
+      last_update_ = ros::Time();
+      if (previous_reason != blocked || stale_changed) publishState(now);
+      return;
+    }
+    if (!previous_reason.empty() || stale_changed) publishState(now);  // resumed
     geometry_msgs::Twist twist;
     twist.linear.x = cmd.linear;
     twist.angular.z = cmd.angular;
@@ -194,8 +275,12 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher cmd_pub_, state_pub_;
-  ros::Subscriber goal_sub_;
+  ros::Subscriber goal_sub_, obstacle_sub_;
   ros::Timer timer_;
+  std::mutex obstacle_mutex_;
+  double obstacle_distance_ = std::numeric_limits<double>::infinity();
+  ros::Time obstacle_stamp_;
+  std::string obstacle_hold_;  // why forward motion stays stopped until a new goal
   ros::Time last_update_, last_state_publish_;
   uint32_t goal_id_ = 0;
   size_t last_index_ = 0;
