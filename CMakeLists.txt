@@ -92,4 +92,11 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/${feature}.test ${ARGN} DEPENDENCIES ${feature}_test)
   endfunction()
   include(test/rostests.cmake)
+  # Every launch file parses and resolves with its default args (roslaunch-check).
+  find_package(roslaunch REQUIRED)
+  # The script's "#!/usr/bin/env python3" may find an interpreter without the ROS modules.
+  set(roslaunch_check_script "${PYTHON_EXECUTABLE} ${roslaunch_check_script}")
+  roslaunch_add_file_check(launch)
+  roslaunch_add_file_check(launch/wheelchair_nav.launch sim:=false scheme:=encoder record:=true)
+  roslaunch_add_file_check(launch/bench_square.launch scheme:=fused mode:=offline)
 endif()

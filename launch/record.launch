@@ -2,7 +2,7 @@
      images (not clouds: about 4x smaller), camera info, the static extrinsics, motion-capture
      truth and the commands; lz4-compressed. Read back by calibrate_from_bag. -->
 <launch>
-  <arg name="bag" doc="output file (.bag)"/>
+  <arg name="bag" default="/tmp/wheelchair_nav.bag" doc="output file (.bag)"/>
   <arg name="topics" default="wheel_encoders odom_camera/depth/image_raw odom_camera/depth/camera_info obstacle_camera/depth/image_raw obstacle_camera/depth/camera_info /tf_static ground_truth cmd_vel"/>
   <node pkg="rosbag" type="record" name="recorder" args="--lz4 --buffsize 1024 -O $(arg bag) $(arg topics)" output="log"/>
 </launch>

@@ -1,0 +1,53 @@
+<!-- The whole stack in one nodelet manager (zero-copy clouds): the simulator (sim:=true) or
+     your drivers' topics, encoder odometry, ICP odometry + EKF correction, the OctoMap mapper
+     and the planner, the base controller with its obstacle stop; optionally a recording.
+     Give goals with rviz's 2D Nav Goal or on move_base_simple/goal.
+     scheme: fused (control, mapping and planning on the ICP-updated map -> base_link, paper
+             IV-B) | encoder (all on odom -> base_link, paper IV-A; ICP and EKF still run) -->
+<launch>
+  <arg name="sim" default="true" doc="true: the simulated lab; false: real drivers publish the topics"/>
+  <arg name="scheme" default="fused"/>
+  <arg name="record" default="false" doc="record a compact bag (launch/record.launch) to bag:="/>
+  <arg name="bag" default="/tmp/wheelchair_nav.bag"/>
+  <arg name="world" default="$(find wheelchair_nav)/worlds/paper_avoidance.yaml"/>
+  <arg name="platform" default="paper"/>
+  <arg name="seed" default="1"/>
+  <arg name="rate" default="1.0"/>
+  <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_calibrated.yaml"/>
+  <arg name="icp_calibrated" default="$(find wheelchair_nav)/config/icp_calibrated.yaml"/>
+  <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
+
+  <include if="$(arg sim)" file="$(find wheelchair_nav)/launch/sim.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="platform" value="$(arg platform)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="rate" value="$(arg rate)"/>
+  </include>
+  <node unless="$(arg sim)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+
+  <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
+    <arg name="manager" value="$(arg manager)"/>
+  </include>
+  <include file="$(find wheelchair_nav)/launch/icp_odometry.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="calibrated" value="$(arg icp_calibrated)"/>
+  </include>
+  <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="calibration" value="$(arg calibration)"/>
+  </include>
+  <include file="$(find wheelchair_nav)/launch/obstacle_avoidance.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="map_frame" value="$(arg frame)"/>
+  </include>
+  <include file="$(find wheelchair_nav)/launch/base_controller.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="pose_frame" value="$(arg frame)"/>
+    <arg name="obstacle_points" value="obstacle_camera/depth/points"/>
+  </include>
+  <include if="$(arg record)" file="$(find wheelchair_nav)/launch/record.launch">
+    <arg name="bag" value="$(arg bag)"/>
+  </include>
+</launch>
