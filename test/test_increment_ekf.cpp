@@ -357,6 +357,22 @@ TEST(IncrementEkf, MahalanobisGateFollowsTheChiSquareQuantile) {
   EXPECT_FALSE(ekf.fuse(Vector6d::Zero(), goodIcp(1.01 * edge * Vector6d::Unit(kIncX))).icp_used);
 }
 
+// Frames dropped: an increment over 10 intervals carries 10 W, so a measurement the gate
+// rejects against one interval's W passes against ten, and the prediction's covariance says so.
+TEST(IncrementEkf, LongerIntervalsScaleTheEncoderCovariance) {
+  const double w = 1e-6, v = 1e-6;
+  IncrementEkfConfig c = configWith(Matrix6d::Identity() * w, Matrix6d::Identity() * v);
+  IncrementEkf ekf(c);
+  EXPECT_NEAR(ekf.predict(Vector6d::Zero(), 10.0).covariance(0, 0), 10.0 * w, 1e-15);
+  const double edge = std::sqrt(chiSquareQuantile(c.gate_probability, 6) * (w + v));
+  const IcpMeasurement far = goodIcp(1.5 * edge * Vector6d::Unit(kIncX));
+  EXPECT_FALSE(ekf.fuse(Vector6d::Zero(), far).icp_used);
+  const FusionResult long_gap = ekf.fuse(Vector6d::Zero(), far, 10.0);
+  EXPECT_TRUE(long_gap.icp_used) << long_gap.rejection;
+  EXPECT_NEAR(long_gap.increment[kIncX], far.increment[kIncX] * 10.0 * w / (10.0 * w + v), 1e-12);
+  EXPECT_THROW(ekf.predict(Vector6d::Zero(), 0.5), std::invalid_argument);
+}
+
 TEST(ChiSquare, QuantilesMatchTables) {
   EXPECT_NEAR(chiSquareQuantile(0.95, 1), 3.8415, 1e-3);
   EXPECT_NEAR(chiSquareQuantile(0.95, 4), 9.4877, 1e-3);

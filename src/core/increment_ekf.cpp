@@ -222,6 +222,8 @@ bool parseMeasurementCovarianceSource(const std::string& name, MeasurementCovari
 }
 
 std::string IncrementEkfConfig::validate() const {
+  if (!(covariance_interval_s > 0.0) || !std::isfinite(covariance_interval_s))
+    return "covariance_interval: must be finite and > 0";
   std::string problem = covariances.validate();
   if (!problem.empty()) return "covariances." + problem;
   problem = motion_rule.validate();
@@ -262,15 +264,18 @@ void IncrementEkf::reset() {
   has_prediction_ = false;
 }
 
-FusionResult IncrementEkf::predict(const Vector6d& encoder_increment) {
+FusionResult IncrementEkf::predict(const Vector6d& encoder_increment, double intervals) {
   if (!encoder_increment.allFinite()) throw std::invalid_argument("IncrementEkf::predict: non-finite encoder increment");
+  if (!(intervals >= 1.0) || !std::isfinite(intervals))
+    throw std::invalid_argument("IncrementEkf::predict: intervals must be finite and >= 1");
   predicted_motion_ = config_.motion_rule.classify(encoder_increment);
   // Eq. 6 with F = d f(0, u, 0) / dS: eq. 7 is a function of the wheel travels u alone, not of
   // the previous increment, so F = 0 and P^ = W. The general form is kept so that the step
   // reads as the paper's and a model with memory would only change F.
   const Matrix6d F = Matrix6d::Zero();
   predicted_state_ = encoder_increment;
-  predicted_covariance_ = F * covariance_ * F.transpose() + config_.covariances.encoder(predicted_motion_);
+  // W is per calibrated interval; the encoders' errors add up over an interval `intervals` long.
+  predicted_covariance_ = F * covariance_ * F.transpose() + intervals * config_.covariances.encoder(predicted_motion_);
   has_prediction_ = true;
   state_ = predicted_state_;
   covariance_ = predicted_covariance_;
@@ -283,8 +288,8 @@ FusionResult IncrementEkf::predict(const Vector6d& encoder_increment) {
   return r;
 }
 
-FusionResult IncrementEkf::fuse(const Vector6d& encoder_increment, const IcpMeasurement& icp) {
-  predict(encoder_increment);
+FusionResult IncrementEkf::fuse(const Vector6d& encoder_increment, const IcpMeasurement& icp, double intervals) {
+  predict(encoder_increment, intervals);
   return update(icp);
 }
 

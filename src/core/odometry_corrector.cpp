@@ -1,6 +1,15 @@
 #include "wheelchair_nav/core/odometry_corrector.hpp"
 
+#include <algorithm>
+
 namespace wheelchair_nav {
+
+namespace {
+/// Length of [t0, t1] in the EKF's covariance intervals, at least 1.
+double intervalsOf(double t0, double t1, const IncrementEkfConfig& c) {
+  return std::max(1.0, (t1 - t0) / c.covariance_interval_s);
+}
+}  // namespace
 
 CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, const IcpMeasurement& icp,
                                           const OdometryLookup& odom) {
@@ -21,12 +30,13 @@ CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, c
   if (previous_stamp != fused_until_) {
     const std::optional<Eigen::Isometry3d> odom_gap = odom(fused_until_);
     if (odom_gap) {
-      accumulator_.add(ekf_.predict(incrementFromIsometry(odom_gap->inverse() * *odom_prev)));
+      accumulator_.add(ekf_.predict(incrementFromIsometry(odom_gap->inverse() * *odom_prev),
+                                    intervalsOf(fused_until_, previous_stamp, ekf_.config())));
       step.bridged = true;
     }
   }
   step.encoder_increment = incrementFromIsometry(odom_prev->inverse() * *odom_curr);
-  step.fused = ekf_.fuse(step.encoder_increment, icp);
+  step.fused = ekf_.fuse(step.encoder_increment, icp, intervalsOf(previous_stamp, stamp, ekf_.config()));
   accumulator_.add(step.fused);
   fused_until_ = stamp;
   last_stamp_ = stamp;

@@ -34,6 +34,7 @@ IncrementEkfConfig readIncrementEkfConfig(const Params& p, std::string* calibrat
   e.mahalanobis_gate = p.get("mahalanobis_gate", e.mahalanobis_gate);
   e.gate_probability = p.get("gate_probability", e.gate_probability);
   e.degeneracy_threshold = p.get("degeneracy_threshold", e.degeneracy_threshold);
+  e.covariance_interval_s = p.get("covariance_interval", e.covariance_interval_s);
   e.motion_rule.rotation_threshold_rad_per_m = p.get("rotation_threshold_rad_per_m", e.motion_rule.rotation_threshold_rad_per_m);
   e.motion_rule.min_rotation_rad = p.get("min_rotation_rad", e.motion_rule.min_rotation_rad);
   p.require(e.validate());

@@ -102,6 +102,10 @@ struct IncrementEkfConfig {
   /// directions (translations [m] and rotations [rad] mix in one matrix, so this is a tuning
   /// value, not a physical one); 0 fuses every direction with a positive eigenvalue.
   double degeneracy_threshold = 1e-2;
+  /// The interval [s] the encoder covariances W are for (one 30 Hz frame): an increment over
+  /// a longer interval (frames dropped) gets W times its length in intervals, so that a gap
+  /// does not make the encoders look more certain than they are.
+  double covariance_interval_s = 1.0 / 30.0;
 
   /// "" when valid, else "name: why".
   std::string validate() const;
@@ -147,14 +151,15 @@ class IncrementEkf {
   /// wheel travels), P^ = F P F^T + W with W chosen by the increment's motion type.
   /// The result is the encoder-only estimate (rejection "prediction only").
   /// Throws std::invalid_argument on a non-finite increment.
-  FusionResult predict(const Vector6d& encoder_increment);
+  /// `intervals` (>= 1): the increment's length in covariance intervals (W is scaled by it).
+  FusionResult predict(const Vector6d& encoder_increment, double intervals = 1.0);
 
   /// Update (eq. 8) of the last prediction with an ICP increment, or the prediction unchanged
   /// when a gate rejects it. Consumes the prediction: throws std::logic_error without one.
   FusionResult update(const IcpMeasurement& icp);
 
   /// predict() then update().
-  FusionResult fuse(const Vector6d& encoder_increment, const IcpMeasurement& icp);
+  FusionResult fuse(const Vector6d& encoder_increment, const IcpMeasurement& icp, double intervals = 1.0);
 
   /// The latest estimate: the posterior after update(), the prediction after predict().
   const Vector6d& state() const { return state_; }
