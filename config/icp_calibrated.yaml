@@ -1,8 +1,7 @@
 # ICP odometry parameters from calibrate_from_bag (bag /tmp/x/calib_seed11_2loops.bag, 2026-12-12, window 15).
 # Made by: ./wheelchair bench square --mode offline --loops 2 --seed 11 --record /tmp/calib.bag
 #          ./wheelchair calibrate /tmp/calib.bag --icp-calibrated "" --calibration config/covariances_default.yaml \
-#              --search --budget-ms 8 --window 15 --output-icp config/icp_calibrated.yaml \
-#              --output-covariances config/covariances_calibrated.yaml
+#              --search --budget-ms 8 --output-icp config/icp_calibrated.yaml
 # (seed 11: not one of the evaluation seeds 1-5).
 # Load after config/icp_odometry.yaml (icp_odometry.launch arg calibrated), overriding its keys.
 method: organized_point_to_plane

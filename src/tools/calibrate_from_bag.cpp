@@ -4,7 +4,7 @@
 //
 //   calibrate_from_bag BAG [--icp-params F] [--icp-calibrated F] [--ekf-params F] [--encoder-params F]
 //                      [--calibration F] [--search] [--search-frames N] [--budget-ms MS]
-//                      [--window N] [--output-covariances F] [--output-icp F] [--json F]
+//                      [--window N] [--min-samples N] [--output-covariances F] [--output-icp F] [--json F]
 //
 // Every frame is registered, none dropped (offline). The search is a coordinate descent over
 // stride, correspondence distance, iterations, convergence thresholds and keyframe policy on
@@ -45,13 +45,14 @@ struct Options {
   size_t search_frames = 900;
   double budget_ms = 15.0;
   int window = 15;
+  int min_samples = 30;
   std::string output_covariances, output_icp, json_path;
 };
 
 [[noreturn]] void usage(const char* message) {
   if (message) std::cerr << "calibrate_from_bag: " << message << "\n";
   std::cerr << "usage: calibrate_from_bag BAG [--icp-params F] [--icp-calibrated F|\"\"] [--ekf-params F] [--encoder-params F]\n"
-               "         [--calibration F] [--search] [--search-frames N] [--budget-ms MS] [--window N]\n"
+               "         [--calibration F] [--search] [--search-frames N] [--budget-ms MS] [--window N] [--min-samples N]\n"
                "         [--output-covariances F] [--output-icp F] [--json F]\n";
   std::exit(message ? 2 : 0);
 }
@@ -80,6 +81,7 @@ Options parseOptions(int argc, char** argv) {
     else if (arg == "--search-frames") o.search_frames = std::stoul(value);
     else if (arg == "--budget-ms") o.budget_ms = std::stod(value);
     else if (arg == "--window") o.window = std::stoi(value);
+    else if (arg == "--min-samples") o.min_samples = std::stoi(value);
     else if (arg == "--output-covariances") o.output_covariances = value;
     else if (arg == "--output-icp") o.output_icp = value;
     else if (arg == "--json") o.json_path = value;
@@ -225,6 +227,7 @@ int main(int argc, char** argv) {
     copt.motion_rule = ekf.motion_rule;
     copt.include_bias = true;
     copt.window = o.window;
+    copt.min_samples = o.min_samples;
     const CovarianceCalibration cal = calibrateMotionCovariances(r.samples, copt);
     std::cout << "covariances from " << r.samples.size() << " increments in windows of " << o.window << ": "
               << cal.encoder_translation.samples << " / " << cal.encoder_rotation.samples << " encoder, "
