@@ -62,6 +62,8 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
         figures["improvement"] = {"position": ratio(e["final_pos_err_m"], f["final_pos_err_m"]),
                                   "heading": ratio(e["heading_err_deg"], f["heading_err_deg"])}
         json_path.write_text(__import__("json").dumps(figures, indent=2) + "\n")
+    if json_path != run_dir / "square.json":  # the run directory keeps its own copy (demo --reuse)
+        (run_dir / "square.json").write_text(__import__("json").dumps(figures, indent=2) + "\n")
     if plots:
         what = "encoder-only odometry" if len(estimates) == 1 else f"encoder-only vs ICP-updated odometry ({scheme} control, {mode})"
         done = wb.plot(run_dir / "square", estimates,

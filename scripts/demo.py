@@ -32,14 +32,27 @@ def median_of(runs, estimate, key):
     return statistics.median(values) if values else None
 
 
-def run_icp_updated(results, loops, seeds, modes):
+def square(reuse, results, loops, seed, direction, **kwargs):
+    """run_square, or with --reuse the figures of an earlier identical run (same loops, seed,
+    direction and mode) left in its run directory by ./wheelchair bench square."""
+    mode = kwargs.get("mode")
+    tag = f"square_{direction}_seed{seed}_loops{loops}" + (f"_encoder_{mode}" if mode else "")
+    run_dir = pathlib.Path(results) / tag
+    if reuse and (run_dir / "square.json").exists():
+        figures = wb.read_json(run_dir / "square.json")
+        if not mode or "improvement" in figures:
+            return figures, run_dir
+    return run_square(results, loops, seed, direction, **kwargs)
+
+
+def run_icp_updated(results, loops, seeds, modes, reuse=False):
     """Encoder-only control, both estimates evaluated against truth, per mode: the medians."""
     out = {}
     for mode in modes:
         print(f"\nEncoder-only vs ICP-updated odometry, {loops} CCW loops, {mode}, seeds 1-{seeds} (paper V-B)")
         runs = []
         for seed in range(1, seeds + 1):
-            figures, run_dir = run_square(results, loops, seed, "ccw", mode=mode, plots=(seed == 1))
+            figures, run_dir = square(reuse, results, loops, seed, "ccw", mode=mode, plots=(seed == 1))
             if figures is None or "fused" not in figures:
                 print(f"  seed {seed}: FAILED (see {run_dir}/roslaunch.log)")
                 continue
@@ -96,6 +109,9 @@ def main():
     parser.add_argument("--icp-loops", type=int, default=5, help="loops of the ICP-updated runs (0: skip them)")
     parser.add_argument("--icp-seeds", type=int, default=5)
     parser.add_argument("--modes", default="offline,online", help="ICP-updated runs: offline, online or both")
+    parser.add_argument("--reuse", action="store_true",
+                        help="use the figures of runs already in --results (from ./wheelchair bench square with the "
+                             "same loops, seed, direction and mode) instead of running them again")
     a = parser.parse_args()
     results = pathlib.Path(a.results)
     results.mkdir(parents=True, exist_ok=True)
@@ -105,7 +121,7 @@ def main():
     for direction in ["ccw", "cw"]:
         runs = []
         for seed in range(1, a.seeds + 1):
-            figures, run_dir = run_square(results, 1, seed, direction, rate=a.rate, plots=(seed == 1))
+            figures, run_dir = square(a.reuse, results, 1, seed, direction, rate=a.rate, plots=(seed == 1))
             if figures is None:
                 print(f"  {direction} seed {seed}: FAILED (see {run_dir}/roslaunch.log)")
                 continue
@@ -125,7 +141,7 @@ def main():
         }
 
     if a.icp_loops > 0:
-        summary["icp_updated"] = run_icp_updated(results, a.icp_loops, a.icp_seeds, a.modes.split(","))
+        summary["icp_updated"] = run_icp_updated(results, a.icp_loops, a.icp_seeds, a.modes.split(","), a.reuse)
 
     render_json = results / "render.json"
     render = subprocess.run([str(pathlib.Path(sys.argv[0]).resolve().parent.parent / ".ws/devel/lib/wheelchair_nav/bench_render"),

@@ -1,0 +1,19 @@
+<!-- depth_image_proc turning each Kinect's depth image into an organised cloud, the path a
+     real Kinect driver's output takes too. depth_image_proc resolves camera_info beside the
+     (remapped) image topic. -->
+<launch>
+  <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="cameras" default="true" doc="false: no clouds (for sim.launch's cameras:=false)"/>
+  <group if="$(arg cameras)">
+    <node pkg="nodelet" type="nodelet" name="odom_camera_point_cloud_xyz"
+          args="load depth_image_proc/point_cloud_xyz $(arg manager)">
+      <remap from="image_rect" to="odom_camera/depth/image_raw"/>
+      <remap from="points" to="odom_camera/depth/points"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="obstacle_camera_point_cloud_xyz"
+          args="load depth_image_proc/point_cloud_xyz $(arg manager)">
+      <remap from="image_rect" to="obstacle_camera/depth/image_raw"/>
+      <remap from="points" to="obstacle_camera/depth/points"/>
+    </node>
+  </group>
+</launch>

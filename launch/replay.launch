@@ -1,0 +1,46 @@
+<!-- Replays a recording (launch/record.launch's topics) with its clock and re-runs the odometry
+     on it: encoder odometry from its encoders, ICP odometry and the EKF from its depth images
+     (through depth_image_proc), and evaluates both estimates against its ground truth when the
+     bag has it: `rosservice call /evaluator/finish` publishes evaluation/encoder and
+     evaluation/fused and writes JSON, TUM and CSV into output_dir.
+     A bag played with loop:=true jumps back in time at each pass: every node starts over. -->
+<launch>
+  <arg name="bag" default="/tmp/wheelchair_nav.bag" doc="the recording to play (record.launch writes one)"/>
+  <arg name="rate" default="1.0" doc="playback speed (ICP must keep up: 1.0 on 2 cores)"/>
+  <arg name="start" default="0.0" doc="s into the bag to start at"/>
+  <arg name="loop" default="false"/>
+  <arg name="evaluate" default="true" doc="compare with the bag's ground_truth"/>
+  <arg name="output_dir" default=""/>
+  <arg name="json" default=""/>
+  <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_calibrated.yaml"/>
+  <arg name="icp_calibrated" default="$(find wheelchair_nav)/config/icp_calibrated.yaml"/>
+  <arg name="manager" default="wheelchair_nav_manager"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <node pkg="rosbag" type="play" name="player" output="screen" required="$(eval not loop)"
+        args="--clock --rate $(arg rate) --start $(arg start) $(eval '--loop' if loop else '') $(arg bag)"/>
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+    <param name="num_worker_threads" value="4"/>
+  </node>
+  <include file="$(find wheelchair_nav)/launch/depth_clouds.launch">
+    <arg name="manager" value="$(arg manager)"/>
+  </include>
+  <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
+    <arg name="manager" value="$(arg manager)"/>
+  </include>
+  <include file="$(find wheelchair_nav)/launch/icp_odometry.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="calibrated" value="$(arg icp_calibrated)"/>
+  </include>
+  <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="calibration" value="$(arg calibration)"/>
+  </include>
+  <include if="$(arg evaluate)" file="$(find wheelchair_nav)/launch/evaluator.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="estimates" value="[encoder:odom, fused:odom_corrected]"/>
+    <arg name="output_dir" value="$(arg output_dir)"/>
+    <arg name="json" value="$(arg json)"/>
+    <arg name="prefix" value="replay"/>
+  </include>
+</launch>
