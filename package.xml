@@ -31,6 +31,7 @@
   <depend>rosbag</depend>
   <depend>tf2_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>message_filters</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libpcl-all-dev</depend>

@@ -14,6 +14,5 @@ min_rotation_rad: 1.0e-3
 map_frame: map
 odom_frame: odom
 base_frame: base_link
-tf_timeout: 0.1
 transform_tolerance: 0.1
 republish_period: 0.1

@@ -19,4 +19,4 @@ keyframe_angle_deg: 8.0
 intrinsics_from_camera_info: true
 base_frame: base_link
 odom_frame: odom            # empty: no odometry prior (hand-held camera): last increment
-tf_timeout: 0.05            # s
+# (clouds wait in a tf2_ros::MessageFilter until odom covers their stamp: no tf timeout)

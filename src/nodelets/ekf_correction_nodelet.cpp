@@ -9,7 +9,9 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
+#include <message_filters/subscriber.h>
 #include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -31,7 +33,6 @@ struct EkfCorrectionNodeConfig {
   std::string map_frame = "map";
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
-  double tf_timeout = 0.1;            // s to wait for odom at an increment's stamps
   double transform_tolerance = 0.1;   // s map -> odom is post-dated by, as amcl does
   double republish_period = 0.1;      // s: map -> odom is re-sent this often without ICP
 };
@@ -47,7 +48,12 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
     fusion_pub_ = nh.advertise<IncrementFusion>("ekf_correction/fusion", 10);
     corrected_pub_ = nh.advertise<nav_msgs::Odometry>("odom_corrected", 50);
-    increment_sub_ = nh.subscribe("icp_odometry/increment", 10, &EkfCorrectionNodelet::onIncrement, this);
+    // Increments wait in a tf2_ros::MessageFilter until odom covers their stamp, rather than
+    // blocking a manager thread on tf (which deadlocks in lockstep).
+    increment_filter_sub_.subscribe(nh, "icp_odometry/increment", 10);
+    increment_filter_ = std::make_unique<tf2_ros::MessageFilter<IcpIncrement>>(increment_filter_sub_, *tf_buffer_,
+                                                                             config_.odom_frame, 10, nh);
+    increment_filter_->registerCallback(&EkfCorrectionNodelet::onIncrement, this);
     odom_sub_ = nh.subscribe("odom", 50, &EkfCorrectionNodelet::onOdom, this);
     republish_timer_ = nh.createTimer(ros::Duration(config_.republish_period), &EkfCorrectionNodelet::onRepublish, this);
     NODELET_INFO("ekf_correction: %s -> %s from %s", config_.map_frame.c_str(), config_.odom_frame.c_str(),
@@ -62,7 +68,6 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     c.base_frame = p.nonEmpty("base_frame", c.base_frame);
     ParamReader::requireUniqueFrames(
         {{"map_frame", c.map_frame}, {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
-    c.tf_timeout = p.nonNegative("tf_timeout", c.tf_timeout);
     c.transform_tolerance = p.nonNegative("transform_tolerance", c.transform_tolerance);
     c.republish_period = p.positive("republish_period", c.republish_period);
     return c;
@@ -71,7 +76,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   std::optional<Eigen::Isometry3d> odomPose(const ros::Time& stamp) {
     try {
       return toIsometry(tf_buffer_->lookupTransform(config_.odom_frame, config_.base_frame, stamp,
-                                                    ros::Duration(config_.tf_timeout)).transform);
+                                                    ros::Duration(0)).transform);
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(2.0, "ekf_correction: no %s -> %s at %.3f: %s", config_.odom_frame.c_str(),
                             config_.base_frame.c_str(), stamp.toSec(), e.what());
@@ -176,7 +181,9 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   ros::Publisher fusion_pub_, corrected_pub_;
-  ros::Subscriber increment_sub_, odom_sub_;
+  ros::Subscriber odom_sub_;
+  message_filters::Subscriber<IcpIncrement> increment_filter_sub_;
+  std::unique_ptr<tf2_ros::MessageFilter<IcpIncrement>> increment_filter_;
   ros::Timer republish_timer_;
 };
 

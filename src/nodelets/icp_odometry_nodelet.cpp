@@ -1,7 +1,9 @@
 // ICP odometry (paper III-B): registers each odometry-Kinect cloud against the previous one
 // (or a keyframe), seeded by the encoder motion between the two stamps moved into the camera
 // frame by the extrinsic (eq. 2), and publishes the base-frame increment (eqs. 3-4) with the
-// registration's covariance and Hessian. A queue of one cloud makes it drop stale clouds
+// registration's covariance and Hessian. Clouds wait in a tf2_ros::MessageFilter until odom
+// covers their stamp (never blocking a manager thread on tf: in one manager with the encoder
+// odometry, and in lockstep, a blocking wait deadlocks); its queue of two drops stale clouds
 // (newest wins) instead of falling behind real time.
 #include <nodelet/nodelet.h>
 #include <pcl_conversions/pcl_conversions.h>
@@ -9,7 +11,9 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <message_filters/subscriber.h>
 #include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <chrono>
@@ -30,7 +34,6 @@ struct IcpOdometryNodeConfig {
   std::string base_frame = "base_link";
   std::string odom_frame = "odom";  // empty: no odometry prior (hand-held camera)
   bool intrinsics_from_camera_info = true;
-  double tf_timeout = 0.05;         // s to wait for odom at a cloud's stamp
 };
 
 class IcpOdometryNodelet : public nodelet::Nodelet {
@@ -46,8 +49,15 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     } else {
       icp_ = std::make_unique<BaseFrameIcpOdometry>(config_.icp);
     }
-    // Queue of one: a slow registration skips to the newest cloud.
-    cloud_sub_ = nh.subscribe("points", 1, &IcpOdometryNodelet::onCloud, this);
+    if (config_.odom_frame.empty()) {
+      // No odometry to wait for. Queue of one: a slow registration skips to the newest cloud.
+      cloud_sub_ = nh.subscribe("points", 1, &IcpOdometryNodelet::onCloud, this);
+    } else {
+      filter_sub_.subscribe(nh, "points", 1);
+      tf_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(filter_sub_, *tf_buffer_,
+                                                                                      config_.odom_frame, 2, nh);
+      tf_filter_->registerCallback(&IcpOdometryNodelet::onCloud, this);
+    }
     NODELET_INFO("icp_odometry: %s, target %s, prior from %s", toString(config_.icp.method),
                  config_.icp.target == IcpTarget::kKeyframe ? "keyframe" : "previous frame",
                  config_.odom_frame.empty() ? "the last increment (no odometry)" : config_.odom_frame.c_str());
@@ -61,7 +71,6 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     if (!c.odom_frame.empty())
       ParamReader::requireUniqueFrames({{"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
     c.intrinsics_from_camera_info = p.get("intrinsics_from_camera_info", c.intrinsics_from_camera_info);
-    c.tf_timeout = p.nonNegative("tf_timeout", c.tf_timeout);
     return c;
   }
 
@@ -142,8 +151,8 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
   std::optional<Eigen::Isometry3d> odomPose(const ros::Time& stamp) {
     if (config_.odom_frame.empty()) return std::nullopt;
     try {
-      return toIsometry(tf_buffer_->lookupTransform(config_.odom_frame, config_.base_frame, stamp,
-                                                    ros::Duration(config_.tf_timeout)).transform);
+      // The message filter let the cloud through once odom covered its stamp: no waiting here.
+      return toIsometry(tf_buffer_->lookupTransform(config_.odom_frame, config_.base_frame, stamp).transform);
     } catch (const tf2::TransformException&) {
       return std::nullopt;
     }
@@ -156,6 +165,8 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher increment_pub_;
   ros::Subscriber cloud_sub_, info_sub_;
+  message_filters::Subscriber<sensor_msgs::PointCloud2> filter_sub_;
+  std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>> tf_filter_;
 };
 
 }  // namespace wheelchair_nav
