@@ -15,10 +15,11 @@
   <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_calibrated.yaml"/>
   <arg name="icp_calibrated" default="$(find wheelchair_nav)/config/icp_calibrated.yaml"/>
   <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="loop_flag" value="$(eval '--loop' if loop else '')"/>
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="rosbag" type="play" name="player" output="screen" required="$(eval not loop)"
-        args="--clock --rate $(arg rate) --start $(arg start) $(eval '--loop' if loop else '') $(arg bag)"/>
+        args="--clock --rate $(arg rate) --start $(arg start) $(arg loop_flag) $(arg bag)"/>
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="4"/>
   </node>

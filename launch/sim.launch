@@ -1,6 +1,7 @@
 <!-- The simulated wheelchair lab: simulator nodelet (physics, encoders, Kinects, motion
-     capture, /clock) and depth_image_proc turning each Kinect's depth image into a cloud, the
-     same path a real Kinect driver's output takes. Everything loads into one manager. -->
+     capture, /clock) and depth_image_proc turning each Kinect's depth image into a cloud
+     (depth_clouds.launch), the same path a real Kinect driver's output takes. Everything loads
+     into one manager. -->
 <launch>
   <arg name="manager" default="wheelchair_nav_manager"/>
   <arg name="start_manager" default="true"/>
@@ -36,17 +37,8 @@
     <rosparam param="lockstep_topics" subst_value="true">$(arg lockstep_topics)</rosparam>
   </node>
 
-  <!-- depth_image_proc resolves camera_info beside the (remapped) image topic. -->
-  <group if="$(arg cameras)">
-    <node pkg="nodelet" type="nodelet" name="odom_camera_point_cloud_xyz"
-          args="load depth_image_proc/point_cloud_xyz $(arg manager)">
-      <remap from="image_rect" to="odom_camera/depth/image_raw"/>
-      <remap from="points" to="odom_camera/depth/points"/>
-    </node>
-    <node pkg="nodelet" type="nodelet" name="obstacle_camera_point_cloud_xyz"
-          args="load depth_image_proc/point_cloud_xyz $(arg manager)">
-      <remap from="image_rect" to="obstacle_camera/depth/image_raw"/>
-      <remap from="points" to="obstacle_camera/depth/points"/>
-    </node>
-  </group>
+  <include file="$(find wheelchair_nav)/launch/depth_clouds.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="cameras" value="$(arg cameras)"/>
+  </include>
 </launch>

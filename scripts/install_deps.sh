@@ -13,6 +13,7 @@ PKGS=(
   libompl-dev liboctomap-dev
   googletest libgtest-dev
   python3-numpy python3-matplotlib python3-yaml
+  python3-nav-msgs python3-sensor-msgs python3-std-srvs python3-tf2-msgs python3-visualization-msgs
 )
 missing=()
 for p in "${PKGS[@]}"; do
