@@ -11,6 +11,7 @@
 #include <tf2/utils.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -134,7 +135,10 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     std::ostringstream summary;
     const bool files = !config_.output_dir.empty();
     try {
-      if (files) writeTumTrajectory(config_.output_dir + "/" + config_.prefix + "_truth.tum", truth_);
+      if (files) {
+        std::filesystem::create_directories(config_.output_dir);
+        writeTumTrajectory(config_.output_dir + "/" + config_.prefix + "_truth.tum", truth_);
+      }
       for (auto& rec : recordings_) {
         const Evaluation eval = evaluateTrajectory(truth_, rec->poses, config_.rpe_segment_m);
         const TrajectoryErrors& e = eval.errors;
