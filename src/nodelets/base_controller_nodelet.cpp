@@ -17,7 +17,6 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <sensor_msgs/PointCloud2.h>
-#include <sensor_msgs/point_cloud2_iterator.h>
 
 #include <cmath>
 #include <limits>
@@ -27,6 +26,7 @@
 #include "wheelchair_nav/ControllerState.h"
 #include "wheelchair_nav/core/obstacle_stop.hpp"
 #include "wheelchair_nav/core/rotate_translate_controller.hpp"
+#include "wheelchair_nav/ros/cloud_points.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
 
@@ -159,15 +159,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       NODELET_WARN_THROTTLE(2.0, "base_controller: obstacle cloud not placed: %s", e.what());
       return;
     }
-    std::vector<Eigen::Vector3f> points;
-    sensor_msgs::PointCloud2ConstIterator<float> it(*msg, "x");
-    const int stride = config_.obstacle_stride;
-    for (uint32_t v = 0; v < msg->height; ++v)
-      for (uint32_t u = 0; u < msg->width; ++u, ++it)
-        if (msg->height == 1 || (u % stride == 0 && v % stride == 0)) {
-          const Eigen::Vector3f p(it[0], it[1], it[2]);
-          if (p.allFinite()) points.push_back(T_base_cloud * p);
-        }
+    const std::vector<Eigen::Vector3f> points = stridedFinitePoints(*msg, config_.obstacle_stride, T_base_cloud);
     const double distance = obstacleDistanceAhead(points, config_.obstacle);
     std::lock_guard<std::mutex> lock(obstacle_mutex_);
     obstacle_distance_ = distance;

@@ -9,7 +9,6 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
-#include <sensor_msgs/point_cloud2_iterator.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -22,6 +21,7 @@
 
 #include "wheelchair_nav/core/obstacle_mapper.hpp"
 #include "wheelchair_nav/core/octomap_grid_projector.hpp"
+#include "wheelchair_nav/ros/cloud_points.hpp"
 #include "wheelchair_nav/ros/grid_conversions.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
@@ -100,17 +100,7 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     }
     const auto start = std::chrono::steady_clock::now();
     const Eigen::Isometry3f T = T_map_cloud.cast<float>();
-    std::vector<Eigen::Vector3f> points;
-    points.reserve(msg->width * msg->height / (config_.stride * config_.stride) + 1);
-    sensor_msgs::PointCloud2ConstIterator<float> it(*msg, "x");
-    const uint32_t width = msg->width, height = msg->height;
-    for (uint32_t v = 0; v < height; ++v) {
-      for (uint32_t u = 0; u < width; ++u, ++it) {
-        if (height > 1 && (u % config_.stride != 0 || v % config_.stride != 0)) continue;
-        const Eigen::Vector3f p(it[0], it[1], it[2]);
-        if (p.allFinite()) points.push_back(T * p);
-      }
-    }
+    const std::vector<Eigen::Vector3f> points = stridedFinitePoints(*msg, config_.stride, T);
     if (points.empty()) {
       NODELET_WARN_THROTTLE(5.0, "obstacle_mapper: cloud at %.3f has no finite point", msg->header.stamp.toSec());
       return;
