@@ -7,7 +7,7 @@ PKGS=(
   ros-base-dev catkin python3-catkin-pkg python3-rospkg python3-empy
   python3-roslaunch python3-rostest python3-rosbag python3-rosnode python3-rostopic python3-rosparam
   python3-rosmaster python3-rosgraph rosout rosbash
-  librosbag-dev libvisualization-msgs-dev libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev libtf2-sensor-msgs-dev tf2-tools
+  librosbag-dev libvisualization-msgs-dev libmessage-filters-dev libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev libtf2-sensor-msgs-dev tf2-tools
   libdepth-image-proc-dev libimage-transport-dev libcv-bridge-dev
   libpcl-dev libpcl-conversions-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
   libompl-dev liboctomap-dev

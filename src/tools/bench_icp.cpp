@@ -28,6 +28,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "wheelchair_nav/core/percentile.hpp"
 #include "wheelchair_nav/core/icp_odometry.hpp"
 #include "wheelchair_nav/core/simulated_kinect.hpp"
 #include "wheelchair_nav/core/triangle_mesh.hpp"
@@ -197,13 +198,6 @@ Recording readTum(const Options& options) {
   }
   if (recording.clouds.size() < 2) throw std::runtime_error("fewer than two frames with ground truth in " + options.tum_directory);
   return recording;
-}
-
-double percentile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const size_t index = std::min(values.size() - 1, static_cast<size_t>(std::ceil(q * values.size())) - 1);
-  return values[index];
 }
 
 struct MethodStats {

@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelchair_nav/core/percentile.hpp"
 #include "wheelchair_nav/core/obstacle_mapper.hpp"
 #include "wheelchair_nav/core/octomap_grid_projector.hpp"
 #include "wheelchair_nav/core/platform_model.hpp"
@@ -140,12 +141,6 @@ double threadCpuMs() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
-}
-
-double percentile(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  const size_t index = std::min(values.size() - 1, static_cast<size_t>(std::ceil(q * values.size())) - 1);
-  return values[index];
 }
 
 /// Every stride-th pixel of every stride-th row with a return, in the map frame.

@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelchair_nav/core/percentile.hpp"
 #include "wheelchair_nav/core/astar_planner.hpp"
 #include "wheelchair_nav/core/grid2d.hpp"
 #include "wheelchair_nav/core/grid_inflator.hpp"
@@ -104,14 +105,6 @@ double threadCpuMs() {
 
 double nowMs() {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-/// q-quantile (nearest rank); NaN for no values.
-double percentile(std::vector<double> values, double q) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(values.begin(), values.end());
-  const size_t index = std::min(values.size() - 1, static_cast<size_t>(std::ceil(q * values.size())) - 1);
-  return values[index];
 }
 
 double minimum(const std::vector<double>& values) {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelchair_nav/core/percentile.hpp"
 #include "wheelchair_nav/core/depth_renderer.hpp"
 #include "wheelchair_nav/core/kinect_noise_model.hpp"
 #include "wheelchair_nav/core/triangle_mesh.hpp"
@@ -118,12 +119,6 @@ Eigen::Isometry3d forwardCameraPose(const Eigen::Vector3d& base, double floor_z)
 Eigen::Vector3d compose(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const double c = std::cos(a.z()), s = std::sin(a.z());
   return {a.x() + c * b.x() - s * b.y(), a.y() + s * b.x() + c * b.y(), a.z() + b.z()};
-}
-
-double percentile(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  const size_t index = std::min(values.size() - 1, static_cast<size_t>(std::ceil(q * values.size())) - 1);
-  return values[index];
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelchair_nav/core/percentile.hpp"
 #include "wheelchair_nav/core/covariance_calibration.hpp"
 #include "wheelchair_nav/core/ekf_config_reader.hpp"
 #include "wheelchair_nav/core/encoder_odometry_config_reader.hpp"
@@ -91,12 +92,6 @@ Options parseOptions(int argc, char** argv) {
   if (o.window < 1) usage("--window must be >= 1");
   if (!(o.budget_ms > 0.0)) usage("--budget-ms must be > 0");
   return o;
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
 }
 
 /// One candidate of the search: its score and cost.
