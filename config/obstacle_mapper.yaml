@@ -11,6 +11,6 @@ map_min_y: -6.0
 map_max_x: 6.0
 map_max_y: 6.0
 map_frame: map
-tf_timeout: 0.1           # s to wait for the cloud's pose at its stamp
+tf_queue_size: 5          # clouds waiting for map -> camera to cover their stamp (tf2_ros::MessageFilter)
 publish_period: 0.5       # s between grid publications
 save_prefix: /tmp/wheelchair_nav_map   # ~save_map writes PREFIX.bt, PREFIX.yaml, PREFIX.pgm

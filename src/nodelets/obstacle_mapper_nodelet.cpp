@@ -10,10 +10,13 @@
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
+#include <message_filters/subscriber.h>
 #include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -34,7 +37,7 @@ struct ObstacleMapperNodeConfig {
   Eigen::Vector2d map_min{-6.0, -6.0}, map_max{6.0, 6.0};  // extent of the grid in the map frame [m]
   int stride = 2;                  // every stride-th pixel of every stride-th row of the organised cloud
   std::string map_frame = "map";
-  double tf_timeout = 0.1;         // s to wait for the cloud's pose at its stamp
+  int tf_queue_size = 5;           // clouds waiting for map -> cloud frame to cover their stamp
   double publish_period = 0.5;     // s between grid publications (rviz, the planner)
   std::string save_prefix = "/tmp/wheelchair_nav_map";
 };
@@ -53,7 +56,20 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     inflated_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_map/inflated", 1, true);
     voxels_pub_ = nh.advertise<visualization_msgs::MarkerArray>("obstacle_map/occupied_voxels", 1, true);
     save_srv_ = getPrivateNodeHandle().advertiseService("save_map", &ObstacleMapperNodelet::onSave, this);
-    cloud_sub_ = nh.subscribe("points", 1, &ObstacleMapperNodelet::onCloud, this);
+    // Clouds wait in a tf2_ros::MessageFilter until map -> cloud frame covers their stamp: the
+    // correction (map -> odom) lags the cloud by the ICP time, so a lookup right away would
+    // extrapolate, and a blocking one would hold a manager thread (and deadlock in lockstep).
+    cloud_filter_sub_.subscribe(nh, "points", 2);
+    cloud_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(
+        cloud_filter_sub_, *tf_buffer_, config_.map_frame, static_cast<uint32_t>(config_.tf_queue_size), nh);
+    cloud_filter_->registerCallback(&ObstacleMapperNodelet::onCloud, this);
+    cloud_filter_->registerFailureCallback(
+        [this](const sensor_msgs::PointCloud2::ConstPtr& msg, tf2_ros::filter_failure_reasons::FilterFailureReason) {
+          ++dropped_clouds_;
+          NODELET_WARN_THROTTLE(5.0, "obstacle_mapper: cloud at %.3f dropped: no %s -> %s at its stamp (%zu so far)",
+                                msg->header.stamp.toSec(), config_.map_frame.c_str(), msg->header.frame_id.c_str(),
+                                dropped_clouds_.load());
+        });
     publish_timer_ = nh.createTimer(ros::Duration(config_.publish_period), &ObstacleMapperNodelet::onPublish, this);
     NODELET_INFO("obstacle_mapper: %.2f m voxels, band %.2f-%.2f m, inflation %.2f m, grid %dx%d in %s",
                  config_.mapper.resolution, config_.projection.height_min, config_.projection.height_max,
@@ -82,7 +98,8 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     c.stride = p.get("stride", c.stride);
     if (c.stride < 1) p.fail("stride", "must be >= 1");
     c.map_frame = p.nonEmpty("map_frame", c.map_frame);
-    c.tf_timeout = p.nonNegative("tf_timeout", c.tf_timeout);
+    c.tf_queue_size = p.get("tf_queue_size", c.tf_queue_size);
+    if (c.tf_queue_size < 1) p.fail("tf_queue_size", "must be >= 1");
     c.publish_period = p.positive("publish_period", c.publish_period);
     c.save_prefix = p.nonEmpty("save_prefix", c.save_prefix);
     return c;
@@ -91,8 +108,8 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
     Eigen::Isometry3d T_map_cloud;
     try {
-      T_map_cloud = toIsometry(tf_buffer_->lookupTransform(config_.map_frame, msg->header.frame_id, msg->header.stamp,
-                                                           ros::Duration(config_.tf_timeout)).transform);
+      // The message filter let the cloud through once tf covered its stamp: no waiting here.
+      T_map_cloud = toIsometry(tf_buffer_->lookupTransform(config_.map_frame, msg->header.frame_id, msg->header.stamp).transform);
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(2.0, "obstacle_mapper: cloud not placed (no %s -> %s at %.3f): %s", config_.map_frame.c_str(),
                             msg->header.frame_id.c_str(), msg->header.stamp.toSec(), e.what());
@@ -171,7 +188,9 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher occupancy_pub_, inflated_pub_, voxels_pub_;
   ros::ServiceServer save_srv_;
-  ros::Subscriber cloud_sub_;
+  message_filters::Subscriber<sensor_msgs::PointCloud2> cloud_filter_sub_;
+  std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>> cloud_filter_;
+  std::atomic<size_t> dropped_clouds_{0};
   ros::Timer publish_timer_;
 };
 
