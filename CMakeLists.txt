@@ -18,7 +18,7 @@ endif()
 set(ROS_COMPONENTS
   roscpp nodelet pluginlib tf2 tf2_ros tf2_eigen tf2_geometry_msgs
   geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs rosgraph_msgs topic_tools
-  rosbag tf2_msgs visualization_msgs message_filters)
+  rosbag tf2_msgs visualization_msgs message_filters diagnostic_updater diagnostic_msgs dynamic_reconfigure)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -29,6 +29,8 @@ find_package(ompl REQUIRED)     # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES (Debian's om
 
 add_message_files(FILES WheelEncoders.msg TrajectoryEvaluation.msg ControllerState.msg IcpIncrement.msg IncrementFusion.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+# Live-tunable parameters (rqt_reconfigure): the ICP thresholds and the controller's gains.
+generate_dynamic_reconfigure_options(cfg/IcpOdometry.cfg cfg/BaseController.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -49,7 +51,7 @@ target_compile_definitions(wheelchair_nav_core PUBLIC WHEELCHAIR_NAV_SOURCE_DIR=
 # Thin ROS wrappers around the core, one nodelet per file, and ROS helpers (src/ros).
 file(GLOB NODELET_SOURCES CONFIGURE_DEPENDS src/nodelets/*.cpp src/ros/*.cpp)
 add_library(wheelchair_nav_nodelets ${NODELET_SOURCES})
-add_dependencies(wheelchair_nav_nodelets ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+add_dependencies(wheelchair_nav_nodelets ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 target_link_libraries(wheelchair_nav_nodelets wheelchair_nav_core ${catkin_LIBRARIES})
 
 # Plain nodes (drivers of experiments) and command-line tools (benchmarks).
@@ -77,8 +79,13 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
 
   # Behaviour tests: test/<feature>.test launches the shared simulator fixture plus
-  # <feature>_test.cpp.  Variants of one behaviour differ by launch ARGS.
+  # <feature>_test.cpp (or <feature>_test.py).  Variants of one behaviour differ by launch ARGS.
   function(wheelchair_rostest feature)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/test/${feature}_test.py)
+      # A Python test node (orchestration: e.g. a second roslaunch): nothing to build.
+      add_rostest(test/${feature}.test ${ARGN})
+      return()
+    endif()
     if(NOT TARGET ${feature}_test)
       add_executable(${feature}_test EXCLUDE_FROM_ALL test/${feature}_test.cpp)
       target_include_directories(${feature}_test PRIVATE ${GTEST_INCLUDE_DIRS})
@@ -98,5 +105,6 @@ if(CATKIN_ENABLE_TESTING)
   set(roslaunch_check_script "${PYTHON_EXECUTABLE} ${roslaunch_check_script}")
   roslaunch_add_file_check(launch)
   roslaunch_add_file_check(launch/wheelchair_nav.launch sim:=false scheme:=encoder record:=true)
+  roslaunch_add_file_check(launch/wheelchair_nav.launch rviz:=true use_nodelets:=false)
   roslaunch_add_file_check(launch/bench_square.launch scheme:=fused mode:=offline)
 endif()

@@ -26,4 +26,7 @@
   <class name="wheelchair_nav/path_planner" type="wheelchair_nav::PathPlannerNodelet" base_class_type="nodelet::Nodelet">
     <description>A* on the inflated grid plus OMPL smoothing; goals from move_base_simple/goal or ~make_plan; waypoints to the base controller; replans around new obstacles.</description>
   </class>
+  <class name="wheelchair_nav/trajectory_paths" type="wheelchair_nav::TrajectoryPathsNodelet" base_class_type="nodelet::Nodelet">
+    <description>Odometry topics (truth, encoder-only, ICP-updated) as thinned nav_msgs/Path trajectories for rviz.</description>
+  </class>
 </library>

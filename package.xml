@@ -32,6 +32,9 @@
   <depend>tf2_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>message_filters</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libpcl-all-dev</depend>
@@ -44,9 +47,12 @@
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>depth_image_proc</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>xvfb</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
 

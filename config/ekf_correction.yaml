@@ -16,3 +16,4 @@ odom_frame: odom
 base_frame: base_link
 transform_tolerance: 0.1
 republish_period: 0.1
+fallback_after: 1.0         # s without a fused ICP increment: /diagnostics reports the encoders-only fallback

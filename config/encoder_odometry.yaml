@@ -10,3 +10,10 @@ stall_timeout: 0.5          # s
 odom_frame: odom
 base_frame: base_link
 publish_tf: true
+expected_rate: 100.0        # Hz of the readings, for /diagnostics (WARN outside half to double)
+# The readings: wheel_encoders (this package's WheelEncoders, tick counters) or joint_states
+# (sensor_msgs/JointState wheel positions in rad, e.g. from ros_control; then
+# ticks_per_revolution above must be set: the resolution the positions are quantised to).
+input: wheel_encoders
+left_wheel_joint: left_wheel_joint
+right_wheel_joint: right_wheel_joint

@@ -20,3 +20,7 @@ intrinsics_from_camera_info: true
 base_frame: base_link
 odom_frame: odom            # empty: no odometry prior (hand-held camera): last increment
 # (clouds wait in a tf2_ros::MessageFilter until odom covers their stamp: no tf timeout)
+expected_rate: 30.0         # Hz of the clouds, for /diagnostics (WARN outside half to double)
+cloud_timeout: 1.0          # s without a cloud: ERROR in /diagnostics (the EKF falls back to encoders)
+# Live tuning (dynamic_reconfigure, cfg/IcpOdometry.cfg): max_iterations, max_correspondence_distance,
+# convergence_*, min_inlier_ratio, min_correspondences, keyframe_distance, keyframe_angle_deg.

@@ -2,10 +2,11 @@
      map = ICP-updated scheme (IV-B). -->
 <launch>
   <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="use_nodelets" default="true" doc="false: each nodelet in a process of its own (nodelet standalone)"/>
   <arg name="config" default="$(find wheelchair_nav)/config/base_controller.yaml"/>
   <arg name="pose_frame" default="odom"/>
   <arg name="obstacle_points" default="" doc="the obstacle Kinect's cloud (e.g. obstacle_camera/depth/points): stop before obstacles and when it goes stale; empty: no obstacle stop"/>
-  <node pkg="nodelet" type="nodelet" name="base_controller" args="load wheelchair_nav/base_controller $(arg manager)" output="screen">
+  <node pkg="nodelet" type="nodelet" name="base_controller" args="$(eval ('load wheelchair_nav/base_controller ' + manager) if use_nodelets else 'standalone wheelchair_nav/base_controller')" output="screen">
     <rosparam command="load" file="$(arg config)"/>
     <param name="pose_frame" value="$(arg pose_frame)"/>
     <param name="obstacle_points" value="$(arg obstacle_points)"/>

@@ -16,6 +16,7 @@
   <arg name="obstacle_radius" default="0.25"/>
   <arg name="json" default="/tmp/avoid.json"/>
   <arg name="output_prefix" default=""/>
+  <arg name="trace_bag" default="" doc="also record what explains a run (fusion verdicts, ICP results, controller and planner states, estimates, truth) here"/>
   <arg name="manager" default="wheelchair_nav_manager"/>
   <arg name="frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
@@ -46,6 +47,8 @@
     <arg name="pose_frame" value="$(arg frame)"/>
     <arg name="obstacle_points" value="obstacle_camera/depth/points"/>
   </include>
+  <node if="$(eval trace_bag != '')" pkg="rosbag" type="record" name="trace_recorder" output="log"
+        args="--lz4 -O $(arg trace_bag) ekf_correction/fusion icp_odometry/increment controller_state planner/status ground_truth odom odom_corrected cmd_vel waypoints"/>
   <node pkg="wheelchair_nav" type="avoid_driver" name="avoid_driver" required="true" output="screen">
     <param name="world_file" value="$(arg world)"/>
     <param name="pose_frame" value="$(arg frame)"/>

@@ -3,14 +3,15 @@
      (move_base_simple/goal) or ~make_plan. -->
 <launch>
   <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="use_nodelets" default="true" doc="false: each nodelet in a process of its own (nodelet standalone)"/>
   <arg name="camera" default="obstacle_camera"/>
   <arg name="map_frame" default="map" doc="map (ICP-updated pose places obstacles) or odom (encoders only)"/>
-  <node pkg="nodelet" type="nodelet" name="obstacle_mapper" args="load wheelchair_nav/obstacle_mapper $(arg manager)" output="screen">
+  <node pkg="nodelet" type="nodelet" name="obstacle_mapper" args="$(eval ('load wheelchair_nav/obstacle_mapper ' + manager) if use_nodelets else 'standalone wheelchair_nav/obstacle_mapper')" output="screen">
     <rosparam command="load" file="$(find wheelchair_nav)/config/obstacle_mapper.yaml"/>
     <param name="map_frame" value="$(arg map_frame)"/>
     <remap from="points" to="$(arg camera)/depth/points"/>
   </node>
-  <node pkg="nodelet" type="nodelet" name="path_planner" args="load wheelchair_nav/path_planner $(arg manager)" output="screen">
+  <node pkg="nodelet" type="nodelet" name="path_planner" args="$(eval ('load wheelchair_nav/path_planner ' + manager) if use_nodelets else 'standalone wheelchair_nav/path_planner')" output="screen">
     <rosparam command="load" file="$(find wheelchair_nav)/config/path_planner.yaml"/>
     <param name="map_frame" value="$(arg map_frame)"/>
   </node>

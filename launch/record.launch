@@ -4,5 +4,7 @@
 <launch>
   <arg name="bag" default="/tmp/wheelchair_nav.bag" doc="output file (.bag)"/>
   <arg name="topics" default="wheel_encoders odom_camera/depth/image_raw odom_camera/depth/camera_info obstacle_camera/depth/image_raw obstacle_camera/depth/camera_info /tf_static ground_truth cmd_vel"/>
-  <node pkg="rosbag" type="record" name="recorder" args="--lz4 --buffsize 1024 -O $(arg bag) $(arg topics)" output="log"/>
+  <arg name="duration" default="" doc="stop after this many seconds of ROS time (empty: until shut down)"/>
+  <arg name="duration_flag" value="$(eval '--duration=' + str(duration) if str(duration) else '')"/>
+  <node pkg="rosbag" type="record" name="recorder" args="--lz4 --buffsize 1024 $(arg duration_flag) -O $(arg bag) $(arg topics)" output="log"/>
 </launch>

@@ -1,8 +1,9 @@
 <!-- Replays a recording (launch/record.launch's topics) with its clock and re-runs the odometry
      on it: encoder odometry from its encoders, ICP odometry and the EKF from its depth images
      (through depth_image_proc), and evaluates both estimates against its ground truth when the
-     bag has it: `rosservice call /evaluator/finish` publishes evaluation/encoder and
-     evaluation/fused and writes JSON, TUM and CSV into output_dir.
+     bag has it: when the bag ends (or on Ctrl-C), or on `rosservice call /evaluator/finish`
+     (which also publishes evaluation/encoder and evaluation/fused), it writes JSON, TUM and CSV
+     into output_dir.
      A bag played with loop:=true jumps back in time at each pass: every node starts over. -->
 <launch>
   <arg name="bag" default="/tmp/wheelchair_nav.bag" doc="the recording to play (record.launch writes one)"/>
@@ -43,5 +44,6 @@
     <arg name="output_dir" value="$(arg output_dir)"/>
     <arg name="json" value="$(arg json)"/>
     <arg name="prefix" value="replay"/>
+    <arg name="finish_on_shutdown" value="true"/>
   </include>
 </launch>

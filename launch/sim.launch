@@ -4,6 +4,7 @@
      into one manager. -->
 <launch>
   <arg name="manager" default="wheelchair_nav_manager"/>
+  <arg name="use_nodelets" default="true" doc="false: each nodelet in a process of its own (nodelet standalone)"/>
   <arg name="start_manager" default="true"/>
   <arg name="world" default="$(find wheelchair_nav)/worlds/mocap_lab.yaml" doc="world YAML file"/>
   <arg name="platform" default="paper" doc="platform profile name: config/platform_NAME.yaml"/>
@@ -19,11 +20,11 @@
   <arg name="lockstep_timeout" default="1.0" doc="wall s to wait for the lockstep topics before going on"/>
 
   <param name="/use_sim_time" value="true"/>
-  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+  <node if="$(eval start_manager and use_nodelets)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="4"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="simulator" args="load wheelchair_nav/simulator $(arg manager)" output="screen">
+  <node pkg="nodelet" type="nodelet" name="simulator" args="$(eval ('load wheelchair_nav/simulator ' + manager) if use_nodelets else 'standalone wheelchair_nav/simulator')" output="screen">
     <param name="platform_file" value="$(arg platform_file)"/>
     <param name="world_file" value="$(arg world)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -39,6 +40,7 @@
 
   <include file="$(find wheelchair_nav)/launch/depth_clouds.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="cameras" value="$(arg cameras)"/>
   </include>
 </launch>

@@ -15,37 +15,50 @@
   <arg name="rate" default="1.0"/>
   <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_calibrated.yaml"/>
   <arg name="icp_calibrated" default="$(find wheelchair_nav)/config/icp_calibrated.yaml"/>
+  <arg name="rviz" default="false" doc="start rviz with rviz/wheelchair_nav.rviz (the model and the paths are published either way)"/>
+  <arg name="use_nodelets" default="true" doc="false: every nodelet in a process of its own (debugging, or spreading over machines)"/>
   <arg name="manager" default="wheelchair_nav_manager"/>
   <arg name="frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
   <include if="$(arg sim)" file="$(find wheelchair_nav)/launch/sim.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="platform" value="$(arg platform)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rate" value="$(arg rate)"/>
   </include>
-  <node unless="$(arg sim)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <node if="$(eval not sim and use_nodelets)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
 
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="use_nodelets" value="$(arg use_nodelets)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/icp_odometry.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="calibrated" value="$(arg icp_calibrated)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="calibration" value="$(arg calibration)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/obstacle_avoidance.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="map_frame" value="$(arg frame)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/base_controller.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="pose_frame" value="$(arg frame)"/>
     <arg name="obstacle_points" value="obstacle_camera/depth/points"/>
+  </include>
+  <include file="$(find wheelchair_nav)/launch/rviz.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="use_nodelets" value="$(arg use_nodelets)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
   </include>
   <include if="$(arg record)" file="$(find wheelchair_nav)/launch/record.launch">
     <arg name="bag" value="$(arg bag)"/>

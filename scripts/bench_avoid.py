@@ -23,7 +23,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import wheelchair_bench as wb  # noqa: E402
 
 
-def run_avoid(results, scheme, seed, world=None, platform=None, json_path=None, plots=True):
+def run_avoid(results, scheme, seed, world=None, platform=None, json_path=None, plots=True, trace=False):
     run_dir = pathlib.Path(results) / f"avoid_{scheme}_seed{seed}"
     shutil.rmtree(run_dir, ignore_errors=True)
     run_dir.mkdir(parents=True)
@@ -35,6 +35,8 @@ def run_avoid(results, scheme, seed, world=None, platform=None, json_path=None, 
         args["world"] = pathlib.Path(world).resolve()
     if platform:
         args["platform_file"] = pathlib.Path(platform).resolve()
+    if trace:
+        args["trace_bag"] = (run_dir / "trace.bag").resolve()
     code, wall = wb.run_launch("bench_avoid.launch", args, run_dir / "roslaunch.log", 400)
     if not json_path.exists():
         print(f"avoid: run failed (roslaunch exit {code}); see {run_dir / 'roslaunch.log'}", file=sys.stderr)
@@ -121,13 +123,15 @@ def main():
     parser.add_argument("--world")
     parser.add_argument("--platform")
     parser.add_argument("--json", help="default: results/avoid.json")
+    parser.add_argument("--trace", action="store_true",
+                        help="also record the fusion verdicts, ICP results and controller states into the run's trace.bag")
     parser.add_argument("--seeds", help="a sweep, e.g. 1-20: writes results/avoid_seeds.json and prints the table")
     parser.add_argument("--schemes", default="encoder,fused", help="with --seeds (default encoder,fused)")
     a = parser.parse_args()
     if a.seeds:
         return run_seeds(a.results, a.schemes.split(","), a.seeds, a.world, a.platform)
     json_path = pathlib.Path(a.json) if a.json else pathlib.Path(a.results) / "avoid.json"
-    f, run_dir = run_avoid(a.results, a.scheme, a.seed, a.world, a.platform, json_path)
+    f, run_dir = run_avoid(a.results, a.scheme, a.seed, a.world, a.platform, json_path, trace=a.trace)
     if f is None:
         return 1
     print(f"avoid, {a.scheme} scheme, seed {a.seed}: {'reached' if f['reached'] else 'NOT reached'}; "

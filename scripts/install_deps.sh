@@ -11,6 +11,8 @@ PKGS=(
   libdepth-image-proc-dev libimage-transport-dev libcv-bridge-dev
   libpcl-dev libpcl-conversions-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
   libompl-dev liboctomap-dev
+  libdiagnostic-updater-dev libdiagnostic-msgs-dev libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
+  ros-robot-state-publisher rviz xvfb xauth libgl1-mesa-dri python3-pil python3-rospy python3-geometry-msgs
   googletest libgtest-dev
   python3-numpy python3-matplotlib python3-yaml
   python3-nav-msgs python3-sensor-msgs python3-std-srvs python3-tf2-msgs python3-visualization-msgs

@@ -408,6 +408,29 @@ TEST(IcpOdometry, KeyframeTargetIsKeptUntilTheMotionExceedsItsThresholds) {
   EXPECT_EQ(keyframes, (std::vector<bool>{false, false, true, false}));
 }
 
+TEST(IcpOdometry, LiveRetuningKeepsTheTargetAndRefusesBadThresholds) {
+  SimulatedKinect kinect = makeKinect("mocap_lab.yaml");
+  IcpOdometry odometry{IcpConfig()};
+  const Pose2D start{1.0, 0.0, 0.0}, next{1.01, 0.0, 0.0};
+  odometry.registerCloud(capture(kinect, start), Eigen::Isometry3d::Identity());
+  IcpConfig tuned = odometry.config();
+  tuned.max_iterations = 5;
+  tuned.min_inlier_ratio = 0.99;  // stricter than this frame pair can give
+  tuned.method = IcpMethod::kPointToPoint;  // ignored: the method is fixed while running
+  odometry.retune(tuned);
+  EXPECT_TRUE(odometry.hasTarget());
+  EXPECT_EQ(odometry.config().method, IcpMethod::kOrganizedPointToPlane);
+  EXPECT_EQ(odometry.config().max_iterations, 5);
+  const RegistrationResult strict = odometry.registerCloud(capture(kinect, next), cameraMotion(kinect, start, next));
+  EXPECT_FALSE(strict.first_frame);  // the old target was used ...
+  EXPECT_FALSE(strict.converged);    // ... under the new threshold
+  EXPECT_NE(strict.failure.find("inlier ratio"), std::string::npos) << strict.failure;
+  IcpConfig bad = odometry.config();
+  bad.max_correspondence_distance_m = -1.0;
+  EXPECT_THROW(odometry.retune(bad), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(odometry.config().min_inlier_ratio, 0.99);  // the old ones kept
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

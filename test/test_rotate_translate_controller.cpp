@@ -90,6 +90,22 @@ TEST(RotateTranslateController, ValidationNamesTheParameter) {
   EXPECT_NE(cfg.validate().find("min_angular_velocity"), std::string::npos);
 }
 
+TEST(RotateTranslateController, LiveRetuningKeepsTheGoalAndRefusesBadLimits) {
+  RotateTranslateController c{RotateTranslateConfig{}};
+  c.setWaypoints({{2.0, 0.0, std::nullopt}});
+  RotateTranslateConfig slower;
+  slower.max_linear_velocity = 0.1;
+  c.setConfig(slower);
+  EXPECT_EQ(c.waypointCount(), 1u);
+  const DriveResult run = drive(c, Pose2D{});
+  ASSERT_TRUE(run.done);
+  EXPECT_LE(run.max_v, 0.1 + 1e-9);
+  RotateTranslateConfig bad = slower;
+  bad.max_linear_acceleration = -1.0;
+  EXPECT_THROW(c.setConfig(bad), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(c.config().max_linear_velocity, 0.1);  // the old ones kept
+}
+
 }  // namespace
 }  // namespace wheelchair_nav
 

@@ -26,5 +26,9 @@ objects:
   - {type: cylinder, center: [-2.2, -1.2], z: [0.0, 2.5], radius: 0.15}
   - {type: box, center: [-1.0, 4.1, 0.45], size: [1.2, 0.5, 0.9], yaw: 0.1}
   - {type: box, center: [0.2, -1.45, 0.4], size: [0.8, 0.5, 0.8]}
+  # a bookshelf in the one gap: facing 100-106 deg from the start (the end of the first turn)
+  # the Kinect saw only floor (ICP yaw unobservable, bench avoid --trace), and the encoders'
+  # 9 % over-rotation went into the heading
+  - {type: box, center: [-0.4, 3.3, 0.9], size: [0.8, 0.4, 1.8], yaw: 0.0}
   # the obstacle (bench avoid's obstacle_x / obstacle_y / obstacle_radius)
   - {type: cylinder, center: [-1.25, 1.25], z: [0.0, 1.0], radius: 0.25}

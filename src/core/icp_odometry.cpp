@@ -29,8 +29,20 @@ const IcpConfig& validated(const IcpConfig& config) {
 }  // namespace
 
 IcpOdometry::IcpOdometry(const IcpConfig& config) : config_(validated(config)), preprocessor_(config.preprocess) {
+  configureRegistration();
+}
+
+void IcpOdometry::retune(const IcpConfig& config) {
+  IcpConfig next = validated(config);
+  next.method = config_.method;
+  next.preprocess = config_.preprocess;
+  config_ = next;
+  configureRegistration();
+}
+
+void IcpOdometry::configureRegistration() {
   if (config_.method == IcpMethod::kOrganizedPointToPlane) {
-    organized_ = std::make_unique<OrganizedPointToPlaneRegistration>();
+    if (!organized_) organized_ = std::make_unique<OrganizedPointToPlaneRegistration>();
     organized_->setMaximumIterations(config_.max_iterations);
     organized_->setMaxCorrespondenceDistance(config_.max_correspondence_distance_m);
     organized_->setMaxNormalAngle(config_.max_normal_angle_deg * M_PI / 180.0);

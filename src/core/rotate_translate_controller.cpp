@@ -1,5 +1,8 @@
 #include "wheelchair_nav/core/rotate_translate_controller.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -46,6 +49,12 @@ const char* toString(ControllerPhase phase) {
 }
 
 RotateTranslateController::RotateTranslateController(RotateTranslateConfig config) : config_(config) {}
+
+void RotateTranslateController::setConfig(const RotateTranslateConfig& config) {
+  const std::string why = config.validate();
+  if (!why.empty()) throw std::invalid_argument("RotateTranslateController: " + why);
+  config_ = config;
+}
 
 void RotateTranslateController::setWaypoints(std::vector<Waypoint> waypoints) {
   waypoints_ = std::move(waypoints);

@@ -6,6 +6,7 @@
 // than `obstacle_timeout` (a blind chair does not drive). An obstacle stop holds until a new
 // goal (the planner replans around it): the Kinect is blind nearer than 0.5 m, so "no longer
 // seen" does not mean "gone". A stale cloud stops only until the cloud is fresh again.
+#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
@@ -18,15 +19,18 @@
 
 #include <sensor_msgs/PointCloud2.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <mutex>
 
+#include "wheelchair_nav/BaseControllerConfig.h"
 #include "wheelchair_nav/ControllerState.h"
 #include "wheelchair_nav/core/obstacle_stop.hpp"
 #include "wheelchair_nav/core/rotate_translate_controller.hpp"
 #include "wheelchair_nav/ros/cloud_points.hpp"
+#include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
 
@@ -59,6 +63,11 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     if (!config_.obstacle_points.empty())
       obstacle_sub_ = nh.subscribe(config_.obstacle_points, 1, &BaseControllerNodelet::onObstacleCloud, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / config_.control_rate), &BaseControllerNodelet::onTimer, this);
+    // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<BaseControllerConfig>>(reconfigure_mutex_, getPrivateNodeHandle());
+    reconfigure_->setCallback([this](BaseControllerConfig& c, uint32_t) { onReconfigure(c); });
+    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
+    diagnostics_->add("base controller", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     publishState(ros::Time::now());
     NODELET_INFO("base_controller: pose from %s -> %s at %.0f Hz, stops on pose older than %.2f s",
                  config_.pose_frame.c_str(), config_.base_frame.c_str(), config_.control_rate, config_.pose_timeout);
@@ -102,7 +111,33 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     return c;
   }
 
+  void onReconfigure(const BaseControllerConfig& c) {
+    std::lock_guard<std::mutex> lock(control_mutex_);
+    RotateTranslateConfig k = controller_->config();
+    k.max_linear_velocity = c.max_linear_velocity;
+    k.max_angular_velocity = c.max_angular_velocity;
+    k.max_linear_acceleration = c.max_linear_acceleration;
+    k.max_angular_acceleration = c.max_angular_acceleration;
+    k.min_linear_velocity = c.min_linear_velocity;
+    k.min_angular_velocity = c.min_angular_velocity;
+    k.rotation_gain = c.rotation_gain;
+    k.translation_gain = c.translation_gain;
+    k.heading_correction_gain = c.heading_correction_gain;
+    k.rotate_tolerance = c.rotate_tolerance;
+    k.realign_threshold = c.realign_threshold;
+    k.position_tolerance = c.position_tolerance;
+    k.final_heading_tolerance = c.final_heading_tolerance;
+    try {
+      controller_->setConfig(k);
+      NODELET_INFO("base_controller: limits %.2f m/s, %.2f rad/s; gains %.2f / %.2f / %.2f", k.max_linear_velocity,
+                   k.max_angular_velocity, k.rotation_gain, k.translation_gain, k.heading_correction_gain);
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR("base_controller: reconfigure refused (%s); the previous limits and gains stay", e.what());
+    }
+  }
+
   void onWaypoints(const nav_msgs::Path::ConstPtr& path) {
+    std::lock_guard<std::mutex> control_lock(control_mutex_);
     ++goal_id_;
     {
       std::lock_guard<std::mutex> lock(obstacle_mutex_);
@@ -112,7 +147,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       controller_->cancel();
       reason_ = "cancelled";
       stopNow();
-      NODELET_INFO("base_controller: goal %u is empty: cancelled, stopping", goal_id_);
+      NODELET_INFO("base_controller: goal %u is empty: cancelled, stopping", goal_id_.load());
       publishState(path->header.stamp);
       return;
     }
@@ -137,7 +172,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
         waypoints.back().yaw = tf2::getYaw(last.orientation);
       }
     } catch (const std::exception& e) {
-      NODELET_ERROR("base_controller: goal %u rejected: %s", goal_id_, e.what());
+      NODELET_ERROR("base_controller: goal %u rejected: %s", goal_id_.load(), e.what());
       controller_->cancel();
       reason_ = std::string("goal rejected: ") + e.what();
       stopNow();
@@ -147,7 +182,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     controller_->setWaypoints(std::move(waypoints));
     reason_.clear();
     last_update_ = ros::Time();
-    NODELET_INFO("base_controller: goal %u with %zu waypoints", goal_id_, controller_->waypointCount());
+    NODELET_INFO("base_controller: goal %u with %zu waypoints", goal_id_.load(), controller_->waypointCount());
     publishState(path->header.stamp);
   }
 
@@ -180,6 +215,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   }
 
   void onTimer(const ros::TimerEvent& event) {
+    std::lock_guard<std::mutex> control_lock(control_mutex_);
     const ros::Time now = event.current_real;
     const ControllerPhase before = controller_->phase();
     const bool active = before != ControllerPhase::kIdle && before != ControllerPhase::kDone;
@@ -189,6 +225,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     try {
       pose_tf = tf_buffer_->lookupTransform(config_.pose_frame, config_.base_frame, ros::Time(0));
       stale = (now - pose_tf.header.stamp).toSec() > config_.pose_timeout;
+      pose_age_ = (now - pose_tf.header.stamp).toSec();
     } catch (const tf2::TransformException& e) {
       if (active) NODELET_WARN_THROTTLE(1.0, "base_controller: no pose %s -> %s: %s", config_.pose_frame.c_str(),
                                         config_.base_frame.c_str(), e.what());
@@ -241,6 +278,32 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     if (controller_->phase() != before || controller_->waypointIndex() != last_index_) publishState(now);
   }
 
+  // A stop for the person's safety is an ERROR (stale pose) or a WARN (obstacle, blind camera).
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::string phase, reason;
+    {
+      std::lock_guard<std::mutex> lock(state_mutex_);
+      phase = last_phase_;
+      reason = last_reason_;
+    }
+    using diagnostic_msgs::DiagnosticStatus;
+    if (phase == "stopped" && reason == "stale pose") s.summary(DiagnosticStatus::ERROR, "stopped: stale pose");
+    else if (phase == "stopped") s.summary(DiagnosticStatus::WARN, "stopped: " + reason);
+    else if (pose_stale_) s.summary(DiagnosticStatus::WARN, "idle, pose stale: a goal would not be driven");
+    else s.summary(DiagnosticStatus::OK, phase);
+    s.add("phase", phase);
+    s.add("reason", reason);
+    s.add("goal id", goal_id_.load());
+    s.add("pose source", config_.pose_frame + " -> " + config_.base_frame);
+    s.add("pose age [s]", pose_age_.load());
+    s.add("pose stale", pose_stale_.load());
+    if (!config_.obstacle_points.empty()) {
+      std::lock_guard<std::mutex> lock(obstacle_mutex_);
+      s.add("obstacle ahead [m]", obstacle_distance_);
+      s.add("obstacle cloud age [s]", obstacle_stamp_.isZero() ? -1.0 : (ros::Time::now() - obstacle_stamp_).toSec());
+    }
+  }
+
   void stopNow() {
     controller_->stop();
     cmd_pub_.publish(geometry_msgs::Twist());
@@ -258,11 +321,17 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     state.waypoint_count = controller_->waypointCount();
     state.pose_stale = pose_stale_;
     state_pub_.publish(state);
+    {
+      std::lock_guard<std::mutex> lock(state_mutex_);
+      last_phase_ = state.phase;
+      last_reason_ = state.reason;
+    }
     last_state_publish_ = stamp;
     last_index_ = controller_->waypointIndex();
   }
 
   BaseControllerNodeConfig config_;
+  std::mutex control_mutex_;  // the controller and its goal: timer, goals and reconfigure
   std::unique_ptr<RotateTranslateController> controller_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
@@ -274,10 +343,16 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   ros::Time obstacle_stamp_;
   std::string obstacle_hold_;  // why forward motion stays stopped until a new goal
   ros::Time last_update_, last_state_publish_;
-  uint32_t goal_id_ = 0;
+  std::atomic<uint32_t> goal_id_{0};
   size_t last_index_ = 0;
-  bool pose_stale_ = true;
+  std::atomic<bool> pose_stale_{true};
+  std::atomic<double> pose_age_{-1.0};
   std::string reason_;
+  std::mutex state_mutex_;  // the last published phase and reason, for the diagnostics
+  std::string last_phase_ = "idle", last_reason_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<BaseControllerConfig>> reconfigure_;
+  std::unique_ptr<NodeletDiagnostics> diagnostics_;
 };
 
 }  // namespace wheelchair_nav

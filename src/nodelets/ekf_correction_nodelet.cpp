@@ -22,6 +22,7 @@
 #include "wheelchair_nav/IncrementFusion.h"
 #include "wheelchair_nav/core/ekf_config_reader.hpp"
 #include "wheelchair_nav/core/odometry_corrector.hpp"
+#include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
 
@@ -35,6 +36,7 @@ struct EkfCorrectionNodeConfig {
   std::string base_frame = "base_link";
   double transform_tolerance = 0.1;   // s map -> odom is post-dated by, as amcl does
   double republish_period = 0.1;      // s: map -> odom is re-sent this often without ICP
+  double fallback_after = 1.0;        // s without a fused ICP increment: "encoders only" in /diagnostics
 };
 
 class EkfCorrectionNodelet : public nodelet::Nodelet {
@@ -56,6 +58,8 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     increment_filter_->registerCallback(&EkfCorrectionNodelet::onIncrement, this);
     odom_sub_ = nh.subscribe("odom", 50, &EkfCorrectionNodelet::onOdom, this);
     republish_timer_ = nh.createTimer(ros::Duration(config_.republish_period), &EkfCorrectionNodelet::onRepublish, this);
+    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
+    diagnostics_->add("EKF correction", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     NODELET_INFO("ekf_correction: %s -> %s from %s", config_.map_frame.c_str(), config_.odom_frame.c_str(),
                  config_.calibration_file.empty() ? "default covariances" : config_.calibration_file.c_str());
   }
@@ -70,6 +74,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
         {{"map_frame", c.map_frame}, {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
     c.transform_tolerance = p.nonNegative("transform_tolerance", c.transform_tolerance);
     c.republish_period = p.positive("republish_period", c.republish_period);
+    c.fallback_after = p.positive("fallback_after", c.fallback_after);
     return c;
   }
 
@@ -98,12 +103,18 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     const CorrectionStep step = corrector_->correct(msg->previous_stamp.toSec(), msg->header.stamp.toSec(), icp,
                                                     [this](double t) { return odomPose(ros::Time(t)); });
     if (step.restarted) {
+      ++stats_.restarts;
       NODELET_WARN("ekf_correction: increments went back in time (a looping bag?): starting over at %.3f",
                    msg->header.stamp.toSec());
       last_sent_stamp_ = ros::Time();
     }
     if (!step.placed) return;  // no odometry at its stamps (warned by odomPose); the next one will
     const FusionResult& fused = step.fused;
+    ++(fused.icp_used ? stats_.fused : stats_.rejected);
+    if (fused.icp_used) stats_.last_fused = msg->header.stamp;
+    else stats_.last_rejection = fused.rejection;
+    stats_.last_increment = msg->header.stamp;
+    stats_.last_mahalanobis2 = fused.mahalanobis2;
     if (!fused.icp_used)
       NODELET_WARN_THROTTLE(2.0, "ekf_correction: ICP increment rejected (%s): encoder increment used",
                             fused.rejection.c_str());
@@ -122,6 +133,30 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     out->mahalanobis2 = fused.mahalanobis2;
     out->constrained_directions = fused.constrained_directions;
     fusion_pub_.publish(out);
+  }
+
+  // Fallback: ICP increments stopped arriving, or all were rejected: the encoders carry the pose.
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const ros::Time now = ros::Time::now();
+    const auto age = [&](const ros::Time& t) { return t.isZero() ? -1.0 : (now - t).toSec(); };
+    const double since_fused = age(stats_.last_fused), since_increment = age(stats_.last_increment);
+    using diagnostic_msgs::DiagnosticStatus;
+    if (stats_.last_increment.isZero())
+      s.summary(DiagnosticStatus::WARN, "no ICP increments yet: encoders only (map -> odom held)");
+    else if (since_increment > config_.fallback_after)
+      s.summaryf(DiagnosticStatus::WARN, "no ICP increment for %.1f s: encoders only (fallback)", since_increment);
+    else if (stats_.last_fused.isZero() || since_fused > config_.fallback_after)
+      s.summary(DiagnosticStatus::WARN, "ICP increments rejected: encoders only (fallback): " + stats_.last_rejection);
+    else s.summary(DiagnosticStatus::OK, "correcting with ICP");
+    s.add("fallback to encoders", stats_.last_fused.isZero() || since_fused > config_.fallback_after);
+    s.add("increments fused", stats_.fused);
+    s.add("increments rejected", stats_.rejected);
+    s.add("restarts (time went back)", stats_.restarts);
+    s.add("last fused increment age [s]", since_fused);
+    s.add("last rejection", stats_.last_rejection);
+    s.add("last Mahalanobis distance^2", stats_.last_mahalanobis2);
+    s.add("map -> odom published age [s]", age(last_publish_));
   }
 
   void publishMapToOdom(const ros::Time& stamp) {
@@ -177,6 +212,13 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   std::unique_ptr<OdometryCorrector> corrector_;
   ros::Time last_publish_, last_sent_stamp_;
+  struct Stats {
+    size_t fused = 0, rejected = 0, restarts = 0;
+    ros::Time last_fused, last_increment;
+    std::string last_rejection;
+    double last_mahalanobis2 = 0.0;
+  } stats_;
+  std::unique_ptr<NodeletDiagnostics> diagnostics_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;

@@ -1,17 +1,25 @@
 // Encoder odometry (paper section III-A): WheelEncoders -> nav_msgs/Odometry on `odom` and
-// tf odom -> base_link, stamped with the encoder reading's stamp.
+// tf odom -> base_link, stamped with the encoder reading's stamp. With `input: joint_states`
+// it reads the two wheel joints' positions (rad) from sensor_msgs/JointState instead (a
+// ros_control robot), quantised to ticks_per_revolution so the same checks apply.
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <array>
+#include <cmath>
+#include <optional>
 #include <memory>
+#include <mutex>
 
 #include "wheelchair_nav/WheelEncoders.h"
 #include "wheelchair_nav/core/encoder_odometry_config_reader.hpp"
+#include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 
 namespace wheelchair_nav {
@@ -23,6 +31,9 @@ struct EncoderOdometryNodeConfig {
   bool publish_tf = true;
   double stall_timeout = 0.5;  // s without readings before warning that the stream stalled
   int ticks_per_revolution = 0;  // 0: trust the message's field
+  double expected_rate = 100.0;  // Hz of wheel_encoders, for /diagnostics (half to double is fine)
+  bool joint_states = false;     // input: joint_states (else wheel_encoders)
+  std::string left_wheel_joint = "left_wheel_joint", right_wheel_joint = "right_wheel_joint";
 };
 
 class EncoderOdometryNodelet : public nodelet::Nodelet {
@@ -32,8 +43,14 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     config_ = readConfigOrFail(getPrivateNodeHandle(), "encoder_odometry", &readConfig);
     odometry_ = std::make_unique<EncoderOdometry>(config_.odometry);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
-    encoder_sub_ = nh.subscribe("wheel_encoders", 100, &EncoderOdometryNodelet::onEncoders, this);
+    if (config_.joint_states)
+      encoder_sub_ = nh.subscribe("joint_states", 100, &EncoderOdometryNodelet::onJointStates, this);
+    else
+      encoder_sub_ = nh.subscribe("wheel_encoders", 100, &EncoderOdometryNodelet::onEncoders, this);
     stall_timer_ = nh.createTimer(ros::Duration(config_.stall_timeout), &EncoderOdometryNodelet::checkStall, this);
+    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
+    encoder_rate_ = &diagnostics_->addRate("wheel_encoders rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
+    diagnostics_->add("encoder odometry", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     NODELET_INFO("encoder_odometry: wheel radius %.4f m, wheelbase %.4f m, %d-bit counters, %s -> %s",
                  config_.odometry.wheel_radius_m, config_.odometry.wheelbase_m, config_.odometry.counter_bits,
                  config_.odom_frame.c_str(), config_.base_frame.c_str());
@@ -49,6 +66,15 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     c.stall_timeout = p.positive("stall_timeout", c.stall_timeout);
     c.ticks_per_revolution = p.get("ticks_per_revolution", 0);
     if (c.ticks_per_revolution < 0) p.fail("ticks_per_revolution", "must be >= 0 (0: from the message)");
+    c.expected_rate = p.positive("expected_rate", c.expected_rate);
+    const std::string input = p.get<std::string>("input", "wheel_encoders");
+    if (input != "wheel_encoders" && input != "joint_states")
+      p.fail("input", "must be wheel_encoders or joint_states, got '" + input + "'");
+    c.joint_states = input == "joint_states";
+    c.left_wheel_joint = p.nonEmpty("left_wheel_joint", c.left_wheel_joint);
+    c.right_wheel_joint = p.nonEmpty("right_wheel_joint", c.right_wheel_joint);
+    if (c.joint_states && c.ticks_per_revolution == 0)
+      p.fail("ticks_per_revolution", "must be > 0 with input: joint_states (the resolution to quantise to)");
     return c;
   }
 
@@ -58,19 +84,45 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
       NODELET_ERROR_THROTTLE(5.0, "encoder_odometry: ticks_per_revolution is 0 in the message and not set as a parameter; ignoring readings");
       return;
     }
-    const double t = msg->header.stamp.toSec();
+    integrate(msg->header.stamp, msg->left_ticks, msg->right_ticks, tpr);
+  }
+
+  void onJointStates(const sensor_msgs::JointState::ConstPtr& msg) {
+    const auto position = [&](const std::string& joint) -> std::optional<double> {
+      for (size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i)
+        if (msg->name[i] == joint && std::isfinite(msg->position[i])) return msg->position[i];
+      return std::nullopt;
+    };
+    const std::optional<double> left = position(config_.left_wheel_joint), right = position(config_.right_wheel_joint);
+    if (!left || !right) {
+      // Other joints (an arm) may come in their own messages: only warn when nothing matches.
+      if (left || right)
+        NODELET_WARN_THROTTLE(5.0, "encoder_odometry: joint_states has only one of %s, %s (or a non-finite position)",
+                              config_.left_wheel_joint.c_str(), config_.right_wheel_joint.c_str());
+      return;
+    }
+    const double tpr = config_.ticks_per_revolution;
+    const auto ticks = [&](double rad) { return static_cast<int64_t>(std::llround(rad / (2.0 * M_PI) * tpr)); };
+    integrate(msg->header.stamp, ticks(*left), ticks(*right), static_cast<uint32_t>(tpr));
+  }
+
+  void integrate(const ros::Time& stamp, int64_t left_ticks, int64_t right_ticks, uint32_t tpr) {
+    encoder_rate_->tick();
+    std::lock_guard<std::mutex> lock(mutex_);  // the diagnostics read the state from the timer
+    const double t = stamp.toSec();
     const double previous_t = odometry_->lastStamp();
-    const EncoderUpdate result = odometry_->update(t, msg->left_ticks, msg->right_ticks, tpr);
-    last_reading_ = msg->header.stamp;
+    const EncoderUpdate result = odometry_->update(t, left_ticks, right_ticks, tpr);
+    last_reading_ = stamp;
     stalled_ = false;
+    ++counts_[static_cast<size_t>(result)];
     switch (result) {
       case EncoderUpdate::kTimeJumpedBack:
         NODELET_WARN("encoder_odometry: time jumped back by %.3f s (a looping bag?): odometry reset to the origin",
                      previous_t - t);
         break;
       case EncoderUpdate::kRejectedGlitch:
-        NODELET_WARN_THROTTLE(1.0, "encoder_odometry: implausible encoder jump (left %d, right %d ticks) rejected",
-                              msg->left_ticks, msg->right_ticks);
+        NODELET_WARN_THROTTLE(1.0, "encoder_odometry: implausible encoder jump (left %lld, right %lld ticks) rejected",
+                              static_cast<long long>(left_ticks), static_cast<long long>(right_ticks));
         return;
       case EncoderUpdate::kRebaselined:
         NODELET_WARN("encoder_odometry: encoder counters jumped and stayed there: taking them as the new reference");
@@ -82,7 +134,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
       case EncoderUpdate::kUpdated:
         break;
     }
-    publish(msg->header.stamp);
+    publish(stamp);
   }
 
   void publish(const ros::Time& stamp) {
@@ -125,6 +177,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
   }
 
   void checkStall(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
     if (last_reading_.isZero()) {
       NODELET_WARN_THROTTLE(10.0, "encoder_odometry: no wheel_encoders received yet");
       return;
@@ -137,7 +190,28 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     }
   }
 
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double age = last_reading_.isZero() ? -1.0 : (ros::Time::now() - last_reading_).toSec();
+    if (last_reading_.isZero()) s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "no wheel_encoders yet");
+    else if (stalled_) s.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "wheel_encoders stalled (%.1f s)", age);
+    else if (count(EncoderUpdate::kRejectedGlitch) > reported_glitches_)
+      s.summary(diagnostic_msgs::DiagnosticStatus::WARN, "implausible encoder jumps rejected");
+    else s.summary(diagnostic_msgs::DiagnosticStatus::OK, "integrating");
+    reported_glitches_ = count(EncoderUpdate::kRejectedGlitch);
+    s.add("last reading age [s]", age);
+    s.add("readings", count(EncoderUpdate::kUpdated));
+    s.add("glitches rejected", count(EncoderUpdate::kRejectedGlitch));
+    s.add("counters re-baselined", count(EncoderUpdate::kRebaselined));
+    s.add("repeated stamps", count(EncoderUpdate::kDuplicateStamp));
+    s.add("time jumps back (resets)", count(EncoderUpdate::kTimeJumpedBack));
+    const Pose2D& pose = odometry_->pose();
+    s.addf("pose (x, y, yaw)", "%.3f m, %.3f m, %.1f deg", pose.x, pose.y, pose.yaw * 180.0 / M_PI);
+  }
+  size_t count(EncoderUpdate u) const { return counts_[static_cast<size_t>(u)]; }
+
   EncoderOdometryNodeConfig config_;
+  std::mutex mutex_;
   std::unique_ptr<EncoderOdometry> odometry_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   ros::Publisher odom_pub_;
@@ -145,6 +219,10 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
   ros::Timer stall_timer_;
   ros::Time last_reading_;
   bool stalled_ = false;
+  std::array<size_t, 8> counts_{};  // per EncoderUpdate value
+  size_t reported_glitches_ = 0;
+  std::unique_ptr<NodeletDiagnostics> diagnostics_;
+  diagnostic_updater::FrequencyStatus* encoder_rate_ = nullptr;  // owned by diagnostics_
 };
 
 }  // namespace wheelchair_nav

@@ -1,7 +1,8 @@
 // Records estimates (nav_msgs/Odometry topics) and the motion-capture ground truth by stamp,
 // and on `~finish` evaluates each estimate against the truth: JSON figures, TUM trajectories,
 // error-vs-distance CSV (the paper's Figs. 6 and 7 are plotted from those), and a latched
-// TrajectoryErrors message per estimate on `evaluation/<name>`.
+// TrajectoryErrors message per estimate on `evaluation/<name>`. With ~finish_on_shutdown it also
+// evaluates when it is unloaded (replay.launch: the bag ended), unless ~finish already ran.
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <nodelet/nodelet.h>
@@ -20,6 +21,7 @@
 #include "wheelchair_nav/IcpIncrement.h"
 #include "wheelchair_nav/IncrementFusion.h"
 #include "wheelchair_nav/TrajectoryEvaluation.h"
+#include "wheelchair_nav/core/percentile.hpp"
 #include "wheelchair_nav/core/trajectory_metrics.hpp"
 #include "wheelchair_nav/core/tum_io.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
@@ -39,6 +41,7 @@ struct EvaluatorConfig {
   std::string cloud_topic;
   std::string icp_increment_topic;
   std::string fusion_topic;
+  bool finish_on_shutdown = false;  // evaluate and write when unloaded, if ~finish was not called
 };
 
 /// Counts of the ICP-updated pipeline over a run.
@@ -48,6 +51,16 @@ struct PipelineStats {
 };
 
 class EvaluatorNodelet : public nodelet::Nodelet {
+ public:
+  ~EvaluatorNodelet() override {
+    if (!config_.finish_on_shutdown) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (finished_) return;
+    std::string message;
+    // No messages: the node is going down. The files are what a replay leaves behind.
+    if (evaluate(false, message)) NODELET_INFO("evaluator (at shutdown): %s", message.c_str());
+  }
+
  private:
   struct Recording {
     std::string name;
@@ -93,14 +106,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
 
   static EvaluatorConfig readConfig(const ParamReader& p) {
     EvaluatorConfig c;
-    std::vector<std::string> specs;
-    p.handle().param<std::vector<std::string>>("estimates", specs, {"encoder:odom"});
-    for (const std::string& spec : specs) {
-      const auto colon = spec.find(':');
-      if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
-        p.fail("estimates", "entries must be 'name:topic', got '" + spec + "'");
-      c.estimates.emplace_back(spec.substr(0, colon), spec.substr(colon + 1));
-    }
+    c.estimates = p.namedTopics("estimates", {"encoder:odom"});
     c.ground_truth_topic = p.nonEmpty("ground_truth_topic", c.ground_truth_topic);
     c.output_dir = p.get("output_dir", c.output_dir);
     c.prefix = p.nonEmpty("prefix", c.prefix);
@@ -110,6 +116,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     c.cloud_topic = p.get("cloud_topic", c.cloud_topic);
     c.icp_increment_topic = p.get("icp_increment_topic", c.icp_increment_topic);
     c.fusion_topic = p.get("fusion_topic", c.fusion_topic);
+    c.finish_on_shutdown = p.get("finish_on_shutdown", c.finish_on_shutdown);
     return c;
   }
 
@@ -121,6 +128,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
       truth_.clear();
       for (auto& rec : recordings_) rec->poses.clear();
       stats_ = PipelineStats{};
+      finished_ = false;
     }
     if (!into.empty() && t == into.back().t) return;
     const auto& p = msg->pose.pose;
@@ -129,6 +137,13 @@ class EvaluatorNodelet : public nodelet::Nodelet {
 
   bool onFinish(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
+    res.success = evaluate(true, res.message);
+    return true;
+  }
+
+  /// Evaluates every estimate, writes the files, publishes the results if `publish`; false and
+  /// the reason in `message` when the files cannot be written. Caller holds the mutex.
+  bool evaluate(bool publish, std::string& message) {
     std::ostringstream json;
     json << "{\n  \"experiment\": " << config_.metadata_json;
     bool first_figures = true;
@@ -152,7 +167,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
           writeTumTrajectory(base + ".tum", eval.aligned_estimate);
           writeErrorSeriesCsv(base + "_errors.csv", eval.series);
         }
-        rec->result_pub.publish(toMessage(rec->name, e));
+        if (publish) rec->result_pub.publish(toMessage(rec->name, e));
         summary << rec->name << ": " << e.final_pos_err_m << " m (" << e.pos_err_pct << " %), "
                 << e.heading_err_deg << " deg (" << e.heading_err_pct << " %); ";
       }
@@ -165,22 +180,14 @@ class EvaluatorNodelet : public nodelet::Nodelet {
         if (!(out << json.str())) throw std::runtime_error("cannot write " + json_path);
       }
     } catch (const std::exception& e) {
-      res.success = false;
-      res.message = e.what();
+      message = e.what();
       NODELET_ERROR("evaluator: %s", e.what());
-      return true;
+      return false;
     }
-    res.success = true;
-    res.message = summary.str();
-    NODELET_INFO("evaluator: %s", res.message.c_str());
+    finished_ = true;
+    message = summary.str();
+    if (publish) NODELET_INFO("evaluator: %s", message.c_str());
     return true;
-  }
-
-  static double percentile(std::vector<double> v, double q) {
-    if (v.empty()) return 0.0;
-    const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
-    std::nth_element(v.begin(), v.begin() + k, v.end());
-    return v[k];
   }
 
   // JSON members for the pipeline statistics that were recorded (caller holds the mutex).
@@ -189,8 +196,10 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     if (!config_.cloud_topic.empty()) out << ",\n  \"frames_received\": " << stats_.frames_received;
     if (!config_.icp_increment_topic.empty()) {
       out << ",\n  \"frames_registered\": " << stats_.frames_registered;
-      out << ",\n  \"icp\": {\"ms_p50\": " << percentile(stats_.icp_ms, 0.5)
-          << ", \"ms_p95\": " << percentile(stats_.icp_ms, 0.95) << ", \"results\": " << stats_.icp_ms.size() << "}";
+      // No results: 0 rather than NaN, which JSON cannot hold.
+      const auto ms = [&](double q) { return stats_.icp_ms.empty() ? 0.0 : percentile(stats_.icp_ms, q); };
+      out << ",\n  \"icp\": {\"ms_p50\": " << ms(0.5) << ", \"ms_p95\": " << ms(0.95)
+          << ", \"results\": " << stats_.icp_ms.size() << "}";
     }
     if (!config_.fusion_topic.empty())
       out << ",\n  \"frames_rejected\": " << stats_.frames_rejected << ",\n  \"frames_fused\": " << stats_.frames_fused;
@@ -221,6 +230,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
   std::vector<StampedPose2D> truth_;
   std::vector<std::unique_ptr<Recording>> recordings_;
   PipelineStats stats_;
+  bool finished_ = false;
   ros::Subscriber truth_sub_, cloud_sub_, icp_sub_, fusion_sub_;
   ros::ServiceServer finish_srv_;
 };

@@ -11,6 +11,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <dynamic_reconfigure/server.h>
 #include <message_filters/subscriber.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
@@ -22,8 +23,11 @@
 #include <optional>
 
 #include "wheelchair_nav/IcpIncrement.h"
+#include "wheelchair_nav/IcpOdometryConfig.h"
 #include "wheelchair_nav/core/icp_config_reader.hpp"
 #include "wheelchair_nav/core/base_frame_icp_odometry.hpp"
+#include "wheelchair_nav/core/rolling_window.hpp"
+#include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
 
@@ -34,6 +38,8 @@ struct IcpOdometryNodeConfig {
   std::string base_frame = "base_link";
   std::string odom_frame = "odom";  // empty: no odometry prior (hand-held camera)
   bool intrinsics_from_camera_info = true;
+  double expected_rate = 30.0;  // Hz of the clouds, for /diagnostics (half to double is fine)
+  double cloud_timeout = 1.0;   // s without a cloud: ERROR in /diagnostics
 };
 
 class IcpOdometryNodelet : public nodelet::Nodelet {
@@ -58,6 +64,14 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
                                                                                       config_.odom_frame, 2, nh);
       tf_filter_->registerCallback(&IcpOdometryNodelet::onCloud, this);
     }
+    // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<IcpOdometryConfig>>(reconfigure_mutex_, getPrivateNodeHandle());
+    reconfigure_->setCallback([this](IcpOdometryConfig& c, uint32_t) { onReconfigure(c); });
+    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
+    cloud_rate_ = &diagnostics_->addRate("cloud rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
+    registration_rate_ =
+        &diagnostics_->addRate("registration rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
+    diagnostics_->add("ICP odometry", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     NODELET_INFO("icp_odometry: %s, target %s, prior from %s", toString(config_.icp.method),
                  config_.icp.target == IcpTarget::kKeyframe ? "keyframe" : "previous frame",
                  config_.odom_frame.empty() ? "the last increment (no odometry)" : config_.odom_frame.c_str());
@@ -71,7 +85,32 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     if (!c.odom_frame.empty())
       ParamReader::requireUniqueFrames({{"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
     c.intrinsics_from_camera_info = p.get("intrinsics_from_camera_info", c.intrinsics_from_camera_info);
+    c.expected_rate = p.positive("expected_rate", c.expected_rate);
+    c.cloud_timeout = p.positive("cloud_timeout", c.cloud_timeout);
     return c;
+  }
+
+  void onReconfigure(const IcpOdometryConfig& c) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    IcpConfig next = config_.icp;
+    next.max_iterations = c.max_iterations;
+    next.max_correspondence_distance_m = c.max_correspondence_distance;
+    next.convergence_translation_m = c.convergence_translation;
+    next.convergence_rotation_rad = c.convergence_rotation;
+    next.min_inlier_ratio = c.min_inlier_ratio;
+    next.min_correspondences = c.min_correspondences;
+    next.keyframe_distance_m = c.keyframe_distance;
+    next.keyframe_angle_deg = c.keyframe_angle_deg;
+    const std::string why = next.validate();
+    if (!why.empty()) {
+      NODELET_ERROR("icp_odometry: reconfigure refused (%s); the previous thresholds stay", why.c_str());
+      return;
+    }
+    config_.icp = next;
+    if (icp_) icp_->retune(next);
+    NODELET_INFO("icp_odometry: %d iterations, correspondences within %.3f m, inlier ratio >= %.2f, keyframe %.2f m / %.1f deg",
+                 next.max_iterations, next.max_correspondence_distance_m, next.min_inlier_ratio, next.keyframe_distance_m,
+                 next.keyframe_angle_deg);
   }
 
   void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info) {
@@ -93,7 +132,10 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
   }
 
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    cloud_rate_->tick();
     std::lock_guard<std::mutex> lock(mutex_);
+    ++stats_.clouds;
+    stats_.last_cloud = ros::Time::now();
     if (!icp_) {
       NODELET_WARN_THROTTLE(5.0, "icp_odometry: no camera_info yet; clouds are not registered");
       return;
@@ -118,6 +160,16 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     const double elapsed_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const RegistrationResult& result = inc.registration;
+    stats_.processing_ms.add(elapsed_ms);
+    if (inc.has_increment && result.converged) {
+      ++stats_.registered;
+      registration_rate_->tick();
+      stats_.last_failure.clear();
+    } else if (!result.failure.empty()) {
+      ++stats_.failed;
+      stats_.last_failure = result.failure;
+    }
+    if (inc.restarted) ++stats_.restarts;
     if (inc.restarted)
       NODELET_WARN("icp_odometry: cloud stamp went back (a looping bag?): starting over at %.3f", stamp.toSec());
 
@@ -158,8 +210,38 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     }
   }
 
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double age = stats_.last_cloud.isZero() ? -1.0 : (ros::Time::now() - stats_.last_cloud).toSec();
+    using diagnostic_msgs::DiagnosticStatus;
+    if (!icp_) s.summary(DiagnosticStatus::ERROR, "no camera_info yet: clouds are not registered");
+    else if (stats_.last_cloud.isZero()) s.summary(DiagnosticStatus::ERROR, "no clouds yet");
+    else if (age > config_.cloud_timeout) s.summaryf(DiagnosticStatus::ERROR, "no cloud for %.1f s: the EKF runs on encoders", age);
+    else if (!stats_.last_failure.empty()) s.summary(DiagnosticStatus::WARN, "last frame not registered: " + stats_.last_failure);
+    else s.summary(DiagnosticStatus::OK, "registering");
+    s.add("clouds", stats_.clouds);
+    s.add("registered", stats_.registered);
+    s.add("not registered", stats_.failed);
+    s.add("restarts (time went back)", stats_.restarts);
+    s.add("last cloud age [s]", age);
+    s.add("processing p50 [ms]", stats_.processing_ms.percentile(0.5));
+    s.add("processing p95 [ms]", stats_.processing_ms.percentile(0.95));
+    s.add("last failure", stats_.last_failure);
+  }
+
   IcpOdometryNodeConfig config_;
   std::mutex mutex_;
+  struct Stats {
+    size_t clouds = 0, registered = 0, failed = 0, restarts = 0;
+    ros::Time last_cloud;
+    std::string last_failure;
+    RollingWindow processing_ms{300};  // about 10 s of frames
+  } stats_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<IcpOdometryConfig>> reconfigure_;
+  std::unique_ptr<NodeletDiagnostics> diagnostics_;
+  diagnostic_updater::FrequencyStatus* cloud_rate_ = nullptr;         // owned by diagnostics_
+  diagnostic_updater::FrequencyStatus* registration_rate_ = nullptr;  // owned by diagnostics_
   std::unique_ptr<BaseFrameIcpOdometry> icp_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

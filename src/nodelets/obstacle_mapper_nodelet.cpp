@@ -26,6 +26,8 @@
 #include "wheelchair_nav/core/octomap_grid_projector.hpp"
 #include "wheelchair_nav/ros/cloud_points.hpp"
 #include "wheelchair_nav/ros/grid_conversions.hpp"
+#include "wheelchair_nav/core/rolling_window.hpp"
+#include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
 
@@ -70,6 +72,8 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
                                 msg->header.stamp.toSec(), config_.map_frame.c_str(), msg->header.frame_id.c_str(),
                                 dropped_clouds_.load());
         });
+    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
+    diagnostics_->add("obstacle mapper", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     publish_timer_ = nh.createTimer(ros::Duration(config_.publish_period), &ObstacleMapperNodelet::onPublish, this);
     NODELET_INFO("obstacle_mapper: %.2f m voxels, band %.2f-%.2f m, inflation %.2f m, grid %dx%d in %s",
                  config_.mapper.resolution, config_.projection.height_min, config_.projection.height_max,
@@ -130,7 +134,24 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     stamp_ = msg->header.stamp;
     dirty_ = true;
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    update_ms_.add(ms);
+    ++inserted_clouds_;
     NODELET_DEBUG_THROTTLE(5.0, "obstacle_mapper: %zu points in %.1f ms", points.size(), ms);
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double age = stamp_.isZero() ? -1.0 : (ros::Time::now() - stamp_).toSec();
+    using diagnostic_msgs::DiagnosticStatus;
+    if (stamp_.isZero()) s.summary(DiagnosticStatus::WARN, "no cloud inserted yet");
+    else if (age > 1.0) s.summaryf(DiagnosticStatus::WARN, "no cloud inserted for %.1f s: the map is not updated", age);
+    else s.summary(DiagnosticStatus::OK, "mapping");
+    s.add("clouds inserted", inserted_clouds_);
+    s.add("clouds dropped (no tf at their stamp)", dropped_clouds_.load());
+    s.add("last inserted cloud age [s]", age);
+    s.add("update p50 [ms]", update_ms_.percentile(0.5));
+    s.add("update p95 [ms]", update_ms_.percentile(0.95));
+    s.add("map frame", config_.map_frame);
   }
 
   void onPublish(const ros::TimerEvent&) {
@@ -191,6 +212,9 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
   message_filters::Subscriber<sensor_msgs::PointCloud2> cloud_filter_sub_;
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>> cloud_filter_;
   std::atomic<size_t> dropped_clouds_{0};
+  size_t inserted_clouds_ = 0;
+  RollingWindow update_ms_{100};
+  std::unique_ptr<NodeletDiagnostics> diagnostics_;
   ros::Timer publish_timer_;
 };
 

@@ -26,6 +26,7 @@
 #include "wheelchair_nav/core/grid_path_check.hpp"
 #include "wheelchair_nav/core/path_smoother.hpp"
 #include "wheelchair_nav/ros/grid_conversions.hpp"
+#include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 
 namespace wheelchair_nav {
@@ -61,6 +62,22 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     grid_sub_ = nh.subscribe("obstacle_map/inflated", 1, &PathPlannerNodelet::onGrid, this);
     goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &PathPlannerNodelet::onGoal, this);
     plan_srv_ = getPrivateNodeHandle().advertiseService("make_plan", &PathPlannerNodelet::onMakePlan, this);
+    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
+    diagnostics_->add("path planner", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    using diagnostic_msgs::DiagnosticStatus;
+    if (!grid_) s.summary(DiagnosticStatus::WARN, "no obstacle map yet: goals cannot be planned");
+    else if (last_status_.rfind("failed", 0) == 0) s.summary(DiagnosticStatus::WARN, last_status_);
+    else s.summary(DiagnosticStatus::OK, last_status_.empty() ? "waiting for a goal" : last_status_);
+    s.add("last status", last_status_);
+    s.add("goal active", active_.has_value());
+    s.add("plans", plans_);
+    s.add("replans", replans_);
+    s.add("failures", failures_);
+    s.add("obstacle map age [s]", grid_stamp_.isZero() ? -1.0 : (ros::Time::now() - grid_stamp_).toSec());
   }
 
   static PathPlannerNodeConfig readConfig(const ParamReader& p) {
@@ -150,6 +167,10 @@ class PathPlannerNodelet : public nodelet::Nodelet {
   }
 
   void report(const std::string& status) {
+    last_status_ = status;
+    if (status.rfind("failed", 0) == 0) ++failures_;
+    else if (status.rfind("replanned", 0) == 0) ++replans_;
+    else ++plans_;
     std_msgs::String msg;
     msg.data = status;
     status_pub_.publish(msg);
@@ -201,6 +222,7 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     try {
       grid_ = fromOccupancyGridMsg(*msg);
+      grid_stamp_ = msg->header.stamp;
     } catch (const std::invalid_argument& e) {
       NODELET_ERROR_THROTTLE(5.0, "path_planner: obstacle map ignored: %s", e.what());
       return;
@@ -242,6 +264,10 @@ class PathPlannerNodelet : public nodelet::Nodelet {
   ros::Publisher waypoints_pub_, path_pub_, status_pub_;
   ros::Subscriber grid_sub_, goal_sub_;
   ros::ServiceServer plan_srv_;
+  std::string last_status_;
+  size_t plans_ = 0, replans_ = 0, failures_ = 0;
+  ros::Time grid_stamp_;
+  std::unique_ptr<NodeletDiagnostics> diagnostics_;
 };
 
 }  // namespace wheelchair_nav

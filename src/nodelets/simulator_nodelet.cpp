@@ -55,6 +55,9 @@ struct SimulatorConfig {
   std::string base_frame = "base_link";
   std::string mocap_frame = "mocap";
   std::string mocap_body_frame = "wheelchair";
+  // The odometry's map frame sits at the start pose in the mocap frame: published (static) so
+  // that rviz draws the truth with the estimates. Empty: not published.
+  std::string map_frame = "map";
   std::string platform_file;
   PlatformModel platform;
   // Lockstep: after each camera frame, wait (up to lockstep_timeout wall seconds) until every
@@ -103,7 +106,13 @@ class SimulatorNodelet : public nodelet::Nodelet {
     // ... and the Kinects lose depth (all pixels without a return) until called with false.
     depth_dropout_srv_ = getPrivateNodeHandle().advertiseService("set_depth_dropout", &SimulatorNodelet::onDepthDropout, this);
 
-    std::vector<geometry_msgs::TransformStamped> extrinsics;
+    std::vector<geometry_msgs::TransformStamped> static_transforms;
+    if (!config_.map_frame.empty()) {
+      Eigen::Isometry3d T_mocap_map = Eigen::Isometry3d::Identity();
+      T_mocap_map.translation() << world_.start_pose.x(), world_.start_pose.y(), 0.0;
+      T_mocap_map.linear() = Eigen::AngleAxisd(world_.start_pose.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      static_transforms.push_back(toTransform(T_mocap_map, config_.mocap_frame, config_.map_frame, ros::Time(0)));
+    }
     if (config_.cameras_enabled) {
       const TriangleMesh mesh = triangulateWorld(world_);
       uint64_t camera_seed = config_.seed * 1000;
@@ -114,8 +123,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
                                                       ++camera_seed);
         ch.image_pub = nh.advertise<sensor_msgs::Image>(mount.name + "/depth/image_raw", 2);
         ch.info_pub = nh.advertise<sensor_msgs::CameraInfo>(mount.name + "/depth/camera_info", 2);
-        extrinsics.push_back(toTransform(mount.T_base_link, config_.base_frame, mount.name + "_link", ros::Time(0)));
-        extrinsics.push_back(
+        static_transforms.push_back(toTransform(mount.T_base_link, config_.base_frame, mount.name + "_link", ros::Time(0)));
+        static_transforms.push_back(
             toTransform(linkToOptical(), mount.name + "_link", mount.name + "_depth_optical_frame", ros::Time(0)));
         cameras_.push_back(std::move(ch));
       }
@@ -132,7 +141,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
     // Extrinsics as a real robot's URDF would give them (static, latched).
     static_broadcaster_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
-    if (!extrinsics.empty()) static_broadcaster_->sendTransform(extrinsics);
+    if (!static_transforms.empty()) static_broadcaster_->sendTransform(static_transforms);
 
     NODELET_INFO("simulator: world '%s' (%zu boxes, %zu cylinders), seed %lu, rate %.2f, %zu cameras",
                  world_.name.c_str(), world_.boxes.size(), world_.cylinders.size(),
@@ -170,8 +179,11 @@ class SimulatorNodelet : public nodelet::Nodelet {
     c.base_frame = p.nonEmpty("base_frame", c.base_frame);
     c.mocap_frame = p.nonEmpty("mocap_frame", c.mocap_frame);
     c.mocap_body_frame = p.nonEmpty("mocap_body_frame", c.mocap_body_frame);
+    c.map_frame = p.get("map_frame", c.map_frame);
     ParamReader::requireUniqueFrames(
         {{"base_frame", c.base_frame}, {"mocap_frame", c.mocap_frame}, {"mocap_body_frame", c.mocap_body_frame}});
+    if (c.map_frame == c.base_frame || c.map_frame == c.mocap_frame || c.map_frame == c.mocap_body_frame)
+      p.fail("map_frame", "'" + c.map_frame + "' is the same frame as another *_frame parameter");
     c.platform_file = p.nonEmpty("platform_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/platform_paper.yaml");
     c.platform = loadPlatformYaml(c.platform_file);
     return c;

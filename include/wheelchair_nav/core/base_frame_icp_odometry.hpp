@@ -43,6 +43,8 @@ class BaseFrameIcpOdometry {
   bool hasPrevious() const { return has_previous_; }
   double previousStamp() const { return previous_stamp_; }
   const IcpConfig& config() const { return icp_.config(); }
+  /// See IcpOdometry::retune.
+  void retune(const IcpConfig& config) { icp_.retune(config); }
 
  private:
   IcpOdometry icp_;

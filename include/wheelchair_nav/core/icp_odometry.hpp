@@ -41,10 +41,16 @@ class IcpOdometry {
   /// Forgets the target: the next usable cloud is a first frame again.
   void reset();
 
+  /// New registration thresholds and target policy (live tuning); the target is kept. The
+  /// method and the preprocessing stay as they were (the target was made with them). Throws
+  /// std::invalid_argument, keeping the old ones, when config.validate() fails.
+  void retune(const IcpConfig& config);
+
   const IcpConfig& config() const { return config_; }
   bool hasTarget() const { return has_target_; }
 
  private:
+  void configureRegistration();
   RegistrationEstimate registerAgainstTarget(const PreprocessedCloud& source, const Eigen::Isometry3d& guess);
   /// Accepts or rejects the estimate and fills the pose, uncertainty and diagnostics.
   void fillResult(const RegistrationEstimate& estimate, RegistrationResult& result) const;

@@ -57,6 +57,9 @@ class RotateTranslateController {
   size_t waypointIndex() const { return index_; }
   size_t waypointCount() const { return waypoints_.size(); }
   const RotateTranslateConfig& config() const { return config_; }
+  /// New limits and gains (live tuning); the goal and its progress are kept. Throws
+  /// std::invalid_argument, keeping the old ones, when config.validate() fails.
+  void setConfig(const RotateTranslateConfig& config);
 
  private:
   VelocityCommand rotateTowards(double heading_error, double tolerance, bool* done) const;

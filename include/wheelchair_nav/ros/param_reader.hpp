@@ -40,6 +40,21 @@ class ParamReader {
     if (v.empty()) fail(name, "must not be empty");
     return v;
   }
+  /// A list of "name:topic" entries (e.g. the evaluator's estimates), split; a malformed entry
+  /// fails naming the parameter.
+  std::vector<std::pair<std::string, std::string>> namedTopics(const std::string& param,
+                                                               const std::vector<std::string>& fallback) const {
+    std::vector<std::string> specs;
+    nh_.param<std::vector<std::string>>(param, specs, fallback);
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const std::string& spec : specs) {
+      const auto colon = spec.find(':');
+      if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
+        fail(param, "entries must be 'name:topic', got '" + spec + "'");
+      out.emplace_back(spec.substr(0, colon), spec.substr(colon + 1));
+    }
+    return out;
+  }
   /// Throws unless the named frames are pairwise different (REP-105 needs distinct frames).
   static void requireUniqueFrames(const std::vector<std::pair<std::string, std::string>>& named_frames) {
     std::set<std::string> seen;

@@ -1,0 +1,206 @@
+#!/usr/bin/python3
+"""Record -> replay -> compare (issue 5), and a looping bag.
+
+While test/replay.test records a short drive, this node keeps the live encoder and ICP-updated
+trajectories. It then replays the bag with launch/replay.launch on a master of its own (the
+replay has its own clock, starting at the bag's), reads the evaluator's TUM files, and compares
+them with the live ones at the same stamps. Then it plays the bag again with loop:=true, stops
+it during the second pass, and checks that the second pass repeats the live trajectory too:
+every node started over when time jumped back instead of carrying the first pass's state.
+"""
+import bisect
+import math
+import os
+import pathlib
+import shutil
+import signal
+import socket
+import subprocess
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry, Path
+from wheelchair_nav.msg import ControllerState
+
+# Same encoder messages, same arithmetic: the replayed encoder odometry is the live one.
+ENCODER_TOLERANCE_M = 1e-3
+# The ICP-updated estimate is within about 1 % of distance of the truth (README, issue 3) and
+# this drive is about 2 m: live and replayed estimates may differ by the corrections' timing,
+# which must stay within that accuracy.
+FUSED_TOLERANCE_M = 0.02
+FUSED_TOLERANCE_DEG = 0.5
+
+
+def yaw_of(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def read_tum(path):
+    rows = []
+    for line in pathlib.Path(path).read_text().splitlines():
+        if not line or line.startswith("#"):
+            continue
+        t, x, y, _z, _qx, _qy, qz, qw = (float(v) for v in line.split())
+        rows.append((t, x, y, 2.0 * math.atan2(qz, qw)))
+    return rows
+
+
+def compose(a, b):
+    """2D pose a * b, poses as (x, y, yaw)."""
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2])
+
+
+def inverse(a):
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (-c * a[0] - s * a[1], s * a[0] - c * a[1], -a[2])
+
+
+def wrap(angle):
+    return math.atan2(math.sin(angle), math.cos(angle))
+
+
+def difference(replayed, live, max_dt=0.002):
+    """Largest position and heading difference (m, deg) between a replayed trajectory (the
+    evaluator's TUM rows, aligned to the truth at its first sample) and the live samples at the
+    same stamps, the live ones aligned to the replayed one at the first common stamp; and the
+    number of stamps compared."""
+    live_t = [row[0] for row in live]
+    pairs = []
+    for t, x, y, yaw in replayed:
+        i = bisect.bisect_left(live_t, t)
+        best = min((j for j in (i - 1, i) if 0 <= j < len(live)), key=lambda j: abs(live_t[j] - t), default=None)
+        if best is not None and abs(live_t[best] - t) <= max_dt:
+            pairs.append(((x, y, yaw), live[best][1:]))
+    if not pairs:
+        return math.inf, math.inf, 0
+    align = compose(pairs[0][0], inverse(pairs[0][1]))
+    pos, head = 0.0, 0.0
+    for r, l in pairs:
+        a = compose(align, l)
+        pos = max(pos, math.hypot(a[0] - r[0], a[1] - r[1]))
+        head = max(head, abs(math.degrees(wrap(a[2] - r[2]))))
+    return pos, head, len(pairs)
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        return s.getsockname()[1]
+
+
+class ReplayTest(unittest.TestCase):
+    def setUp(self):
+        self.bag = pathlib.Path(rospy.get_param("~bag"))
+        self.duration = float(rospy.get_param("~duration"))
+        self.work = self.bag.with_suffix("")
+        shutil.rmtree(self.work, ignore_errors=True)
+        self.work.mkdir(parents=True)
+        self.lock = threading.Lock()
+        self.live = {"encoder": [], "fused": []}
+        self.recording_live = True
+        self.state = None
+        rospy.Subscriber("odom", Odometry, self.on_odom, ("encoder",), queue_size=200)
+        rospy.Subscriber("odom_corrected", Odometry, self.on_odom, ("fused",), queue_size=200)
+        rospy.Subscriber("controller_state", ControllerState, self.on_state, queue_size=10)
+        self.waypoints = rospy.Publisher("waypoints", Path, queue_size=1, latch=True)
+
+    def on_odom(self, msg, args):
+        p = msg.pose.pose
+        with self.lock:
+            if self.recording_live:
+                self.live[args[0]].append((msg.header.stamp.to_sec(), p.position.x, p.position.y, yaw_of(p.orientation)))
+
+    def on_state(self, msg):
+        with self.lock:
+            self.state = msg
+
+    def wait(self, done, wall_s, what):
+        deadline = time.monotonic() + wall_s
+        while not done():
+            if rospy.is_shutdown() or time.monotonic() > deadline:
+                self.fail(f"timed out ({wall_s:.0f} s) waiting for {what}")
+            time.sleep(0.05)
+
+    def drive(self):
+        """1 m ahead, a 90 deg turn, 1 m to the left, facing the start heading at the end."""
+        self.wait(lambda: self.state is not None and not self.state.pose_stale, 120, "a fresh pose for the controller")
+        active = pathlib.Path(str(self.bag) + ".active")
+        self.wait(active.exists, 60, f"the recording to start ({active})")
+        time.sleep(2.0)  # standing still at the bag's start: both runs start from rest
+        path = Path()
+        path.header.frame_id = "odom"
+        path.header.stamp = rospy.Time.now()
+        for x, y in ((1.0, 0.0), (1.0, 1.0)):
+            wp = PoseStamped()
+            wp.header = path.header
+            wp.pose.position.x, wp.pose.position.y = x, y
+            wp.pose.orientation.w = 1.0
+            path.poses.append(wp)
+        self.waypoints.publish(path)
+        self.wait(lambda: self.state.phase not in ("idle", "done"), 30, "the controller to take the path")
+        self.wait(lambda: self.state.phase == "done", 120, f"the path to be driven (phase {self.state.phase})")
+        # The recorder stops itself after `duration` s and renames the bag.
+        self.wait(lambda: self.bag.exists() and not active.exists(), self.duration + 60, "the recording to end")
+        with self.lock:
+            self.recording_live = False
+
+    def replay(self, out_dir, loop):
+        """replay.launch on a master of its own; with loop, stopped (Ctrl-C) in the second pass."""
+        port = free_port()
+        env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}")
+        log = open(out_dir.with_suffix(".log"), "w")
+        cmd = ["roslaunch", "-p", str(port), "wheelchair_nav", "replay.launch", f"bag:={self.bag}",
+               f"output_dir:={out_dir}", f"loop:={'true' if loop else 'false'}"]
+        proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            if loop:
+                time.sleep(10.0 + 1.6 * self.duration)  # start-up, a pass, and most of the next
+                self.assertIsNone(proc.poll(), "the looping replay ended by itself")
+                os.killpg(proc.pid, signal.SIGINT)
+            proc.wait(timeout=self.duration + 120)
+        finally:
+            if proc.poll() is None:
+                os.killpg(proc.pid, signal.SIGKILL)
+            log.close()
+        for name in ("replay_encoder.tum", "replay_fused.tum", "replay.json"):
+            self.assertTrue((out_dir / name).exists(), f"the replay wrote no {name} (log: {out_dir.with_suffix('.log')})")
+        return read_tum(out_dir / "replay_encoder.tum"), read_tum(out_dir / "replay_fused.tum")
+
+    def check_same(self, label, replayed, live, tolerance_m, tolerance_deg, min_samples):
+        pos, head, n = difference(replayed, live)
+        print(f"{label}: {n} stamps compared, largest difference {pos:.4f} m, {head:.3f} deg", flush=True)
+        self.assertGreaterEqual(n, min_samples, f"{label}: too few common stamps")
+        self.assertTrue(all(math.isfinite(v) for row in replayed for v in row), f"{label}: non-finite pose")
+        self.assertLess(pos, tolerance_m, label)
+        self.assertLess(head, tolerance_deg, label)
+
+    def test_replay_matches_live_and_a_loop_starts_over(self):
+        self.drive()
+        with self.lock:
+            live = {k: list(v) for k, v in self.live.items()}
+        travelled = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(live["encoder"], live["encoder"][1:]))
+        print(f"live run: {len(live['fused'])} ICP-updated poses, {travelled:.2f} m by the encoders", flush=True)
+        self.assertGreater(travelled, 1.5, "the chair did not drive the path")
+
+        # Odometry arrives at 100 Hz in the simulator: at least half the recorded span at 50 Hz.
+        min_samples = int(0.5 * self.duration * 50)
+        encoder, fused = self.replay(self.work / "replay", loop=False)
+        self.check_same("replay, encoder", encoder, live["encoder"], ENCODER_TOLERANCE_M, 0.05, min_samples)
+        self.check_same("replay, ICP-updated", fused, live["fused"], FUSED_TOLERANCE_M, FUSED_TOLERANCE_DEG, min_samples)
+
+        # The looping replay's evaluator started over at the jump: its files hold the second pass.
+        encoder, fused = self.replay(self.work / "loop", loop=True)
+        min_samples = int(0.3 * self.duration * 50)
+        self.check_same("loop, second pass, encoder", encoder, live["encoder"], ENCODER_TOLERANCE_M, 0.05, min_samples)
+        self.check_same("loop, second pass, ICP-updated", fused, live["fused"], FUSED_TOLERANCE_M, FUSED_TOLERANCE_DEG,
+                        min_samples)
+
+
+if __name__ == "__main__":
+    rospy.init_node("replay_test")
+    rostest.rosrun("wheelchair_nav", "replay", ReplayTest)
