@@ -58,3 +58,8 @@ TEST(TrajectoryTrail, RefusesNonFinitePosesAndBadConfig) {
 
 }  // namespace
 }  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

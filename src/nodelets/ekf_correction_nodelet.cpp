@@ -188,6 +188,17 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     Matrix6d correction_covariance;
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      if (!last_odom_stamp_.isZero() && odom->header.stamp < last_odom_stamp_) {
+        // The odometry started over (a looping bag): so does the correction, at once. Waiting
+        // for the next ICP increment would put the old pass's map -> odom on the new odometry.
+        corrector_->reset();
+        ++stats_.restarts;
+        last_sent_stamp_ = ros::Time();
+        NODELET_WARN("ekf_correction: odometry went back in time (a looping bag?): map -> odom reset at %.3f",
+                     odom->header.stamp.toSec());
+        publishMapToOdom(odom->header.stamp);
+      }
+      last_odom_stamp_ = odom->header.stamp;
       map_to_odom = corrector_->mapToOdom();
       correction_covariance = corrector_->mapCovariance();
     }
@@ -211,7 +222,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   EkfCorrectionNodeConfig config_;
   std::mutex mutex_;
   std::unique_ptr<OdometryCorrector> corrector_;
-  ros::Time last_publish_, last_sent_stamp_;
+  ros::Time last_publish_, last_sent_stamp_, last_odom_stamp_;
   struct Stats {
     size_t fused = 0, rejected = 0, restarts = 0;
     ros::Time last_fused, last_increment;
