@@ -89,7 +89,16 @@ class RvizScreenshotTest(unittest.TestCase):
         with os.fdopen(read_fd) as f:
             number = f.readline().strip()
         self.assertTrue(number.isdigit(), "Xvfb did not report a display")
-        return f":{number}"
+        display = f":{number}"
+        self.wait(lambda: self.can_grab(display), 30, f"Xvfb to accept connections on {display}")
+        return display
+
+    def can_grab(self, display):
+        try:
+            self.grab(display)
+            return True
+        except OSError:
+            return False
 
     def grab(self, display):
         return ImageGrab.grab(xdisplay=display).convert("RGB")
@@ -102,9 +111,12 @@ class RvizScreenshotTest(unittest.TestCase):
         log = open(out.with_suffix(".rviz.log"), "w")
         self.procs.append(subprocess.Popen(["rosrun", "rviz", "rviz", "-d", rospy.get_param("~rviz_config")], env=env,
                                            stdout=log, stderr=subprocess.STDOUT, start_new_session=True))
+        rviz = self.procs[-1]
         # rviz is up when its window covers most of the (black) screen.
-        self.wait(lambda: sum(1 for p in self.grab(display).resize((64, 40)).getdata() if max(p) > 20) > 0.8 * 64 * 40,
-                  120, "the rviz window")
+        def rviz_shows():
+            self.assertIsNone(rviz.poll(), f"rviz exited (log: {log.name})")
+            return sum(1 for p in self.grab(display).resize((64, 40)).getdata() if max(p) > 20) > 0.8 * 64 * 40
+        self.wait(rviz_shows, 120, "the rviz window")
         self.wait(lambda: self.state is not None and not self.state.pose_stale, 60, "a fresh pose for the controller")
         time.sleep(5.0)  # the displays subscribe and draw their first messages
         before = self.grab(display)

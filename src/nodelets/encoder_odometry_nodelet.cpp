@@ -43,14 +43,15 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     config_ = readConfigOrFail(getPrivateNodeHandle(), "encoder_odometry", &readConfig);
     odometry_ = std::make_unique<EncoderOdometry>(config_.odometry);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
+    // Before the subscription: its callback ticks the rate check.
+    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
+    encoder_rate_ = &diagnostics_->addRate("wheel_encoders rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
+    diagnostics_->add("encoder odometry", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     if (config_.joint_states)
       encoder_sub_ = nh.subscribe("joint_states", 100, &EncoderOdometryNodelet::onJointStates, this);
     else
       encoder_sub_ = nh.subscribe("wheel_encoders", 100, &EncoderOdometryNodelet::onEncoders, this);
     stall_timer_ = nh.createTimer(ros::Duration(config_.stall_timeout), &EncoderOdometryNodelet::checkStall, this);
-    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
-    encoder_rate_ = &diagnostics_->addRate("wheel_encoders rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
-    diagnostics_->add("encoder odometry", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     NODELET_INFO("encoder_odometry: wheel radius %.4f m, wheelbase %.4f m, %d-bit counters, %s -> %s",
                  config_.odometry.wheel_radius_m, config_.odometry.wheelbase_m, config_.odometry.counter_bits,
                  config_.odom_frame.c_str(), config_.base_frame.c_str());

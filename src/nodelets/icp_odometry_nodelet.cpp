@@ -50,6 +50,15 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     increment_pub_ = nh.advertise<IcpIncrement>("icp_odometry/increment", 10);
+    // Before the subscriptions: their callbacks tick the rate checks and use the tuning.
+    // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<IcpOdometryConfig>>(reconfigure_mutex_, getPrivateNodeHandle());
+    reconfigure_->setCallback([this](IcpOdometryConfig& c, uint32_t) { onReconfigure(c); });
+    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
+    cloud_rate_ = &diagnostics_->addRate("cloud rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
+    registration_rate_ =
+        &diagnostics_->addRate("registration rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
+    diagnostics_->add("ICP odometry", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     if (config_.intrinsics_from_camera_info) {
       info_sub_ = nh.subscribe("camera_info", 1, &IcpOdometryNodelet::onCameraInfo, this);
     } else {
@@ -64,14 +73,6 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
                                                                                       config_.odom_frame, 2, nh);
       tf_filter_->registerCallback(&IcpOdometryNodelet::onCloud, this);
     }
-    // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
-    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<IcpOdometryConfig>>(reconfigure_mutex_, getPrivateNodeHandle());
-    reconfigure_->setCallback([this](IcpOdometryConfig& c, uint32_t) { onReconfigure(c); });
-    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
-    cloud_rate_ = &diagnostics_->addRate("cloud rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
-    registration_rate_ =
-        &diagnostics_->addRate("registration rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
-    diagnostics_->add("ICP odometry", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     NODELET_INFO("icp_odometry: %s, target %s, prior from %s", toString(config_.icp.method),
                  config_.icp.target == IcpTarget::kKeyframe ? "keyframe" : "previous frame",
                  config_.odom_frame.empty() ? "the last increment (no odometry)" : config_.odom_frame.c_str());

@@ -1,6 +1,9 @@
 // Trajectories for rviz: each odometry topic (ground truth, encoder-only, ICP-updated) as a
-// nav_msgs/Path on trajectory/<name>, thinned by distance and rotation (TrajectoryTrail), in
-// the odometry's own frame, stamped with its latest pose; a looping bag starts the paths over.
+// nav_msgs/Path on trajectory/<name>, thinned by distance and rotation (TrajectoryTrail),
+// stamped with its latest pose; a looping bag starts the paths over. A path is in its
+// odometry's frame, or in the frame an entry names ("encoder:odom:map"): the encoder-only
+// estimate drawn as the encoder-only scheme takes it (odom = map, as at the start) rather than
+// through today's map -> odom, which would move its start to wherever the correction puts it.
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -29,6 +32,7 @@ class TrajectoryPathsNodelet : public nodelet::Nodelet {
  private:
   struct Trail {
     std::string name;
+    std::string drawn_in;  // empty: the odometry's own frame
     std::unique_ptr<TrajectoryTrail> trail;
     std::string frame_id;
     ros::Time stamp;
@@ -40,9 +44,12 @@ class TrajectoryPathsNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     config_ = readConfigOrFail(getPrivateNodeHandle(), "trajectory_paths", &readConfig);
-    for (const auto& [name, topic] : config_.trails) {
+    for (const auto& [name, spec] : config_.trails) {
       auto t = std::make_unique<Trail>();
       t->name = name;
+      const auto colon = spec.find(':');
+      const std::string topic = spec.substr(0, colon);
+      if (colon != std::string::npos) t->drawn_in = spec.substr(colon + 1);
       t->trail = std::make_unique<TrajectoryTrail>(config_.trail);
       Trail* raw = t.get();
       t->sub = nh.subscribe<nav_msgs::Odometry>(topic, 50, [this, raw](const nav_msgs::Odometry::ConstPtr& m) { onOdom(*raw, *m); });
@@ -55,7 +62,9 @@ class TrajectoryPathsNodelet : public nodelet::Nodelet {
 
   static TrajectoryPathsConfig readConfig(const ParamReader& p) {
     TrajectoryPathsConfig c;
-    c.trails = p.namedTopics("trajectories", {"truth:ground_truth", "encoder:odom", "fused:odom_corrected"});
+    c.trails = p.namedTopics("trajectories", {"truth:ground_truth", "encoder:odom:map", "fused:odom_corrected"});
+    for (const auto& [name, spec] : c.trails)
+      if (spec.back() == ':' || spec.front() == ':') p.fail("trajectories", "entry '" + name + ":" + spec + "' has an empty topic or frame");
     c.trail.min_distance = p.nonNegative("min_distance", c.trail.min_distance);
     c.trail.min_rotation = p.nonNegative("min_rotation", c.trail.min_rotation);
     const int max_poses = p.get("max_poses", static_cast<int>(c.trail.max_poses));
@@ -76,7 +85,7 @@ class TrajectoryPathsNodelet : public nodelet::Nodelet {
     }
     if (t.trail->restarts() != restarts)
       NODELET_WARN("trajectory_paths: time went back on %s (a looping bag?): path started over", t.name.c_str());
-    t.frame_id = m.header.frame_id;
+    t.frame_id = t.drawn_in.empty() ? m.header.frame_id : t.drawn_in;
     t.stamp = m.header.stamp;
     t.dirty = true;
   }
