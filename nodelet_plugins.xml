@@ -29,4 +29,7 @@
   <class name="wheelchair_nav/trajectory_paths" type="wheelchair_nav::TrajectoryPathsNodelet" base_class_type="nodelet::Nodelet">
     <description>Odometry topics (truth, encoder-only, ICP-updated) as thinned nav_msgs/Path trajectories for rviz.</description>
   </class>
+  <class name="wheelchair_nav/depth_to_cloud" type="wheelchair_nav::DepthToCloudNodelet" base_class_type="nodelet::Nodelet">
+    <description>A depth image (16UC1 mm or 32FC1 m) and camera_info into an organised x, y, z cloud, as depth_image_proc's point_cloud_xyz.</description>
+  </class>
 </library>

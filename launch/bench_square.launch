@@ -27,6 +27,9 @@
   <arg name="manager" default="wheelchair_nav_manager"/>
   <arg name="calibrate_to" default="" doc="also run the covariance calibrator and write its YAML here"/>
   <arg name="record" default="" doc="also record the run into this bag (launch/record.launch)"/>
+  <arg name="faults" default="[]" doc="the simulator's injected faults (bench faults)"/>
+  <arg name="encoder_counter_bits" default="32"/>
+  <arg name="encoder_initial_ticks" default="0"/>
   <arg name="pose_frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
@@ -40,9 +43,13 @@
     <arg name="lockstep_topics" value="[ekf_correction/fusion]"/>
     <!-- offline: every frame registered, however loaded the machine is -->
     <arg name="lockstep_timeout" value="10.0"/>
+    <arg name="faults" value="$(arg faults)"/>
+    <arg name="encoder_counter_bits" value="$(arg encoder_counter_bits)"/>
+    <arg name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="counter_bits" value="$(arg encoder_counter_bits)"/>
   </include>
   <group if="$(arg fused)">
     <include file="$(find wheelchair_nav)/launch/icp_odometry.launch">

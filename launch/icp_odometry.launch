@@ -8,6 +8,7 @@
   <arg name="config" default="$(find wheelchair_nav)/config/icp_odometry.yaml"/>
   <arg name="calibrated" default="$(find wheelchair_nav)/config/icp_calibrated.yaml"/>
   <arg name="camera" default="odom_camera"/>
+  <arg name="points" default="$(arg camera)/depth/points" doc="the cloud topic (icp_remote.launch makes its own)"/>
   <arg name="method" default="" doc="organized_point_to_plane | point_to_point (the paper) | point_to_plane | gicp; empty: from the files"/>
   <arg name="target" default="" doc="previous (the paper) | keyframe; empty: from the files"/>
   <node pkg="nodelet" type="nodelet" name="icp_odometry" args="$(eval ('load wheelchair_nav/icp_odometry ' + manager) if use_nodelets else 'standalone wheelchair_nav/icp_odometry')" output="screen">
@@ -15,7 +16,7 @@
     <rosparam if="$(eval calibrated != '')" command="load" file="$(arg calibrated)"/>
     <param if="$(eval method != '')" name="method" value="$(arg method)"/>
     <param if="$(eval target != '')" name="target" value="$(arg target)"/>
-    <remap from="points" to="$(arg camera)/depth/points"/>
+    <remap from="points" to="$(arg points)"/>
     <remap from="camera_info" to="$(arg camera)/depth/camera_info"/>
   </node>
 </launch>

@@ -1,6 +1,6 @@
 <!-- Replays a recording (launch/record.launch's topics) with its clock and re-runs the odometry
      on it: encoder odometry from its encoders, ICP odometry and the EKF from its depth images
-     (through depth_image_proc), and evaluates both estimates against its ground truth when the
+     (through depth_to_cloud), and evaluates both estimates against its ground truth when the
      bag has it: when the bag ends (or on Ctrl-C), or on `rosservice call /evaluator/finish`
      (which also publishes evaluation/encoder and evaluation/fused), it writes JSON, TUM and CSV
      into output_dir.

@@ -1,5 +1,5 @@
 <!-- The simulated wheelchair lab: simulator nodelet (physics, encoders, Kinects, motion
-     capture, /clock) and depth_image_proc turning each Kinect's depth image into a cloud
+     capture, /clock) and depth_to_cloud turning each Kinect's depth image into a cloud
      (depth_clouds.launch), the same path a real Kinect driver's output takes. Everything loads
      into one manager. -->
 <launch>
@@ -15,6 +15,7 @@
   <arg name="encoder_counter_bits" default="32"/>
   <arg name="encoder_initial_ticks" default="0"/>
   <arg name="glitch_time" default="-1" doc="sim seconds at which one absurd encoder jump is injected"/>
+  <arg name="faults" default="[]" doc="injected faults, [type:start:duration, ...] (include/wheelchair_nav/core/fault_schedule.hpp)"/>
   <arg name="lockstep" default="false" doc="wait after each camera frame until lockstep_topics caught up"/>
   <arg name="lockstep_topics" default="[odom_camera/depth/points, obstacle_camera/depth/points]"/>
   <arg name="lockstep_timeout" default="1.0" doc="wall s to wait for the lockstep topics before going on"/>
@@ -33,6 +34,7 @@
     <param name="encoder_counter_bits" value="$(arg encoder_counter_bits)"/>
     <param name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
     <param name="glitch_time" value="$(arg glitch_time)"/>
+    <rosparam param="faults" subst_value="true">$(arg faults)</rosparam>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <rosparam param="lockstep_topics" subst_value="true">$(arg lockstep_topics)</rosparam>

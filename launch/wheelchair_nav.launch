@@ -15,8 +15,13 @@
   <arg name="rate" default="1.0"/>
   <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_calibrated.yaml"/>
   <arg name="icp_calibrated" default="$(find wheelchair_nav)/config/icp_calibrated.yaml"/>
+  <arg name="depth_clouds" default="true" doc="with sim:=false: make the clouds from your drivers' depth images (depth_clouds.launch)"/>
+  <arg name="obstacle_stop" default="true" doc="the controller stops forward motion on what the obstacle Kinect sees"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/wheelchair_nav.rviz (the model and the paths are published either way)"/>
   <arg name="use_nodelets" default="true" doc="false: every nodelet in a process of its own (debugging, or spreading over machines)"/>
+  <arg name="icp_machine" default="" doc="run the ICP odometry on this computer (launch/icp_remote.launch); empty: here"/>
+  <arg name="icp_machine_user" default=""/>
+  <arg name="icp_machine_env_loader" default="" doc="on that computer: a script sourcing its workspace"/>
   <arg name="manager" default="wheelchair_nav_manager"/>
   <arg name="frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
@@ -29,14 +34,24 @@
     <arg name="rate" value="$(arg rate)"/>
   </include>
   <node if="$(eval not sim and use_nodelets)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <include if="$(eval not sim and depth_clouds)" file="$(find wheelchair_nav)/launch/depth_clouds.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="use_nodelets" value="$(arg use_nodelets)"/>
+  </include>
 
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
   </include>
-  <include file="$(find wheelchair_nav)/launch/icp_odometry.launch">
+  <include if="$(eval icp_machine == '')" file="$(find wheelchair_nav)/launch/icp_odometry.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
+    <arg name="calibrated" value="$(arg icp_calibrated)"/>
+  </include>
+  <include unless="$(eval icp_machine == '')" file="$(find wheelchair_nav)/launch/icp_remote.launch">
+    <arg name="address" value="$(arg icp_machine)"/>
+    <arg name="user" value="$(arg icp_machine_user)"/>
+    <arg name="env_loader" value="$(arg icp_machine_env_loader)"/>
     <arg name="calibrated" value="$(arg icp_calibrated)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
@@ -53,7 +68,7 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="pose_frame" value="$(arg frame)"/>
-    <arg name="obstacle_points" value="obstacle_camera/depth/points"/>
+    <arg name="obstacle_points" value="$(eval 'obstacle_camera/depth/points' if obstacle_stop else '')"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/rviz.launch">
     <arg name="manager" value="$(arg manager)"/>

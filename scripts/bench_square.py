@@ -15,11 +15,13 @@ import wheelchair_bench as wb  # noqa: E402
 
 
 def run_square(results, loops, seed, direction, world=None, platform=None, rate=None, json_path=None, tag=None,
-               plots=True, scheme="encoder", mode=None, calibration=None, calibrate_to=None, record=None):
+               plots=True, scheme="encoder", mode=None, calibration=None, calibrate_to=None, record=None,
+               launch_args=None):
     """Runs one experiment; returns (figures dict or None, run directory).
 
     mode None: encoder odometry only. mode online|offline: the ICP odometry and the EKF run
     too and the ICP-updated estimate is evaluated ("fused"); scheme picks the controller's pose.
+    launch_args: more bench_square.launch arguments (bench faults: faults, encoder_counter_bits).
     """
     fused = mode is not None or scheme == "fused"
     mode = mode or "online"
@@ -45,6 +47,7 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
         args["world"] = pathlib.Path(world).resolve()
     if platform:
         args["platform_file"] = pathlib.Path(platform).resolve()
+    args.update(launch_args or {})
     # Sim time per loop is about 50 s; allow generously for a loaded machine.
     # Offline runs in lockstep at about half real time on 2 cores.
     speed = rate if rate else (5.0 if not fused else (1.0 if mode == "online" else 0.4))

@@ -40,3 +40,12 @@ def plot(prefix_path, estimates, title):
 
 def fmt(value, digits=2):
     return "n/a" if value is None else f"{value:.{digits}f}"
+
+
+def percentile(values, q):
+    """Nearest-rank q-quantile (as core/percentile.hpp): a measured value; None for none."""
+    if not values:
+        return None
+    ordered = sorted(values)
+    rank = max(1, min(len(ordered), int(-(-q * len(ordered) // 1))))
+    return ordered[rank - 1]

@@ -1,5 +1,5 @@
 // The depth path of both simulated Kinects: image_raw (16UC1 mm) + camera_info through
-// depth_image_proc/point_cloud_xyz must give organised 640 x 480 clouds in the optical
+// depth_to_cloud (depth_clouds.launch) must give organised 640 x 480 clouds in the optical
 // frames, at 30 Hz of sim time, that see the lab (most pixels valid, in range). With
 // lockstep every rendered image must come out as a cloud.
 #include <gtest/gtest.h>

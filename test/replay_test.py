@@ -97,6 +97,7 @@ class ReplayTest(unittest.TestCase):
     def setUp(self):
         self.bag = pathlib.Path(rospy.get_param("~bag"))
         self.duration = float(rospy.get_param("~duration"))
+        self.rate = float(rospy.get_param("~rate"))
         self.work = self.bag.with_suffix("")
         shutil.rmtree(self.work, ignore_errors=True)
         self.work.mkdir(parents=True)
@@ -143,9 +144,9 @@ class ReplayTest(unittest.TestCase):
             path.poses.append(wp)
         self.waypoints.publish(path)
         self.wait(lambda: self.state.phase not in ("idle", "done"), 30, "the controller to take the path")
-        self.wait(lambda: self.state.phase == "done", 120, f"the path to be driven (phase {self.state.phase})")
+        self.wait(lambda: self.state.phase == "done", 240, f"the path to be driven (phase {self.state.phase})")
         # The recorder stops itself after `duration` s and renames the bag.
-        self.wait(lambda: self.bag.exists() and not active.exists(), self.duration + 60, "the recording to end")
+        self.wait(lambda: self.bag.exists() and not active.exists(), self.duration / self.rate + 60, "the recording to end")
         with self.lock:
             self.recording_live = False
 
@@ -155,14 +156,14 @@ class ReplayTest(unittest.TestCase):
         env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}")
         log = open(out_dir.with_suffix(".log"), "w")
         cmd = ["roslaunch", "-p", str(port), "wheelchair_nav", "replay.launch", f"bag:={self.bag}",
-               f"output_dir:={out_dir}", f"loop:={'true' if loop else 'false'}"]
+               f"output_dir:={out_dir}", f"loop:={'true' if loop else 'false'}", f"rate:={self.rate}"]
         proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
         try:
             if loop:
-                time.sleep(10.0 + 1.6 * self.duration)  # start-up, a pass, and most of the next
+                time.sleep(10.0 + 1.6 * self.duration / self.rate)  # start-up, a pass, and most of the next
                 self.assertIsNone(proc.poll(), "the looping replay ended by itself")
                 os.killpg(proc.pid, signal.SIGINT)
-            proc.wait(timeout=self.duration + 120)
+            proc.wait(timeout=self.duration / self.rate + 120)
         finally:
             if proc.poll() is None:
                 os.killpg(proc.pid, signal.SIGKILL)

@@ -30,8 +30,10 @@
 #include "wheelchair_nav/core/obstacle_stop.hpp"
 #include "wheelchair_nav/core/rotate_translate_controller.hpp"
 #include "wheelchair_nav/ros/cloud_points.hpp"
+#include "wheelchair_nav/ros/cloud_validation.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
+#include "wheelchair_nav/ros/static_transform_keeper.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
 
 namespace wheelchair_nav {
@@ -57,6 +59,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     controller_ = std::make_unique<RotateTranslateController>(config_.control);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, *tf_buffer_);
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     state_pub_ = nh.advertise<ControllerState>("controller_state", 10, true);
     goal_sub_ = nh.subscribe("waypoints", 2, &BaseControllerNodelet::onWaypoints, this);
@@ -187,6 +190,11 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   }
 
   void onObstacleCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    // A malformed cloud is not a fresh view: the obstacle camera goes stale and forward motion stops.
+    if (const std::string problem = cloudProblem(*msg); !problem.empty()) {
+      NODELET_ERROR_THROTTLE(5.0, "base_controller: malformed obstacle cloud ignored: %s", problem.c_str());
+      return;
+    }
     Eigen::Isometry3f T_base_cloud;
     try {  // the extrinsic: static
       T_base_cloud = toIsometry(tf_buffer_->lookupTransform(config_.base_frame, msg->header.frame_id, ros::Time(0)).transform).cast<float>();
@@ -335,6 +343,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   std::unique_ptr<RotateTranslateController> controller_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<StaticTransformKeeper> static_keeper_;
   ros::Publisher cmd_pub_, state_pub_;
   ros::Subscriber goal_sub_, obstacle_sub_;
   ros::Timer timer_;

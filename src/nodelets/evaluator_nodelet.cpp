@@ -12,6 +12,7 @@
 #include <tf2/utils.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -67,6 +68,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     ros::Subscriber sub;
     ros::Publisher result_pub;
     std::vector<StampedPose2D> poses;
+    size_t nonfinite = 0;  // poses with NaN or inf: counted, not evaluated
   };
 
   void onInit() override {
@@ -79,7 +81,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
       rec->name = name;
       Recording* raw = rec.get();
       rec->sub = nh.subscribe<nav_msgs::Odometry>(topic, 500, [this, raw](const nav_msgs::Odometry::ConstPtr& m) {
-        record(m, raw->poses);
+        record(m, raw->poses, &raw->nonfinite);
       });
       rec->result_pub = nh.advertise<TrajectoryEvaluation>("evaluation/" + name, 1, true);
       recordings_.push_back(std::move(rec));
@@ -120,9 +122,16 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     return c;
   }
 
-  void record(const nav_msgs::Odometry::ConstPtr& msg, std::vector<StampedPose2D>& into) {
+  void record(const nav_msgs::Odometry::ConstPtr& msg, std::vector<StampedPose2D>& into, size_t* nonfinite = nullptr) {
     std::lock_guard<std::mutex> lock(mutex_);
     const double t = msg->header.stamp.toSec();
+    const auto& q = msg->pose.pose;
+    if (!std::isfinite(q.position.x) || !std::isfinite(q.position.y) || !std::isfinite(q.orientation.z) ||
+        !std::isfinite(q.orientation.w)) {
+      if (nonfinite) ++*nonfinite;
+      NODELET_ERROR_THROTTLE(1.0, "evaluator: a non-finite pose at %.3f", t);
+      return;
+    }
     if (!into.empty() && t < into.back().t) {
       NODELET_WARN_THROTTLE(1.0, "evaluator: time jumped back by %.3f s: restarting the recording", into.back().t - t);
       truth_.clear();
@@ -171,6 +180,10 @@ class EvaluatorNodelet : public nodelet::Nodelet {
         summary << rec->name << ": " << e.final_pos_err_m << " m (" << e.pos_err_pct << " %), "
                 << e.heading_err_deg << " deg (" << e.heading_err_pct << " %); ";
       }
+      json << ",\n  \"nonfinite_samples\": {";
+      for (size_t i = 0; i < recordings_.size(); ++i)
+        json << (i ? ", " : "") << "\"" << recordings_[i]->name << "\": " << recordings_[i]->nonfinite;
+      json << "}";
       json << statsJson();
       json << "\n}\n";
       const std::string json_path =

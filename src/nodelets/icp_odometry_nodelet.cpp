@@ -27,8 +27,10 @@
 #include "wheelchair_nav/core/icp_config_reader.hpp"
 #include "wheelchair_nav/core/base_frame_icp_odometry.hpp"
 #include "wheelchair_nav/core/rolling_window.hpp"
+#include "wheelchair_nav/ros/cloud_validation.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
+#include "wheelchair_nav/ros/static_transform_keeper.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
 
 namespace wheelchair_nav {
@@ -49,6 +51,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     config_ = readConfigOrFail(getPrivateNodeHandle(), "icp_odometry", &readConfig);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, *tf_buffer_);
     increment_pub_ = nh.advertise<IcpIncrement>("icp_odometry/increment", 10);
     // Before the subscriptions: their callbacks tick the rate checks and use the tuning.
     // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
@@ -142,6 +145,12 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
       return;
     }
     const ros::Time stamp = msg->header.stamp;
+    if (const std::string problem = cloudProblem(*msg); !problem.empty()) {
+      ++stats_.failed;
+      stats_.last_failure = "malformed cloud: " + problem;
+      NODELET_ERROR_THROTTLE(5.0, "icp_odometry: malformed cloud at %.3f ignored: %s", stamp.toSec(), problem.c_str());
+      return;
+    }
     // The extrinsic: static, but it may appear after start-up.
     Eigen::Isometry3d T_base_camera;
     try {
@@ -246,6 +255,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
   std::unique_ptr<BaseFrameIcpOdometry> icp_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<StaticTransformKeeper> static_keeper_;
   ros::Publisher increment_pub_;
   ros::Subscriber cloud_sub_, info_sub_;
   message_filters::Subscriber<sensor_msgs::PointCloud2> filter_sub_;

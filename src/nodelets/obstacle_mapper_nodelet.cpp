@@ -25,10 +25,12 @@
 #include "wheelchair_nav/core/obstacle_mapper.hpp"
 #include "wheelchair_nav/core/octomap_grid_projector.hpp"
 #include "wheelchair_nav/ros/cloud_points.hpp"
+#include "wheelchair_nav/ros/cloud_validation.hpp"
 #include "wheelchair_nav/ros/grid_conversions.hpp"
 #include "wheelchair_nav/core/rolling_window.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
+#include "wheelchair_nav/ros/static_transform_keeper.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
 
 namespace wheelchair_nav {
@@ -54,6 +56,7 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     grids_ = projector_->project(mapper_->tree(), config_.map_min, config_.map_max);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, *tf_buffer_);
     occupancy_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_map/occupancy", 1, true);
     inflated_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_map/inflated", 1, true);
     voxels_pub_ = nh.advertise<visualization_msgs::MarkerArray>("obstacle_map/occupied_voxels", 1, true);
@@ -110,6 +113,11 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
   }
 
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    if (const std::string problem = cloudProblem(*msg); !problem.empty()) {
+      NODELET_ERROR_THROTTLE(5.0, "obstacle_mapper: malformed cloud at %.3f ignored: %s", msg->header.stamp.toSec(),
+                             problem.c_str());
+      return;
+    }
     Eigen::Isometry3d T_map_cloud;
     try {
       // The message filter let the cloud through once tf covered its stamp: no waiting here.
@@ -207,6 +215,7 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
   bool dirty_ = false, published_once_ = false;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<StaticTransformKeeper> static_keeper_;
   ros::Publisher occupancy_pub_, inflated_pub_, voxels_pub_;
   ros::ServiceServer save_srv_;
   message_filters::Subscriber<sensor_msgs::PointCloud2> cloud_filter_sub_;

@@ -1,5 +1,7 @@
 // The simulated wheelchair lab: physics, wheel encoders, two Kinects, motion capture, /clock.
 // It stands in for the real platform so that every estimate can be measured against truth.
+// Faults are injected on a schedule (`faults`: "type:start:duration", FaultSchedule) or by the
+// set_*_dropout services.
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
@@ -20,6 +22,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <random>
@@ -27,6 +30,7 @@
 #include <thread>
 
 #include "wheelchair_nav/WheelEncoders.h"
+#include "wheelchair_nav/core/fault_schedule.hpp"
 #include "wheelchair_nav/core/simulated_kinect.hpp"
 #include "wheelchair_nav/core/simulated_wheelchair.hpp"
 #include "wheelchair_nav/core/tick_counter.hpp"
@@ -66,6 +70,7 @@ struct SimulatorConfig {
   bool lockstep = false;
   std::vector<std::string> lockstep_topics;
   double lockstep_timeout = 1.0;
+  FaultSchedule faults;
 };
 
 class SimulatorNodelet : public nodelet::Nodelet {
@@ -80,6 +85,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     CameraMount mount;
     std::unique_ptr<SimulatedKinect> kinect;
     ros::Publisher image_pub, info_pub;
+    std::vector<uint8_t> last_data;  // for the frozen-frame fault
   };
 
   void onInit() override {
@@ -141,7 +147,21 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
     // Extrinsics as a real robot's URDF would give them (static, latched).
     static_broadcaster_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
-    if (!static_transforms.empty()) static_broadcaster_->sendTransform(static_transforms);
+    static_transforms_ = static_transforms;
+    extrinsics_late_ = false;
+    for (const Fault& f : config_.faults.faults())
+      if (f.type == FaultType::kExtrinsicLate) extrinsics_late_ = true;
+    if (extrinsics_late_) {
+      // Only mocap -> map now: the camera extrinsics come when the fault ends.
+      std::vector<geometry_msgs::TransformStamped> now;
+      for (const auto& tf : static_transforms)
+        if (tf.header.frame_id == config_.mocap_frame) now.push_back(tf);
+      if (!now.empty()) static_broadcaster_->sendTransform(now);
+    } else if (!static_transforms.empty()) {
+      static_broadcaster_->sendTransform(static_transforms);
+    }
+    for (const Fault& f : config_.faults.faults())
+      NODELET_WARN("simulator: fault scheduled: %s at %.1f s for %.1f s", toString(f.type), f.start, f.duration);
 
     NODELET_INFO("simulator: world '%s' (%zu boxes, %zu cylinders), seed %lu, rate %.2f, %zu cameras",
                  world_.name.c_str(), world_.boxes.size(), world_.cylinders.size(),
@@ -186,6 +206,15 @@ class SimulatorNodelet : public nodelet::Nodelet {
       p.fail("map_frame", "'" + c.map_frame + "' is the same frame as another *_frame parameter");
     c.platform_file = p.nonEmpty("platform_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/platform_paper.yaml");
     c.platform = loadPlatformYaml(c.platform_file);
+    std::vector<Fault> faults;
+    for (const std::string& spec : p.get<std::vector<std::string>>("faults", {})) {
+      try {
+        faults.push_back(parseFault(spec));
+      } catch (const std::invalid_argument& e) {
+        p.fail("faults", e.what());
+      }
+    }
+    c.faults = FaultSchedule(std::move(faults));
     return c;
   }
 
@@ -275,21 +304,41 @@ class SimulatorNodelet : public nodelet::Nodelet {
     const int64_t truth_every = period(config_.ground_truth_rate);
     const int64_t camera_every = period(config_.camera_rate);
     const int64_t clock_every = period(config_.clock_rate);
-    const auto wall_start = std::chrono::steady_clock::now();
+    auto wall_start = std::chrono::steady_clock::now();
     const double t0 = 1.0;  // sim time starts at 1 s: ros::Time(0) means "latest" in tf
     bool glitch_sent = false;
     double last_frame_t = -1.0;
 
+    FaultSchedule& faults = config_.faults;
     for (int64_t step = 0; running_ && ros::ok(); ++step) {
-      const double t = t0 + step * dt;
+      const double t_physics = t0 + step * dt;
+      const double since_start = t_physics - t0;
+      if (faults.fire(FaultType::kClockBack, since_start)) {
+        // Every stamp from here on is 10 s earlier (never before the start: time stays > 0).
+        clock_offset_ -= std::min(10.0, t_physics + clock_offset_ - t0);
+        NODELET_WARN("simulator: fault injection: clock jumps back to %.3f s", t_physics + clock_offset_);
+      }
+      if (faults.fire(FaultType::kClockPause, since_start)) {
+        const double pause = pauseLength(since_start);
+        NODELET_WARN("simulator: fault injection: simulation paused for %.1f s (wall)", pause);
+        std::this_thread::sleep_for(std::chrono::duration<double>(pause));
+        wall_start += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(pause));
+      }
+      if (extrinsics_late_ && !faults.active(FaultType::kExtrinsicLate, since_start)) {
+        NODELET_WARN("simulator: fault injection: camera extrinsics published now (%.1f s)", since_start);
+        static_broadcaster_->sendTransform(static_transforms_);
+        extrinsics_late_ = false;
+      }
+      // Physics runs on t_physics; everything published carries t (the injected clock).
+      const double t = t_physics + clock_offset_;
       {
         std::lock_guard<std::mutex> lock(command_mutex_);
         if (has_pending_command_) {
-          chair_->command(t, pending_command_.linear.x, pending_command_.angular.z);
+          chair_->command(t_physics, pending_command_.linear.x, pending_command_.angular.z);
           has_pending_command_ = false;
         }
       }
-      if (step > 0) chair_->step(t - dt, dt);
+      if (step > 0) chair_->step(t_physics - dt, dt);
       const ros::Time stamp(t);
 
       if (step % clock_every == 0) {
@@ -298,17 +347,24 @@ class SimulatorNodelet : public nodelet::Nodelet {
         clock_pub_.publish(clock);
       }
 
-      if (step % encoder_every == 0 && !encoders_silent_) {
-        const bool glitch = !glitch_sent && config_.glitch_time >= 0.0 && t >= t0 + config_.glitch_time;
+      if (faults.active(FaultType::kEncoderStuckWheel, since_start))
+        left_ticks_lost_ += chair_->leftTicks() - last_left_ticks_;
+      last_left_ticks_ = chair_->leftTicks();
+      if (step % encoder_every == 0 && !encoders_silent_ && !faults.active(FaultType::kEncoderDropout, since_start)) {
+        bool glitch = !glitch_sent && config_.glitch_time >= 0.0 && t_physics >= t0 + config_.glitch_time;
         glitch_sent = glitch_sent || glitch;
-        publishEncoders(stamp, glitch);
+        glitch = faults.fire(FaultType::kEncoderJump, since_start) || glitch;
+        publishEncoders(stamp, glitch, faults.active(FaultType::kEncoderOutOfOrder, since_start));
       }
       if (step % truth_every == 0) publishGroundTruth(stamp);
-      if (step % camera_every == 0 && !cameras_.empty()) {
+      // A burst: frames at about three times the rate.
+      const bool burst = faults.active(FaultType::kDepthBurst, since_start);
+      const int64_t frame_every = burst ? std::max<int64_t>(1, camera_every / 3) : camera_every;
+      if (step % frame_every == 0 && !cameras_.empty()) {
         // Pipelined: the consumers of the previous frame need the encoder readings that follow
         // it (odometry at the frame's stamp), so wait for them one frame later.
         if (config_.lockstep && last_frame_t >= 0.0) waitForConsumers(last_frame_t);
-        for (CameraChannel& ch : cameras_) publishDepth(ch, stamp);
+        for (CameraChannel& ch : cameras_) publishDepth(ch, stamp, since_start);
         last_frame_t = t;
       }
 
@@ -319,19 +375,32 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
   }
 
-  void publishEncoders(const ros::Time& stamp, bool glitch) {
+  /// `out_of_order`: readings go out in swapped pairs (each held until the next is sent first).
+  void publishEncoders(const ros::Time& stamp, bool glitch, bool out_of_order) {
     auto msg = boost::make_shared<WheelEncoders>();
     msg->header.stamp = stamp;
     msg->header.frame_id = config_.base_frame;
     const int64_t extra = glitch ? config_.glitch_ticks : 0;
     const int bits = config_.encoder_counter_bits;
     // The hardware reports the low `bits` bits; the int32 field carries them two's-complement.
-    msg->left_ticks = static_cast<int32_t>(
-        static_cast<uint32_t>(wrapTicks(chair_->leftTicks() + config_.encoder_initial_ticks + extra, bits)));
+    msg->left_ticks = static_cast<int32_t>(static_cast<uint32_t>(
+        wrapTicks(chair_->leftTicks() - left_ticks_lost_ + config_.encoder_initial_ticks + extra, bits)));
     msg->right_ticks = static_cast<int32_t>(
         static_cast<uint32_t>(wrapTicks(chair_->rightTicks() + config_.encoder_initial_ticks, bits)));
     msg->ticks_per_revolution = static_cast<uint32_t>(config_.platform.ticks_per_revolution);
+    if (out_of_order && !held_encoders_) {
+      held_encoders_ = msg;
+      return;
+    }
     encoder_pub_.publish(msg);
+    if (held_encoders_) encoder_pub_.publish(held_encoders_);
+    held_encoders_.reset();
+  }
+
+  double pauseLength(double since_start) const {
+    for (const Fault& f : config_.faults.faults())
+      if (f.type == FaultType::kClockPause && since_start >= f.start) return f.duration;
+    return 0.0;
   }
 
   void publishGroundTruth(const ros::Time& stamp) {
@@ -358,23 +427,42 @@ class SimulatorNodelet : public nodelet::Nodelet {
     truth_pub_.publish(msg);
   }
 
-  void publishDepth(CameraChannel& ch, const ros::Time& stamp) {
+  void publishDepth(CameraChannel& ch, const ros::Time& stamp, double since_start) {
     if (ch.image_pub.getNumSubscribers() == 0 && ch.info_pub.getNumSubscribers() == 0) return;
-    const std::vector<uint16_t>& depth = ch.kinect->capture(chair_->truePose());
+    const FaultSchedule& faults = config_.faults;
+    const auto active = [&](FaultType type) { return faults.active(type, since_start); };
     const CameraIntrinsics& K = ch.kinect->intrinsics();
-    const std::string frame = ch.mount.name + "_depth_optical_frame";
+    std::string frame = ch.mount.name + "_depth_optical_frame";
+    ros::Time image_stamp = stamp;
+    if (active(FaultType::kDepthWrongFrame)) frame = "no_such_camera_frame";
+    if (active(FaultType::kDepthFutureStamp)) image_stamp += ros::Duration(5.0);
+    if (active(FaultType::kDepthPastStamp)) image_stamp = ros::Time(std::max(0.001, stamp.toSec() - 30.0));
 
     auto image = boost::make_shared<sensor_msgs::Image>();
-    image->header.stamp = stamp;
+    image->header.stamp = image_stamp;
     image->header.frame_id = frame;
     image->width = K.width;
     image->height = K.height;
     image->encoding = sensor_msgs::image_encodings::TYPE_16UC1;
     image->is_bigendian = 0;
     image->step = K.width * sizeof(uint16_t);
-    image->data.resize(depth.size() * sizeof(uint16_t));
-    if (depth_lost_) std::fill(image->data.begin(), image->data.end(), 0);  // no return anywhere
-    else std::memcpy(image->data.data(), depth.data(), image->data.size());
+    if (active(FaultType::kDepthFrozen) && !ch.last_data.empty()) {
+      image->data = ch.last_data;  // the camera keeps sending its last frame
+    } else if (active(FaultType::kDepthNan)) {
+      image->encoding = sensor_msgs::image_encodings::TYPE_32FC1;
+      image->step = K.width * sizeof(float);
+      const std::vector<float> nan(static_cast<size_t>(K.width) * K.height, std::numeric_limits<float>::quiet_NaN());
+      image->data.resize(nan.size() * sizeof(float));
+      std::memcpy(image->data.data(), nan.data(), image->data.size());
+    } else if (active(FaultType::kDepthEmpty)) {
+      image->width = image->height = image->step = 0;
+    } else {
+      const std::vector<uint16_t>& depth = ch.kinect->capture(chair_->truePose());
+      image->data.resize(depth.size() * sizeof(uint16_t));
+      if (depth_lost_ || active(FaultType::kDepthDropout)) std::fill(image->data.begin(), image->data.end(), 0);
+      else std::memcpy(image->data.data(), depth.data(), image->data.size());
+      ch.last_data = image->data;
+    }
 
     auto info = boost::make_shared<sensor_msgs::CameraInfo>();
     info->header = image->header;
@@ -400,6 +488,12 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::atomic<bool> depth_lost_{false};
   std::atomic<bool> encoders_silent_{false};
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
+  std::vector<geometry_msgs::TransformStamped> static_transforms_;
+  bool extrinsics_late_ = false;
+  double clock_offset_ = 0.0;        // s added to every stamp (the clock-back fault)
+  int64_t left_ticks_lost_ = 0;      // ticks the stuck left encoder did not count
+  int64_t last_left_ticks_ = 0;
+  WheelEncoders::Ptr held_encoders_;  // the reading held back by the out-of-order fault
   std::mutex command_mutex_;
   geometry_msgs::Twist pending_command_;
   bool has_pending_command_ = false;

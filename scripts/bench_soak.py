@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""./wheelchair bench soak: the whole stack driving square loops for a long time (issue 6).
+
+Runs launch/bench_soak.launch (wheelchair_nav.launch in the lab, ICP-updated scheme, online)
+for --minutes of sim time and, as a ROS node on the same master, samples:
+  - every launched process's resident memory (VmRSS, by its __name:=) every 10 s;
+  - the ICP's results per minute (icp_odometry/increment) and their latency (sim time at
+    arrival minus the cloud's stamp): a queue that grows shows as a growing latency.
+After --warmup minutes, memory growth per process must stay under 5 MB and the ICP rate
+steady. Writes results/soak.json and prints the figures.
+"""
+import argparse
+import json
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import rospy
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from wheelchair_bench import percentile  # noqa: E402
+
+GROWTH_LIMIT_MB = 5.0
+
+
+def launched_processes():
+    """{node name: pid} of the processes roslaunch started here (their __name:= argument)."""
+    found = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            args = pathlib.Path(f"/proc/{entry}/cmdline").read_bytes().split(b"\0")
+        except OSError:
+            continue
+        for a in args:
+            if a.startswith(b"__name:="):
+                found[a[len(b"__name:="):].decode()] = int(entry)
+    return found
+
+
+def rss_mb(pid):
+    try:
+        for line in pathlib.Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024.0
+    except OSError:
+        return None
+    return None
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--results", default="results")
+    parser.add_argument("--minutes", type=float, default=30.0, help="sim minutes of driving")
+    parser.add_argument("--warmup", type=float, default=5.0, help="sim minutes before memory is compared")
+    parser.add_argument("--rate", type=float, default=1.0, help="real-time factor (the ICP keeps up at 1)")
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--json", help="default: results/soak.json")
+    a = parser.parse_args()
+    out = pathlib.Path(a.json) if a.json else pathlib.Path(a.results) / "soak.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    run_dir = pathlib.Path(a.results) / "soak"
+    run_dir.mkdir(parents=True, exist_ok=True)
+    port = os.environ.get("ROS_PORT", "11311")
+    loops = int(a.minutes * 60 / 45) + 2  # more than enough: the bench stops by time
+    log = open(run_dir / "roslaunch.log", "w")
+    launch = subprocess.Popen(["roslaunch", "-p", port, "wheelchair_nav", "bench_soak.launch", f"loops:={loops}",
+                               f"seed:={a.seed}", f"rate:={a.rate}"], stdout=log, stderr=subprocess.STDOUT,
+                              start_new_session=True)
+    lock = threading.Lock()
+    arrivals = []  # (sim time of arrival, latency s, converged)
+    try:
+        time.sleep(5.0)
+        rospy.init_node("soak_monitor", anonymous=True, disable_signals=True)
+        from wheelchair_nav.msg import IcpIncrement  # noqa: E402 (needs the devel space)
+
+        def on_increment(msg):
+            now = rospy.get_time()
+            with lock:
+                arrivals.append((now, now - msg.header.stamp.to_sec(), msg.converged))
+        rospy.Subscriber("icp_odometry/increment", IcpIncrement, on_increment, queue_size=100)
+        while rospy.get_time() == 0.0:
+            time.sleep(0.1)
+        start = rospy.get_time()
+        samples = []  # (sim minutes, {name: MB})
+        end_s = a.minutes * 60.0
+        while rospy.get_time() - start < end_s:
+            if launch.poll() is not None:
+                print("soak: the launch ended early; see " + str(run_dir / "roslaunch.log"), file=sys.stderr)
+                break
+            t_min = (rospy.get_time() - start) / 60.0
+            samples.append((t_min, {name: rss_mb(pid) for name, pid in launched_processes().items()}))
+            time.sleep(10.0 / max(a.rate, 0.1))
+    finally:
+        os.killpg(launch.pid, signal.SIGINT)
+        try:
+            launch.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            os.killpg(launch.pid, signal.SIGKILL)
+        log.close()
+
+    died = [line for line in (run_dir / "roslaunch.log").read_text(errors="replace").splitlines() if "process has died" in line]
+    warm = [s for s in samples if s[0] >= a.warmup]
+    growth = {}
+    if warm:
+        first, last = warm[0][1], warm[-1][1]
+        for name in sorted(set(first) & set(last)):
+            if first[name] is not None and last[name] is not None:
+                growth[name] = {"after_warmup_mb": round(first[name], 1), "end_mb": round(last[name], 1),
+                                "growth_mb": round(last[name] - first[name], 2)}
+    with lock:
+        data = list(arrivals)
+    per_minute = []
+    if data:
+        t0 = data[0][0]
+        minutes = int((data[-1][0] - t0) // 60)
+        for m in range(minutes):
+            window = [d for d in data if t0 + 60 * m <= d[0] < t0 + 60 * (m + 1)]
+            per_minute.append({"minute": m, "results_per_s": round(len(window) / 60.0, 2),
+                               "registered_per_s": round(sum(1 for d in window if d[2]) / 60.0, 2),
+                               "latency_ms_p95": round(1000 * percentile([d[1] for d in window], 0.95), 1)
+                               if window else None})
+    rates = [p["registered_per_s"] for p in per_minute if p["minute"] >= a.warmup]
+    summary = {
+        "sim_minutes": round(samples[-1][0], 1) if samples else 0.0,
+        "warmup_minutes": a.warmup,
+        "rate": a.rate,
+        "processes_died": died,
+        "memory": growth,
+        "max_growth_mb": max((g["growth_mb"] for g in growth.values()), default=None),
+        "icp_per_minute": per_minute,
+        "icp_registered_per_s_min": min(rates, default=None),
+        "icp_registered_per_s_max": max(rates, default=None),
+    }
+    out.write_text(json.dumps(summary, indent=2) + "\n")
+    print(f"soak: {summary['sim_minutes']} sim minutes at rate {a.rate}; processes died: {len(died)}")
+    for name, g in growth.items():
+        print(f"  {name}: {g['after_warmup_mb']} MB after warm-up, {g['end_mb']} MB at the end ({g['growth_mb']:+.2f} MB)")
+    if per_minute:
+        lat = [p["latency_ms_p95"] for p in per_minute if p["latency_ms_p95"] is not None]
+        print(f"  ICP registered per s after warm-up: {summary['icp_registered_per_s_min']} - "
+              f"{summary['icp_registered_per_s_max']}; latency p95 per minute {min(lat)} - {max(lat)} ms")
+    ok = not died and growth and summary["max_growth_mb"] < GROWTH_LIMIT_MB
+    print(f"  max growth {summary['max_growth_mb']} MB (limit {GROWTH_LIMIT_MB} MB): {'ok' if ok else 'FAIL'}; {out}")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
