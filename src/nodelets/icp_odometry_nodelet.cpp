@@ -17,7 +17,9 @@
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -26,6 +28,7 @@
 #include "wheelchair_nav/IcpOdometryConfig.h"
 #include "wheelchair_nav/core/icp_config_reader.hpp"
 #include "wheelchair_nav/core/base_frame_icp_odometry.hpp"
+#include "wheelchair_nav/core/frame_fingerprint.hpp"
 #include "wheelchair_nav/core/rolling_window.hpp"
 #include "wheelchair_nav/ros/cloud_validation.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
@@ -164,8 +167,25 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
 
     // Processing time: conversion, preprocessing and registration (not the wait for tf).
     const auto start = std::chrono::steady_clock::now();
+
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     pcl::fromROSMsg(*msg, *cloud);
+    // A camera that keeps sending its last frame would register as "no motion" with full
+    // confidence, and the EKF would believe it (bench faults: 2.7 m off after 5 s frozen).
+    // Real depth frames always differ by their noise: an identical frame is refused.
+    const uint64_t fingerprint = frameFingerprint(msg->data);
+    // (Frames with no return at all are alike too: they go on to fail as empty, not as frozen.)
+    const bool frozen = have_fingerprint_ && fingerprint == last_fingerprint_ &&
+                        std::any_of(cloud->begin(), cloud->end(), [](const pcl::PointXYZ& p) { return std::isfinite(p.z); });
+    last_fingerprint_ = fingerprint;
+    have_fingerprint_ = true;
+    if (frozen) {
+      ++stats_.failed;
+      stats_.last_failure = "frame identical to the previous one (a frozen camera?)";
+      NODELET_ERROR_THROTTLE(2.0, "icp_odometry: cloud at %.3f is identical to the previous one (a frozen camera?): not "
+                             "registered, the encoders stand in", stamp.toSec());
+      return;
+    }
     const BaseIncrement inc = icp_->process(stamp.toSec(), cloud, T_base_camera, T_odom_base);
     const double elapsed_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -241,6 +261,8 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
 
   IcpOdometryNodeConfig config_;
   std::mutex mutex_;
+  uint64_t last_fingerprint_ = 0;
+  bool have_fingerprint_ = false;
   struct Stats {
     size_t clouds = 0, registered = 0, failed = 0, restarts = 0;
     ros::Time last_cloud;
