@@ -14,6 +14,7 @@ position_tolerance: 0.02
 final_heading_tolerance: 0.01
 control_rate: 20.0
 pose_timeout: 0.5
+clock_timeout: 0.5          # s (wall) with sim time standing still (a paused simulator or bag): a zero velocity is sent
 base_frame: base_link
 # Obstacle stop (with the launch arg obstacle_points): forward motion stops when the obstacle
 # Kinect sees something within stop_distance ahead of the footprint, in a corridor of the

@@ -8,6 +8,7 @@ max_fitness: 2.5e-3          # m^2 (5 cm rms)
 mahalanobis_gate: true
 gate_probability: 0.999
 degeneracy_threshold: 1.0e-2
+encoder_suspect_after: 4     # registrations in a row beyond the gate: the encoders are suspect, ICP corrects them (0: never)
 covariance_interval: 0.0333333   # s the encoder covariances are for (one frame); longer increments scale them
 rotation_threshold_rad_per_m: 1.0
 min_rotation_rad: 1.0e-3

@@ -12,5 +12,6 @@ map_max_x: 6.0
 map_max_y: 6.0
 map_frame: map
 tf_queue_size: 5          # clouds waiting for map -> camera to cover their stamp (tf2_ros::MessageFilter)
+future_stamp_tolerance: 0.5  # s: a cloud stamped further ahead of the clock is refused
 publish_period: 0.5       # s between grid publications
 save_prefix: /tmp/wheelchair_nav_map   # ~save_map writes PREFIX.bt, PREFIX.yaml, PREFIX.pgm

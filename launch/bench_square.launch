@@ -28,6 +28,7 @@
   <arg name="calibrate_to" default="" doc="also run the covariance calibrator and write its YAML here"/>
   <arg name="record" default="" doc="also record the run into this bag (launch/record.launch)"/>
   <arg name="faults" default="[]" doc="the simulator's injected faults (bench faults)"/>
+  <arg name="diagnostics_bag" default="" doc="also record /diagnostics, /rosout_agg and the fusion verdicts into this bag (bench faults)"/>
   <arg name="encoder_counter_bits" default="32"/>
   <arg name="encoder_initial_ticks" default="0"/>
   <arg name="pose_frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
@@ -85,6 +86,9 @@
   <include if="$(eval record != '')" file="$(find wheelchair_nav)/launch/record.launch">
     <arg name="bag" value="$(arg record)"/>
   </include>
+
+  <node if="$(eval diagnostics_bag != '')" pkg="rosbag" type="record" name="diagnostics_recorder"
+        args="-O $(arg diagnostics_bag) /diagnostics /rosout_agg ekf_correction/fusion" output="log"/>
 
   <node pkg="wheelchair_nav" type="square_driver" name="square_driver" required="true" output="screen">
     <rosparam param="finish_services" subst_value="true">$(eval '[evaluator/finish, covariance_calibrator/finish]' if calibrate_to != '' else '[evaluator/finish]')</rosparam>

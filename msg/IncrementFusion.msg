@@ -11,3 +11,4 @@ bool icp_used                          # false: the encoder increment stood (the
 string rejection                       # why the ICP increment was not used, if it was not
 float64 mahalanobis2                   # squared Mahalanobis distance of the innovation
 int32 constrained_directions           # directions the registration constrained (6 = all)
+bool encoders_suspect                  # the encoders kept disagreeing with good registrations: ICP corrected them

@@ -6,13 +6,19 @@ estimates evaluated against the truth: the encoder-only odometry and the ICP-upd
 fault starts 8 s into the loop (on the first side, before the first turn) and lasts 5 s unless
 the row says otherwise. A row records whether any process died (roslaunch's "process has
 died"), whether a non-finite pose was published (the evaluator counts them), and both final
-position errors. Writes results/faults.json: {"rows": [{"fault", "crashed", "nan_published",
+position errors. It also records /diagnostics and /rosout_agg and lists what the stack itself
+said while the fault lasted (and 10 s after): the non-OK diagnostics statuses and the WARN or
+worse log lines, the simulator's own announcements left out. A report counts for the fault
+when the baseline run (always run first) has nothing like it, numbers aside: every fault row
+must have such a diagnostics status and such a log line.
+Writes results/faults.json: {"rows": [{"fault", "crashed", "nan_published",
 "fused_final_pos_err_m", "encoder_final_pos_err_m", ...}]} and prints the README's table.
 """
 import argparse
 import json
 import os
 import pathlib
+import re
 import signal
 import subprocess
 import sys
@@ -44,6 +50,57 @@ ROWS = {
     "clock_pause": ({"faults": f"[clock_pause:{START}:3]"}, "the simulation stops for 3 s of wall time"),
     "cpu_load": ({}, "another process keeps one of the two cores busy all along"),
 }
+# Rows that are not faults of the stack's input: nothing has to be reported for them.
+NOT_FAULTS = {"none", "encoder_wrap", "cpu_load"}
+REPORT_AFTER_S = 10.0  # reports counted until this long after the fault ends
+SIM_T0 = 1.0  # the simulator's clock starts at 1 s
+
+
+def fault_window(name):
+    """(start, end) in sim-time stamps of the reports that count for this row."""
+    if name == "extrinsic_late":
+        return SIM_T0, SIM_T0 + 10.0 + REPORT_AFTER_S
+    if name in NOT_FAULTS:
+        return SIM_T0 + START, float("inf")
+    duration = 3.0 if name == "clock_pause" else (0.0 if name in ("encoder_jump", "clock_back") else LENGTH)
+    return SIM_T0 + START, SIM_T0 + START + duration + REPORT_AFTER_S
+
+
+def reports(bag_path, window):
+    """What the stack said in the window: ([diagnostics 'name: LEVEL message'], [log 'LEVEL message']).
+
+    Bag order, not stamps, bounds the window once it has opened: after clock_back the stamps
+    start again from the beginning."""
+    import rosbag  # Debian's python3-rosbag (the bench runs with /usr/bin/python3)
+    levels = {1: "WARN", 2: "ERROR", 3: "STALE"}
+    log_levels = {4: "WARN", 8: "ERROR", 16: "FATAL"}
+    diagnostics, log = [], []
+    opened, last_stamp = False, None
+    if not bag_path.exists():
+        return None, None
+    with rosbag.Bag(str(bag_path)) as bag:
+        for topic, msg, _ in bag.read_messages(topics=["/diagnostics", "/rosout_agg"]):
+            stamp = msg.header.stamp.to_sec()
+            if not opened:
+                opened = stamp >= window[0]
+                if not opened:
+                    continue
+            elif last_stamp is not None and stamp < last_stamp - 1.0:
+                window = (window[0], window[1] - last_stamp + stamp)  # the clock went back: follow it
+            last_stamp = stamp
+            if stamp > window[1]:
+                break
+            if topic == "/diagnostics":
+                for status in msg.status:
+                    if status.level in levels:
+                        text = f"{status.name}: {levels[status.level]} {status.message}"
+                        if text not in diagnostics:
+                            diagnostics.append(text)
+            elif msg.level in log_levels and not msg.msg.startswith("simulator: fault"):
+                text = f"{log_levels[msg.level]} {msg.msg}"
+                if text not in log:
+                    log.append(text)
+    return diagnostics, log
 
 
 def busy_core():
@@ -52,12 +109,27 @@ def busy_core():
                             preexec_fn=lambda: os.sched_setaffinity(0, {0}))
 
 
+def pattern(text):
+    """A report with its numbers blanked: '... for 1.1 s' and '... for 2.1 s' are one report."""
+    return re.sub(r"[-+]?\d+(\.\d+)?(e[-+]?\d+)?", "#", text)
+
+
+def fault_specific(row, baseline):
+    """The row's reports that the baseline run does not have."""
+    seen = {pattern(t) for t in (baseline.get("diagnostics") or []) + (baseline.get("log") or [])}
+    for key in ("diagnostics", "log"):
+        row[f"{key}_fault_specific"] = [t for t in (row.get(key) or []) if pattern(t) not in seen]
+
+
 def run_row(results, name, seed):
     launch_args, _ = ROWS[name]
+    tag = f"faults_{name}_seed{seed}"
+    bag = (pathlib.Path(results) / tag).resolve() / "diagnostics.bag"  # run_square empties run_dir before it starts
+    launch_args = dict(launch_args, diagnostics_bag=bag)
     load = busy_core() if name == "cpu_load" else None
     try:
         figures, run_dir = bench_square.run_square(results, 1, seed, "ccw", mode="online", scheme="encoder",
-                                                   tag=f"faults_{name}_seed{seed}", plots=False, launch_args=launch_args)
+                                                   tag=tag, plots=False, launch_args=launch_args)
     finally:
         if load:
             os.killpg(load.pid, signal.SIGKILL)
@@ -76,6 +148,7 @@ def run_row(results, name, seed):
         row["frames_received"] = figures.get("frames_received")
     if died:
         row["died"] = died[:3]
+    row["diagnostics"], row["log"] = reports(bag, fault_window(name))
     return row
 
 
@@ -87,7 +160,18 @@ def verdict(row):
     f, e = row["fused_final_pos_err_m"], row["encoder_final_pos_err_m"]
     if f is None or e is None:
         return "no figures"
-    return "ok" if f <= e else "fused worse"
+    if f > e:
+        return "fused worse"
+    if row["fault"] not in NOT_FAULTS and not (row.get("diagnostics_fault_specific") and row.get("log_fault_specific")):
+        return "not reported"
+    return "ok"
+
+
+def first(items, width=90):
+    if not items:
+        return "-"
+    text = items[0].replace("|", "/")
+    return (text[:width - 3] + "...") if len(text) > width else text
 
 
 def main():
@@ -101,12 +185,22 @@ def main():
     unknown = [n for n in names if n not in ROWS]
     if unknown:
         parser.error(f"unknown faults: {', '.join(unknown)}")
+    if "none" not in names:
+        names.insert(0, "none")  # what the stack says without a fault: the reference for the reports
     rows = []
+    baseline = {}
     for name in names:
         row = run_row(a.results, name, a.seed)
+        if name == "none":
+            baseline = row
+        fault_specific(row, baseline)
         rows.append(row)
         print(f"{name}: {verdict(row)}; fused {wb.fmt(row['fused_final_pos_err_m'], 3)} m, "
               f"encoder {wb.fmt(row['encoder_final_pos_err_m'], 3)} m", flush=True)
+        for text in row["diagnostics_fault_specific"][:3]:
+            print(f"    diagnostics {text}")
+        for text in row["log_fault_specific"][:3]:
+            print(f"    log {text}")
     out = pathlib.Path(a.json) if a.json else pathlib.Path(a.results) / "faults.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"seed": a.seed, "rows": rows}, indent=2) + "\n")
@@ -116,6 +210,10 @@ def main():
         print(f"| {row['fault']} | {ROWS[row['fault']][1]} | {'yes' if row['crashed'] else 'no'} | "
               f"{'yes' if row['nan_published'] else 'no'} | {wb.fmt(row['fused_final_pos_err_m'], 3)} m | "
               f"{wb.fmt(row['encoder_final_pos_err_m'], 3)} m | {verdict(row)} |")
+    print("\n| fault | first non-OK diagnostics status the baseline does not have | first such warning logged |")
+    print("|---|---|---|")
+    for row in rows:
+        print(f"| {row['fault']} | {first(row['diagnostics_fault_specific'])} | {first(row['log_fault_specific'])} |")
     print(f"  rows: {out}")
     return 0 if all(verdict(r) == "ok" for r in rows) else 1
 

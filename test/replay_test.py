@@ -24,7 +24,7 @@ import rospy
 import rostest
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path
-from wheelchair_nav.msg import ControllerState
+from rostest_helpers import ControllerWatchingTest
 
 # Same encoder messages, same arithmetic: the replayed encoder odometry is the live one.
 ENCODER_TOLERANCE_M = 1e-3
@@ -93,7 +93,7 @@ def free_port():
         return s.getsockname()[1]
 
 
-class ReplayTest(unittest.TestCase):
+class ReplayTest(ControllerWatchingTest, unittest.TestCase):
     def setUp(self):
         self.bag = pathlib.Path(rospy.get_param("~bag"))
         self.duration = float(rospy.get_param("~duration"))
@@ -104,10 +104,9 @@ class ReplayTest(unittest.TestCase):
         self.lock = threading.Lock()
         self.live = {"encoder": [], "fused": []}
         self.recording_live = True
-        self.state = None
+        self.watch_controller()
         rospy.Subscriber("odom", Odometry, self.on_odom, ("encoder",), queue_size=200)
         rospy.Subscriber("odom_corrected", Odometry, self.on_odom, ("fused",), queue_size=200)
-        rospy.Subscriber("controller_state", ControllerState, self.on_state, queue_size=10)
         self.waypoints = rospy.Publisher("waypoints", Path, queue_size=1, latch=True)
 
     def on_odom(self, msg, args):
@@ -115,17 +114,6 @@ class ReplayTest(unittest.TestCase):
         with self.lock:
             if self.recording_live:
                 self.live[args[0]].append((msg.header.stamp.to_sec(), p.position.x, p.position.y, yaw_of(p.orientation)))
-
-    def on_state(self, msg):
-        with self.lock:
-            self.state = msg
-
-    def wait(self, done, wall_s, what):
-        deadline = time.monotonic() + wall_s
-        while not done():
-            if rospy.is_shutdown() or time.monotonic() > deadline:
-                self.fail(f"timed out ({wall_s:.0f} s) waiting for {what}")
-            time.sleep(0.05)
 
     def drive(self):
         """1 m ahead, a 90 deg turn, 1 m to the left, facing the start heading at the end."""

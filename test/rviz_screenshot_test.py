@@ -21,7 +21,7 @@ import rostest
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from PIL import ImageGrab
-from wheelchair_nav.msg import ControllerState
+from rostest_helpers import ControllerWatchingTest, stop_group
 
 GOAL = (-2.5, 2.5)  # the paper's goal, worlds/paper_avoidance.yaml
 GOAL_TOLERANCE_M = 0.25  # `bench avoid` reaches it within about 0.1 m: this checks it was driven
@@ -45,39 +45,22 @@ def count_free_cells(image):
     return sum(1 for r, g, b in image.getdata() if min(r, g, b) >= 150 and max(r, g, b) - min(r, g, b) <= 12)
 
 
-class RvizScreenshotTest(unittest.TestCase):
+class RvizScreenshotTest(ControllerWatchingTest, unittest.TestCase):
     def setUp(self):
         self.lock = threading.Lock()
         self.truth = None
-        self.state = None
+        self.watch_controller()
         rospy.Subscriber("ground_truth", Odometry, self.on_truth, queue_size=10)
-        rospy.Subscriber("controller_state", ControllerState, self.on_state, queue_size=10)
         self.goal_pub = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
         self.procs = []
 
     def tearDown(self):
         for proc in reversed(self.procs):
-            if proc.poll() is None:
-                os.killpg(proc.pid, signal.SIGTERM)
-                try:
-                    proc.wait(timeout=10)
-                except subprocess.TimeoutExpired:
-                    os.killpg(proc.pid, signal.SIGKILL)
+            stop_group(proc, signal.SIGTERM)
 
     def on_truth(self, msg):
         with self.lock:
             self.truth = msg.pose.pose.position
-
-    def on_state(self, msg):
-        with self.lock:
-            self.state = msg
-
-    def wait(self, done, wall_s, what):
-        deadline = time.monotonic() + wall_s
-        while not done():
-            if rospy.is_shutdown() or time.monotonic() > deadline:
-                self.fail(f"timed out ({wall_s:.0f} s) waiting for {what}")
-            time.sleep(0.1)
 
     def start_display(self):
         read_fd, write_fd = os.pipe()

@@ -99,6 +99,23 @@ TEST(EncoderOdometry, TimeJumpingBackResetsToOrigin) {
   EXPECT_LT(odo.pose().x, 0.01);
 }
 
+// Readings swapped in transit: the older one is ignored, and since the counters are
+// cumulative the next reading carries its motion; the pose is as if it never came.
+TEST(EncoderOdometry, ReadingsOutOfOrderAreIgnoredNotAReset) {
+  EncoderOdometry in_order{EncoderOdometryConfig{}}, swapped{EncoderOdometryConfig{}};
+  for (int i = 0; i <= 100; ++i) in_order.update(10.0 + 0.01 * i, 10 * i, 12 * i, kTpr);
+  swapped.update(10.0, 0, 0, kTpr);
+  for (int i = 1; i < 100; i += 2) {  // i + 1 first, then i
+    EXPECT_EQ(swapped.update(10.0 + 0.01 * (i + 1), 10 * (i + 1), 12 * (i + 1), kTpr), EncoderUpdate::kUpdated);
+    EXPECT_EQ(swapped.update(10.0 + 0.01 * i, 10 * i, 12 * i, kTpr), EncoderUpdate::kOutOfOrder);
+  }
+  EXPECT_NEAR(swapped.pose().x, in_order.pose().x, 1e-9);
+  EXPECT_NEAR(swapped.pose().y, in_order.pose().y, 1e-9);
+  EXPECT_NEAR(swapped.pose().yaw, in_order.pose().yaw, 1e-12);
+  // Just beyond max_reorder_s it is a jump back in time again.
+  EXPECT_EQ(swapped.update(11.0 - 0.5 - 1e-3, 0, 0, kTpr), EncoderUpdate::kTimeJumpedBack);
+}
+
 TEST(EncoderOdometry, DuplicateStampIgnored) {
   EncoderOdometry odo{EncoderOdometryConfig{}};
   odo.update(1.0, 0, 0, kTpr);

@@ -357,6 +357,71 @@ TEST(IncrementEkf, MahalanobisGateFollowsTheChiSquareQuantile) {
   EXPECT_FALSE(ekf.fuse(Vector6d::Zero(), goodIcp(1.01 * edge * Vector6d::Unit(kIncX))).icp_used);
 }
 
+// A stuck left counter while the chair drives straight: the encoders report a turn that ICP,
+// frame after frame, does not see. The first encoder_suspect_after - 1 registrations are
+// rejected as outliers; from then on the encoders are the suspect and ICP corrects them.
+TEST(IncrementEkf, PersistentDisagreementMakesTheEncodersSuspect) {
+  IncrementEkfConfig c = configWith(diag6(1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6), diag6(1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8));
+  c.encoder_suspect_after = 4;
+  IncrementEkf ekf(c);
+  const Vector6d encoder = vec6(0.016, 0, 0, 0, 0, 0.02);  // 0.6 rad/s of turning that is not there
+  const Vector6d truth = vec6(0.016, 0, 0, 0, 0, 0);
+  for (int k = 1; k < 4; ++k) {
+    const FusionResult r = ekf.fuse(encoder, goodIcp(truth));
+    EXPECT_FALSE(r.icp_used) << k;
+    EXPECT_FALSE(r.encoders_suspect) << k;
+    EXPECT_EQ(r.disagreements, k);
+    EXPECT_TRUE(r.increment.isApprox(encoder));
+  }
+  for (int k = 4; k < 10; ++k) {
+    const FusionResult r = ekf.fuse(encoder, goodIcp(truth));
+    ASSERT_TRUE(r.icp_used) << k << ": " << r.rejection;
+    EXPECT_TRUE(r.encoders_suspect);
+    EXPECT_EQ(r.disagreements, k);
+    // The fading factor d^2 / m makes the inflated prediction consistent with the innovation.
+    EXPECT_NEAR(r.prediction_inflation, r.mahalanobis2 / 6.0, 1e-9 * r.mahalanobis2);
+    EXPECT_GT(r.prediction_inflation, 1.0);
+    EXPECT_LT(std::abs(r.increment[kIncYaw]), 0.01 * 0.02) << "ICP's yaw, not the stuck counter's";
+    EXPECT_NEAR(r.increment[kIncX], 0.016, 1e-6);
+    EXPECT_TRUE(isPositiveSemiDefinite(r.covariance, 1e-18));
+  }
+  // The counter works again: the first innovation inside the gate ends the suspicion.
+  const FusionResult agreed = ekf.fuse(truth, goodIcp(truth));
+  EXPECT_TRUE(agreed.icp_used);
+  EXPECT_FALSE(agreed.encoders_suspect);
+  EXPECT_EQ(agreed.prediction_inflation, 1.0);
+  EXPECT_FALSE(ekf.fuse(encoder, goodIcp(truth)).icp_used) << "counting starts again";
+}
+
+// Outliers of ICP itself come one or two at a time; registrations the quality gates reject
+// neither count as disagreement nor end it.
+TEST(IncrementEkf, IsolatedOutliersNeverMakeTheEncodersSuspect) {
+  IncrementEkfConfig c = configWith(Matrix6d::Identity() * 1e-6, Matrix6d::Identity() * 1e-6);
+  c.encoder_suspect_after = 3;
+  IncrementEkf ekf(c);
+  const Vector6d encoder = vec6(0.016, 0, 0, 0, 0, 0);
+  const IcpMeasurement outlier = goodIcp(vec6(0.216, 0, 0, 0, 0, 0));
+  IcpMeasurement unconverged = goodIcp(encoder);
+  unconverged.converged = false;
+  for (int round = 0; round < 5; ++round) {
+    EXPECT_FALSE(ekf.fuse(encoder, outlier).icp_used);
+    EXPECT_FALSE(ekf.fuse(encoder, unconverged).icp_used);
+    EXPECT_FALSE(ekf.fuse(encoder, outlier).icp_used);
+    EXPECT_TRUE(ekf.fuse(encoder, goodIcp(encoder)).icp_used);
+  }
+  EXPECT_FALSE(ekf.fuse(encoder, outlier).icp_used);
+  EXPECT_FALSE(ekf.fuse(encoder, outlier).icp_used);
+  EXPECT_TRUE(ekf.fuse(encoder, outlier).encoders_suspect) << "the third in a row";
+  ekf.reset();
+  EXPECT_FALSE(ekf.fuse(encoder, outlier).encoders_suspect) << "reset() forgets the disagreement";
+
+  c.encoder_suspect_after = 0;  // the paper's filter: every outlier rejected
+  IncrementEkf paper(c);
+  for (int k = 0; k < 20; ++k) EXPECT_FALSE(paper.fuse(encoder, outlier).icp_used);
+  c.encoder_suspect_after = -1;
+  EXPECT_NE(c.validate().find("encoder_suspect_after"), std::string::npos);
+}
+
 // Frames dropped: an increment over 10 intervals carries 10 W, so a measurement the gate
 // rejects against one interval's W passes against ten, and the prediction's covariance says so.
 TEST(IncrementEkf, LongerIntervalsScaleTheEncoderCovariance) {

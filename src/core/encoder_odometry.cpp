@@ -16,6 +16,7 @@ std::string EncoderOdometryConfig::validate() const {
   else if (!(max_wheel_speed > 0.0 && std::isfinite(max_wheel_speed))) why << "max_wheel_speed must be > 0, got " << max_wheel_speed;
   else if (max_consecutive_rejections < 1) why << "max_consecutive_rejections must be >= 1, got " << max_consecutive_rejections;
   else if (!(wheel_noise_coeff >= 0.0 && std::isfinite(wheel_noise_coeff))) why << "wheel_noise_coeff must be >= 0, got " << wheel_noise_coeff;
+  else if (!(max_reorder_s >= 0.0 && std::isfinite(max_reorder_s))) why << "max_reorder must be >= 0 s, got " << max_reorder_s;
   return why.str();
 }
 
@@ -27,6 +28,7 @@ const char* toString(EncoderUpdate update) {
     case EncoderUpdate::kRebaselined: return "re-baselined";
     case EncoderUpdate::kTimeJumpedBack: return "time jumped back";
     case EncoderUpdate::kDuplicateStamp: return "duplicate stamp";
+    case EncoderUpdate::kOutOfOrder: return "out of order";
   }
   return "unknown";
 }
@@ -46,6 +48,7 @@ void EncoderOdometry::reset() {
 EncoderUpdate EncoderOdometry::update(double t, int64_t left_ticks, int64_t right_ticks,
                                       uint32_t ticks_per_revolution) {
   if (initialized_ && t < last_t_) {
+    if (last_t_ - t <= config_.max_reorder_s) return EncoderUpdate::kOutOfOrder;
     reset();
     initialized_ = true;
     last_t_ = t;

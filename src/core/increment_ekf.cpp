@@ -234,6 +234,7 @@ std::string IncrementEkfConfig::validate() const {
   if (!(max_fitness > 0)) return "max_fitness: must be > 0 (+inf disables the gate)";
   if (!(gate_probability > 0 && gate_probability < 1)) return "gate_probability: must be in (0, 1)";
   if (!(degeneracy_threshold >= 0 && degeneracy_threshold < 1)) return "degeneracy_threshold: must be in [0, 1)";
+  if (encoder_suspect_after < 0) return "encoder_suspect_after: must be >= 0 (0 disables)";
   return "";
 }
 
@@ -262,6 +263,7 @@ void IncrementEkf::reset() {
   state_.setZero();
   covariance_.setZero();
   has_prediction_ = false;
+  disagreements_ = 0;
 }
 
 FusionResult IncrementEkf::predict(const Vector6d& encoder_increment, double intervals) {
@@ -374,26 +376,41 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
   if (Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (Vc + Vc.transpose())).eigenvalues().minCoeff() <
       -1e-12 * Vc.cwiseAbs().maxCoeff())
     return rejected("measurement covariance not positive semi-definite");
-  const Eigen::MatrixXd S = H * predicted_covariance_ * H.transpose() + Vc;
-  const Eigen::LLT<Eigen::MatrixXd> S_llt(0.5 * (S + S.transpose()));
+  auto innovationCovariance = [&](double inflation) {
+    const Eigen::MatrixXd S = inflation * H * predicted_covariance_ * H.transpose() + Vc;
+    return Eigen::LLT<Eigen::MatrixXd>(0.5 * (S + S.transpose()));
+  };
+  Eigen::LLT<Eigen::MatrixXd> S_llt = innovationCovariance(1.0);
   if (S_llt.info() != Eigen::Success) return rejected("innovation covariance not positive definite");
 
   r.mahalanobis2 = innovation.dot(S_llt.solve(innovation));
   if (!std::isfinite(r.mahalanobis2)) return rejected("non-finite innovation");
   if (config_.mahalanobis_gate) {
     const double gate = chiSquareQuantile(config_.gate_probability, m);
-    if (r.mahalanobis2 > gate)
-      return rejected("Mahalanobis distance^2 " + formatNumber(r.mahalanobis2) + " above " + formatNumber(gate) +
-                      " (" + std::to_string(m) + " dof)");
+    if (r.mahalanobis2 <= gate) {
+      disagreements_ = 0;
+    } else {
+      r.disagreements = ++disagreements_;
+      const std::string why = "Mahalanobis distance^2 " + formatNumber(r.mahalanobis2) + " above " +
+                              formatNumber(gate) + " (" + std::to_string(m) + " dof)";
+      if (config_.encoder_suspect_after == 0 || disagreements_ < config_.encoder_suspect_after) return rejected(why);
+      // A registration that passes every quality gate, again and again, against one prediction
+      // after another: the encoders are wrong. Fading factor d^2 / m: the expected d^2 is m.
+      r.encoders_suspect = true;
+      r.prediction_inflation = r.mahalanobis2 / m;
+      S_llt = innovationCovariance(r.prediction_inflation);
+      if (S_llt.info() != Eigen::Success) return rejected(why + "; inflated innovation covariance not positive definite");
+    }
   }
 
   // Eq. 8. K = P^ H^T S^-1 = (S^-1 H P^)^T since P^ and S are symmetric; Joseph form of P so
   // that it stays symmetric positive semi-definite with any gain.
-  const Eigen::MatrixXd K = S_llt.solve(H * predicted_covariance_).transpose();  // 6 x m
+  const Matrix6d P_hat = r.prediction_inflation * predicted_covariance_;
+  const Eigen::MatrixXd K = S_llt.solve(H * P_hat).transpose();  // 6 x m
   Vector6d fused = predicted_state_ + K * innovation;
   for (int i = kIncRoll; i <= kIncYaw; ++i) fused[i] = normalizeAngle(fused[i]);
   const Matrix6d I_KH = Matrix6d::Identity() - K * H;
-  Matrix6d P = I_KH * predicted_covariance_ * I_KH.transpose() + K * Vc * K.transpose();
+  Matrix6d P = I_KH * P_hat * I_KH.transpose() + K * Vc * K.transpose();
   P = 0.5 * (P + P.transpose());
 
   state_ = fused;

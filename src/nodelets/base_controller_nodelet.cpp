@@ -21,6 +21,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -49,6 +50,7 @@ struct BaseControllerNodeConfig {
   ObstacleStopConfig obstacle;
   double obstacle_timeout = 0.5;    // s: an older obstacle cloud stops forward motion
   int obstacle_stride = 4;          // every n-th pixel of every n-th row is checked
+  double clock_timeout = 0.5;       // s of wall time with sim time standing still: a zero command
 };
 
 class BaseControllerNodelet : public nodelet::Nodelet {
@@ -66,6 +68,10 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     if (!config_.obstacle_points.empty())
       obstacle_sub_ = nh.subscribe(config_.obstacle_points, 1, &BaseControllerNodelet::onObstacleCloud, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / config_.control_rate), &BaseControllerNodelet::onTimer, this);
+    // With sim time (a simulator, a bag) the control timer stops when the clock does, and the
+    // last command would stand: a wall-clock watch sends the stop itself.
+    if (ros::Time::isSimTime())
+      clock_watch_ = nh.createWallTimer(ros::WallDuration(0.1), &BaseControllerNodelet::onClockWatch, this);
     // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<BaseControllerConfig>>(reconfigure_mutex_, getPrivateNodeHandle());
     reconfigure_->setCallback([this](BaseControllerConfig& c, uint32_t) { onReconfigure(c); });
@@ -111,6 +117,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     c.obstacle_timeout = p.positive("obstacle_timeout", c.obstacle_timeout);
     c.obstacle_stride = p.get("obstacle_stride", c.obstacle_stride);
     if (c.obstacle_stride < 1) p.fail("obstacle_stride", "must be >= 1");
+    c.clock_timeout = p.positive("clock_timeout", c.clock_timeout);
     return c;
   }
 
@@ -286,6 +293,30 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     if (controller_->phase() != before || controller_->waypointIndex() != last_index_) publishState(now);
   }
 
+  void onClockWatch(const ros::WallTimerEvent&) {
+    const ros::Time now = ros::Time::now();
+    const ros::WallTime wall = ros::WallTime::now();
+    if (now.isZero()) return;  // no clock yet
+    std::lock_guard<std::mutex> lock(clock_mutex_);
+    if (now != clock_seen_) {
+      if (clock_paused_) {
+        clock_pause_s_ = (wall - clock_seen_wall_).toSec();
+        clock_resumed_ = now;
+        NODELET_WARN("base_controller: the clock runs again after standing still for %.1f s (wall)", clock_pause_s_);
+      }
+      clock_paused_ = false;
+      clock_seen_ = now;
+      clock_seen_wall_ = wall;
+      return;
+    }
+    if (!clock_paused_ && (wall - clock_seen_wall_).toSec() > config_.clock_timeout) {
+      clock_paused_ = true;
+      cmd_pub_.publish(geometry_msgs::Twist());
+      NODELET_WARN("base_controller: ROS time has stood still at %.3f for %.1f s (wall): the simulation or bag "
+                   "paused? zero velocity sent; control resumes with the clock", now.toSec(), config_.clock_timeout);
+    }
+  }
+
   // A stop for the person's safety is an ERROR (stale pose) or a WARN (obstacle, blind camera).
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
     std::string phase, reason;
@@ -298,6 +329,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     if (phase == "stopped" && reason == "stale pose") s.summary(DiagnosticStatus::ERROR, "stopped: stale pose");
     else if (phase == "stopped") s.summary(DiagnosticStatus::WARN, "stopped: " + reason);
     else if (pose_stale_) s.summary(DiagnosticStatus::WARN, "idle, pose stale: a goal would not be driven");
+    else if (const std::string pause = recentClockPause(); !pause.empty()) s.summary(DiagnosticStatus::WARN, pause);
     else s.summary(DiagnosticStatus::OK, phase);
     s.add("phase", phase);
     s.add("reason", reason);
@@ -310,6 +342,15 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       s.add("obstacle ahead [m]", obstacle_distance_);
       s.add("obstacle cloud age [s]", obstacle_stamp_.isZero() ? -1.0 : (ros::Time::now() - obstacle_stamp_).toSec());
     }
+  }
+
+  /// "the clock stood still for 3.0 s (wall) ..." within 3 s of ROS time after it ran again.
+  std::string recentClockPause() {
+    std::lock_guard<std::mutex> lock(clock_mutex_);
+    if (clock_resumed_.isZero() || (ros::Time::now() - clock_resumed_).toSec() > 3.0) return "";
+    char text[128];
+    std::snprintf(text, sizeof text, "the clock stood still for %.1f s (wall): a zero velocity was sent", clock_pause_s_);
+    return text;
   }
 
   void stopNow() {
@@ -347,6 +388,12 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   ros::Publisher cmd_pub_, state_pub_;
   ros::Subscriber goal_sub_, obstacle_sub_;
   ros::Timer timer_;
+  ros::WallTimer clock_watch_;
+  std::mutex clock_mutex_;  // the clock watch's state
+  ros::Time clock_seen_, clock_resumed_;
+  ros::WallTime clock_seen_wall_;
+  bool clock_paused_ = false;
+  double clock_pause_s_ = 0.0;
   std::mutex obstacle_mutex_;
   double obstacle_distance_ = std::numeric_limits<double>::infinity();
   ros::Time obstacle_stamp_;

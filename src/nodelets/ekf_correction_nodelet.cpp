@@ -118,6 +118,13 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     if (!fused.icp_used)
       NODELET_WARN_THROTTLE(2.0, "ekf_correction: ICP increment rejected (%s): encoder increment used",
                             fused.rejection.c_str());
+    if (fused.encoders_suspect) {
+      ++stats_.encoders_suspect;
+      stats_.last_encoders_suspect = msg->header.stamp;
+      NODELET_WARN_THROTTLE(2.0, "ekf_correction: encoders disagree with %d good registrations in a row "
+                            "(Mahalanobis distance^2 %.1f): encoder fault suspected (a slipping or stuck wheel), "
+                            "ICP corrects them", fused.disagreements, fused.mahalanobis2);
+    }
     publishMapToOdom(msg->header.stamp);
 
     auto out = boost::make_shared<IncrementFusion>();
@@ -132,6 +139,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     out->rejection = fused.rejection;
     out->mahalanobis2 = fused.mahalanobis2;
     out->constrained_directions = fused.constrained_directions;
+    out->encoders_suspect = fused.encoders_suspect;
     fusion_pub_.publish(out);
   }
 
@@ -148,10 +156,17 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
       s.summaryf(DiagnosticStatus::WARN, "no ICP increment for %.1f s: encoders only (fallback)", since_increment);
     else if (stats_.last_fused.isZero() || since_fused > config_.fallback_after)
       s.summary(DiagnosticStatus::WARN, "ICP increments rejected: encoders only (fallback): " + stats_.last_rejection);
+    else if (!stats_.last_encoders_suspect.isZero() && age(stats_.last_encoders_suspect) <= config_.fallback_after)
+      s.summary(DiagnosticStatus::WARN, "encoder fault suspected (they disagree with every good registration): "
+                                        "ICP corrects them");
+    else if (stats_.restarts > reported_restarts_)
+      s.summary(DiagnosticStatus::WARN, "time went back (a looping bag?): the correction started over");
     else s.summary(DiagnosticStatus::OK, "correcting with ICP");
+    reported_restarts_ = stats_.restarts;
     s.add("fallback to encoders", stats_.last_fused.isZero() || since_fused > config_.fallback_after);
     s.add("increments fused", stats_.fused);
     s.add("increments rejected", stats_.rejected);
+    s.add("increments with the encoders suspect", stats_.encoders_suspect);
     s.add("restarts (time went back)", stats_.restarts);
     s.add("last fused increment age [s]", since_fused);
     s.add("last rejection", stats_.last_rejection);
@@ -227,8 +242,11 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     size_t fused = 0, rejected = 0, restarts = 0;
     ros::Time last_fused, last_increment;
     std::string last_rejection;
+    size_t encoders_suspect = 0;
+    ros::Time last_encoders_suspect;
     double last_mahalanobis2 = 0.0;
   } stats_;
+  size_t reported_restarts_ = 0;  // stats_.restarts at the last diagnostics report
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

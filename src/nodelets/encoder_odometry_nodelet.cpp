@@ -131,6 +131,10 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
       case EncoderUpdate::kDuplicateStamp:
         NODELET_WARN_THROTTLE(5.0, "encoder_odometry: reading with a repeated stamp %.3f ignored", t);
         return;
+      case EncoderUpdate::kOutOfOrder:
+        NODELET_WARN_THROTTLE(2.0, "encoder_odometry: reading out of order (%.3f s older than the last one) ignored",
+                              previous_t - t);
+        return;
       case EncoderUpdate::kInitialized:
       case EncoderUpdate::kUpdated:
         break;
@@ -196,20 +200,34 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     const double age = last_reading_.isZero() ? -1.0 : (ros::Time::now() - last_reading_).toSec();
     if (last_reading_.isZero()) s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "no wheel_encoders yet");
     else if (stalled_) s.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "wheel_encoders stalled (%.1f s)", age);
-    else if (count(EncoderUpdate::kRejectedGlitch) > reported_glitches_)
-      s.summary(diagnostic_msgs::DiagnosticStatus::WARN, "implausible encoder jumps rejected");
+    else if (const char* problem = newProblem())
+      s.summary(diagnostic_msgs::DiagnosticStatus::WARN, problem);
     else s.summary(diagnostic_msgs::DiagnosticStatus::OK, "integrating");
-    reported_glitches_ = count(EncoderUpdate::kRejectedGlitch);
+    reported_ = counts_;
     s.add("last reading age [s]", age);
     s.add("readings", count(EncoderUpdate::kUpdated));
     s.add("glitches rejected", count(EncoderUpdate::kRejectedGlitch));
     s.add("counters re-baselined", count(EncoderUpdate::kRebaselined));
     s.add("repeated stamps", count(EncoderUpdate::kDuplicateStamp));
     s.add("time jumps back (resets)", count(EncoderUpdate::kTimeJumpedBack));
+    s.add("readings out of order", count(EncoderUpdate::kOutOfOrder));
     const Pose2D& pose = odometry_->pose();
     s.addf("pose (x, y, yaw)", "%.3f m, %.3f m, %.1f deg", pose.x, pose.y, pose.yaw * 180.0 / M_PI);
   }
   size_t count(EncoderUpdate u) const { return counts_[static_cast<size_t>(u)]; }
+  /// What went wrong with the readings since the last diagnostics report, or nullptr.
+  const char* newProblem() const {
+    const std::pair<EncoderUpdate, const char*> problems[] = {
+        {EncoderUpdate::kRejectedGlitch, "implausible encoder jumps rejected"},
+        {EncoderUpdate::kRebaselined, "encoder counters jumped and stayed: re-baselined"},
+        {EncoderUpdate::kTimeJumpedBack, "time jumped back: odometry reset to the origin"},
+        {EncoderUpdate::kOutOfOrder, "readings out of order ignored"},
+        {EncoderUpdate::kDuplicateStamp, "readings with a repeated stamp ignored"},
+    };
+    for (const auto& [update, what] : problems)
+      if (count(update) > reported_[static_cast<size_t>(update)]) return what;
+    return nullptr;
+  }
 
   EncoderOdometryNodeConfig config_;
   std::mutex mutex_;
@@ -221,7 +239,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
   ros::Time last_reading_;
   bool stalled_ = false;
   std::array<size_t, 8> counts_{};  // per EncoderUpdate value
-  size_t reported_glitches_ = 0;
+  std::array<size_t, 8> reported_{};  // counts_ at the last diagnostics report
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
   diagnostic_updater::FrequencyStatus* encoder_rate_ = nullptr;  // owned by diagnostics_
 };

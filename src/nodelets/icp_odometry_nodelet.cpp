@@ -12,9 +12,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <dynamic_reconfigure/server.h>
-#include <message_filters/subscriber.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <algorithm>
@@ -31,6 +29,7 @@
 #include "wheelchair_nav/core/frame_fingerprint.hpp"
 #include "wheelchair_nav/core/rolling_window.hpp"
 #include "wheelchair_nav/ros/cloud_validation.hpp"
+#include "wheelchair_nav/ros/filtered_cloud_subscriber.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 #include "wheelchair_nav/ros/static_transform_keeper.hpp"
@@ -45,6 +44,7 @@ struct IcpOdometryNodeConfig {
   bool intrinsics_from_camera_info = true;
   double expected_rate = 30.0;  // Hz of the clouds, for /diagnostics (half to double is fine)
   double cloud_timeout = 1.0;   // s without a cloud: ERROR in /diagnostics
+  double future_stamp_tolerance = 0.5;  // s: clouds stamped further ahead of the clock are refused
 };
 
 class IcpOdometryNodelet : public nodelet::Nodelet {
@@ -74,10 +74,13 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
       // No odometry to wait for. Queue of one: a slow registration skips to the newest cloud.
       cloud_sub_ = nh.subscribe("points", 1, &IcpOdometryNodelet::onCloud, this);
     } else {
-      filter_sub_.subscribe(nh, "points", 1);
-      tf_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(filter_sub_, *tf_buffer_,
-                                                                                      config_.odom_frame, 2, nh);
-      tf_filter_->registerCallback(&IcpOdometryNodelet::onCloud, this);
+      clouds_ = std::make_unique<FilteredCloudSubscriber>(
+          nh, "points", *tf_buffer_, config_.odom_frame, 2, config_.future_stamp_tolerance,
+          [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); },
+          [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
+            NODELET_ERROR_THROTTLE(2.0, "icp_odometry: cloud at %.3f in '%s' dropped: %s", msg->header.stamp.toSec(),
+                                   msg->header.frame_id.c_str(), why.c_str());
+          });
     }
     NODELET_INFO("icp_odometry: %s, target %s, prior from %s", toString(config_.icp.method),
                  config_.icp.target == IcpTarget::kKeyframe ? "keyframe" : "previous frame",
@@ -94,6 +97,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     c.intrinsics_from_camera_info = p.get("intrinsics_from_camera_info", c.intrinsics_from_camera_info);
     c.expected_rate = p.positive("expected_rate", c.expected_rate);
     c.cloud_timeout = p.positive("cloud_timeout", c.cloud_timeout);
+    c.future_stamp_tolerance = p.nonNegative("future_stamp_tolerance", c.future_stamp_tolerance);
     return c;
   }
 
@@ -142,6 +146,13 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     cloud_rate_->tick();
     std::lock_guard<std::mutex> lock(mutex_);
     ++stats_.clouds;
+    // Stamps closer than half the expected period: a burst (a driver catching up, a second
+    // publisher on the topic); the registration cannot keep up and frames will be skipped.
+    const double gap = (msg->header.stamp - stats_.last_stamp).toSec();
+    if (!stats_.last_stamp.isZero() && gap > 0.0 && gap < 0.5 / config_.expected_rate)
+      NODELET_WARN_THROTTLE(5.0, "icp_odometry: clouds %.1f ms apart, faster than the expected %.0f Hz (a burst?)",
+                            1000.0 * gap, config_.expected_rate);
+    stats_.last_stamp = msg->header.stamp;
     stats_.last_cloud = ros::Time::now();
     if (!icp_) {
       NODELET_WARN_THROTTLE(5.0, "icp_odometry: no camera_info yet; clouds are not registered");
@@ -159,6 +170,8 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     try {
       T_base_camera = toIsometry(tf_buffer_->lookupTransform(config_.base_frame, msg->header.frame_id, ros::Time(0)).transform);
     } catch (const tf2::TransformException& e) {
+      ++stats_.failed;
+      stats_.last_failure = "no camera extrinsic " + config_.base_frame + " -> " + msg->header.frame_id + " yet";
       NODELET_WARN_THROTTLE(2.0, "icp_odometry: no extrinsic %s -> %s yet: %s", config_.base_frame.c_str(),
                             msg->header.frame_id.c_str(), e.what());
       return;
@@ -246,9 +259,13 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     using diagnostic_msgs::DiagnosticStatus;
     if (!icp_) s.summary(DiagnosticStatus::ERROR, "no camera_info yet: clouds are not registered");
     else if (stats_.last_cloud.isZero()) s.summary(DiagnosticStatus::ERROR, "no clouds yet");
-    else if (age > config_.cloud_timeout) s.summaryf(DiagnosticStatus::ERROR, "no cloud for %.1f s: the EKF runs on encoders", age);
+    else if (age > config_.cloud_timeout)
+      s.summaryf(DiagnosticStatus::ERROR, "no cloud for %.1f s: the EKF runs on encoders%s", age, recentDrop().c_str());
     else if (!stats_.last_failure.empty()) s.summary(DiagnosticStatus::WARN, "last frame not registered: " + stats_.last_failure);
+    else if (stats_.restarts > reported_restarts_)
+      s.summary(DiagnosticStatus::WARN, "cloud stamps went back (a looping bag?): started over");
     else s.summary(DiagnosticStatus::OK, "registering");
+    reported_restarts_ = stats_.restarts;
     s.add("clouds", stats_.clouds);
     s.add("registered", stats_.registered);
     s.add("not registered", stats_.failed);
@@ -257,6 +274,18 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     s.add("processing p50 [ms]", stats_.processing_ms.percentile(0.5));
     s.add("processing p95 [ms]", stats_.processing_ms.percentile(0.95));
     s.add("last failure", stats_.last_failure);
+    if (clouds_) {
+      s.add("clouds dropped before registration", clouds_->dropped());
+      s.add("last drop", clouds_->lastDrop());
+    }
+  }
+
+  /// "; clouds dropped: why" when the last drop came after the last registered cloud.
+  std::string recentDrop() const {
+    if (!clouds_) return "";
+    ros::Time when;
+    const std::string why = clouds_->lastDrop(&when);
+    return !why.empty() && when >= stats_.last_cloud ? "; clouds dropped: " + why : "";
   }
 
   IcpOdometryNodeConfig config_;
@@ -265,10 +294,12 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
   bool have_fingerprint_ = false;
   struct Stats {
     size_t clouds = 0, registered = 0, failed = 0, restarts = 0;
-    ros::Time last_cloud;
+    ros::Time last_cloud;  // arrival (sim) time
+    ros::Time last_stamp;  // the cloud's stamp
     std::string last_failure;
     RollingWindow processing_ms{300};  // about 10 s of frames
   } stats_;
+  size_t reported_restarts_ = 0;  // stats_.restarts at the last diagnostics report
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<IcpOdometryConfig>> reconfigure_;
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
@@ -280,8 +311,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
   std::unique_ptr<StaticTransformKeeper> static_keeper_;
   ros::Publisher increment_pub_;
   ros::Subscriber cloud_sub_, info_sub_;
-  message_filters::Subscriber<sensor_msgs::PointCloud2> filter_sub_;
-  std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>> tf_filter_;
+  std::unique_ptr<FilteredCloudSubscriber> clouds_;
 };
 
 }  // namespace wheelchair_nav

@@ -10,13 +10,10 @@
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
-#include <message_filters/subscriber.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -26,6 +23,7 @@
 #include "wheelchair_nav/core/octomap_grid_projector.hpp"
 #include "wheelchair_nav/ros/cloud_points.hpp"
 #include "wheelchair_nav/ros/cloud_validation.hpp"
+#include "wheelchair_nav/ros/filtered_cloud_subscriber.hpp"
 #include "wheelchair_nav/ros/grid_conversions.hpp"
 #include "wheelchair_nav/core/rolling_window.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
@@ -42,6 +40,7 @@ struct ObstacleMapperNodeConfig {
   int stride = 2;                  // every stride-th pixel of every stride-th row of the organised cloud
   std::string map_frame = "map";
   int tf_queue_size = 5;           // clouds waiting for map -> cloud frame to cover their stamp
+  double future_stamp_tolerance = 0.5;  // s: clouds stamped further ahead of the clock are refused
   double publish_period = 0.5;     // s between grid publications (rviz, the planner)
   std::string save_prefix = "/tmp/wheelchair_nav_map";
 };
@@ -64,16 +63,12 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     // Clouds wait in a tf2_ros::MessageFilter until map -> cloud frame covers their stamp: the
     // correction (map -> odom) lags the cloud by the ICP time, so a lookup right away would
     // extrapolate, and a blocking one would hold a manager thread (and deadlock in lockstep).
-    cloud_filter_sub_.subscribe(nh, "points", 2);
-    cloud_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(
-        cloud_filter_sub_, *tf_buffer_, config_.map_frame, static_cast<uint32_t>(config_.tf_queue_size), nh);
-    cloud_filter_->registerCallback(&ObstacleMapperNodelet::onCloud, this);
-    cloud_filter_->registerFailureCallback(
-        [this](const sensor_msgs::PointCloud2::ConstPtr& msg, tf2_ros::filter_failure_reasons::FilterFailureReason) {
-          ++dropped_clouds_;
-          NODELET_WARN_THROTTLE(5.0, "obstacle_mapper: cloud at %.3f dropped: no %s -> %s at its stamp (%zu so far)",
-                                msg->header.stamp.toSec(), config_.map_frame.c_str(), msg->header.frame_id.c_str(),
-                                dropped_clouds_.load());
+    clouds_ = std::make_unique<FilteredCloudSubscriber>(
+        nh, "points", *tf_buffer_, config_.map_frame, static_cast<uint32_t>(config_.tf_queue_size),
+        config_.future_stamp_tolerance, [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); },
+        [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
+          NODELET_WARN_THROTTLE(5.0, "obstacle_mapper: cloud at %.3f in '%s' dropped: %s (%zu so far)",
+                                msg->header.stamp.toSec(), msg->header.frame_id.c_str(), why.c_str(), clouds_->dropped());
         });
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("obstacle mapper", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
@@ -109,6 +104,7 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     if (c.tf_queue_size < 1) p.fail("tf_queue_size", "must be >= 1");
     c.publish_period = p.positive("publish_period", c.publish_period);
     c.save_prefix = p.nonEmpty("save_prefix", c.save_prefix);
+    c.future_stamp_tolerance = p.nonNegative("future_stamp_tolerance", c.future_stamp_tolerance);
     return c;
   }
 
@@ -152,10 +148,16 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     const double age = stamp_.isZero() ? -1.0 : (ros::Time::now() - stamp_).toSec();
     using diagnostic_msgs::DiagnosticStatus;
     if (stamp_.isZero()) s.summary(DiagnosticStatus::WARN, "no cloud inserted yet");
-    else if (age > 1.0) s.summaryf(DiagnosticStatus::WARN, "no cloud inserted for %.1f s: the map is not updated", age);
+    else if (age > 1.0) {
+      ros::Time when;
+      const std::string why = clouds_->lastDrop(&when);
+      s.summaryf(DiagnosticStatus::WARN, "no cloud inserted for %.1f s: the map is not updated%s", age,
+                 !why.empty() && when >= stamp_ ? ("; clouds dropped: " + why).c_str() : "");
+    }
     else s.summary(DiagnosticStatus::OK, "mapping");
     s.add("clouds inserted", inserted_clouds_);
-    s.add("clouds dropped (no tf at their stamp)", dropped_clouds_.load());
+    s.add("clouds dropped before insertion", clouds_->dropped());
+    s.add("last drop", clouds_->lastDrop());
     s.add("last inserted cloud age [s]", age);
     s.add("update p50 [ms]", update_ms_.percentile(0.5));
     s.add("update p95 [ms]", update_ms_.percentile(0.95));
@@ -218,9 +220,7 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
   std::unique_ptr<StaticTransformKeeper> static_keeper_;
   ros::Publisher occupancy_pub_, inflated_pub_, voxels_pub_;
   ros::ServiceServer save_srv_;
-  message_filters::Subscriber<sensor_msgs::PointCloud2> cloud_filter_sub_;
-  std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>> cloud_filter_;
-  std::atomic<size_t> dropped_clouds_{0};
+  std::unique_ptr<FilteredCloudSubscriber> clouds_;
   size_t inserted_clouds_ = 0;
   RollingWindow update_ms_{100};
   std::unique_ptr<NodeletDiagnostics> diagnostics_;

@@ -98,11 +98,17 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     return c;
   }
 
-  std::optional<Eigen::Vector2d> chairPosition() {
+  /// Where the chair is, and the stamp of that pose: the plans made from it carry it.
+  struct ChairPosition {
+    Eigen::Vector2d xy;
+    ros::Time stamp;
+  };
+
+  std::optional<ChairPosition> chairPosition() {
     try {
       const auto t = tf_buffer_->lookupTransform(config_.map_frame, config_.base_frame, ros::Time(0),
                                                  ros::Duration(config_.tf_timeout));
-      return Eigen::Vector2d(t.transform.translation.x, t.transform.translation.y);
+      return ChairPosition{Eigen::Vector2d(t.transform.translation.x, t.transform.translation.y), t.header.stamp};
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(2.0, "path_planner: no pose of the chair (%s -> %s): %s", config_.map_frame.c_str(),
                             config_.base_frame.c_str(), e.what());
@@ -177,27 +183,28 @@ class PathPlannerNodelet : public nodelet::Nodelet {
   }
 
   /// Plans from the chair to the goal and drives it, or stops the chair with a clear status.
+  /// The outputs carry the stamp of the chair's pose the plan starts from.
   void planAndDrive(const char* why) {
-    const std::optional<Eigen::Vector2d> start = chairPosition();
+    const std::optional<ChairPosition> start = chairPosition();
     if (!start) {
       report("failed: no pose of the chair");
       return;
     }
-    const PlanOutcome o = plan(*start, goal_->head<2>());
-    const ros::Time now = ros::Time::now();
+    const PlanOutcome o = plan(start->xy, goal_->head<2>());
+    const ros::Time& stamp = start->stamp;
     if (o.status != PlanStatus::kSuccess) {
       const std::string status = std::string("failed: ") + (o.detail.empty() ? toString(o.status) : o.detail);
       NODELET_ERROR("path_planner: goal (%.2f, %.2f) %s; the chair stays where it is", goal_->x(), goal_->y(),
                     status.c_str());
       report(status);
-      waypoints_pub_.publish(toPath({}, NAN, now));  // an empty path cancels: no motion
-      path_pub_.publish(toPath({}, NAN, now));
+      waypoints_pub_.publish(toPath({}, NAN, stamp));  // an empty path cancels: no motion
+      path_pub_.publish(toPath({}, NAN, stamp));
       active_.reset();
       goal_.reset();
       return;
     }
     active_ = o.waypoints;
-    const nav_msgs::Path path = toPath(o.waypoints, (*goal_)[2], now);
+    const nav_msgs::Path path = toPath(o.waypoints, (*goal_)[2], stamp);
     waypoints_pub_.publish(path);
     path_pub_.publish(path);
     char status[160];
@@ -211,7 +218,7 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     const std::optional<Eigen::Vector3d> goal = goalInMap(*msg);
     if (!goal) {
       report("failed: goal not usable (frame or values)");
-      waypoints_pub_.publish(toPath({}, NAN, ros::Time::now()));
+      waypoints_pub_.publish(toPath({}, NAN, msg->header.stamp));
       return;
     }
     goal_ = goal;
@@ -229,11 +236,12 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     }
     if (!active_ || !goal_) return;
     // Replan when a new obstacle cuts what is left of the path (from the chair on).
-    const std::optional<Eigen::Vector2d> here = chairPosition();
-    if (!here) return;
+    const std::optional<ChairPosition> chair = chairPosition();
+    if (!chair) return;
+    const Eigen::Vector2d& here = chair->xy;
     size_t nearest = 0;
     for (size_t i = 1; i < active_->size(); ++i)
-      if (((*active_)[i] - *here).norm() < ((*active_)[nearest] - *here).norm()) nearest = i;
+      if (((*active_)[i] - here).norm() < ((*active_)[nearest] - here).norm()) nearest = i;
     std::vector<Eigen::Vector2d> rest(active_->begin() + static_cast<long>(nearest), active_->end());
     if (rest.size() >= 2 && !pathIsFree(*grid_, config_.astar.traversability, rest)) planAndDrive("replanned (new obstacle on the path)");
   }
@@ -241,12 +249,12 @@ class PathPlannerNodelet : public nodelet::Nodelet {
   bool onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::optional<Eigen::Vector3d> goal = goalInMap(req.goal);
-    std::optional<Eigen::Vector2d> start;
+    std::optional<ChairPosition> start;
     if (req.start.header.frame_id.empty()) start = chairPosition();
-    else if (const auto s = goalInMap(req.start)) start = s->head<2>();
+    else if (const auto s = goalInMap(req.start)) start = ChairPosition{s->head<2>(), req.start.header.stamp};
     if (!goal || !start) return true;  // an empty plan: failure
-    const PlanOutcome o = plan(*start, goal->head<2>());
-    if (o.status == PlanStatus::kSuccess) res.plan = toPath(o.waypoints, (*goal)[2], ros::Time::now());
+    const PlanOutcome o = plan(start->xy, goal->head<2>());
+    if (o.status == PlanStatus::kSuccess) res.plan = toPath(o.waypoints, (*goal)[2], start->stamp);
     else res.plan.header.frame_id = config_.map_frame;
     NODELET_INFO("path_planner: make_plan: %s", toString(o.status));
     return true;

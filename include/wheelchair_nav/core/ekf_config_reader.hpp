@@ -35,6 +35,7 @@ IncrementEkfConfig readIncrementEkfConfig(const Params& p, std::string* calibrat
   e.gate_probability = p.get("gate_probability", e.gate_probability);
   e.degeneracy_threshold = p.get("degeneracy_threshold", e.degeneracy_threshold);
   e.covariance_interval_s = p.get("covariance_interval", e.covariance_interval_s);
+  e.encoder_suspect_after = p.get("encoder_suspect_after", e.encoder_suspect_after);
   e.motion_rule.rotation_threshold_rad_per_m = p.get("rotation_threshold_rad_per_m", e.motion_rule.rotation_threshold_rad_per_m);
   e.motion_rule.min_rotation_rad = p.get("min_rotation_rad", e.motion_rule.min_rotation_rad);
   p.require(e.validate());

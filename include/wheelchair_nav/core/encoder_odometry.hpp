@@ -16,6 +16,9 @@ struct EncoderOdometryConfig {
   double max_wheel_speed = 3.0;   // m/s; a faster apparent wheel motion is a glitch
   int max_consecutive_rejections = 5;  // then the counters really jumped: re-baseline
   double wheel_noise_coeff = 1e-4;     // m: variance of each wheel's travel = coeff * |travel|
+  /// s: a reading at most this much older than the last one arrived out of order and is
+  /// ignored (the counters are cumulative: nothing is lost); older still, time jumped back.
+  double max_reorder_s = 0.5;
   /// Empty when valid, else the name of the first bad parameter and why.
   std::string validate() const;
 };
@@ -25,8 +28,9 @@ enum class EncoderUpdate {
   kUpdated,         // pose advanced
   kRejectedGlitch,  // implausible jump ignored, reference kept
   kRebaselined,     // several implausible readings in a row: accepted as the new reference
-  kTimeJumpedBack,  // stamp older than the last one (looping bag): state reset
+  kTimeJumpedBack,  // stamp older than the last one by more than max_reorder_s (looping bag): state reset
   kDuplicateStamp,  // same stamp as the last reading: ignored
+  kOutOfOrder,      // stamp older than the last one by at most max_reorder_s: ignored
 };
 const char* toString(EncoderUpdate update);
 

@@ -14,6 +14,7 @@ EncoderOdometryConfig readEncoderOdometryConfig(const Params& p) {
   o.max_wheel_speed = p.get("max_wheel_speed", o.max_wheel_speed);
   o.max_consecutive_rejections = p.get("max_consecutive_rejections", o.max_consecutive_rejections);
   o.wheel_noise_coeff = p.get("wheel_noise_coeff", o.wheel_noise_coeff);
+  o.max_reorder_s = p.get("max_reorder", o.max_reorder_s);
   p.require(o.validate());
   return o;
 }

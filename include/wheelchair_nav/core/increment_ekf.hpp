@@ -106,6 +106,12 @@ struct IncrementEkfConfig {
   /// a longer interval (frames dropped) gets W times its length in intervals, so that a gap
   /// does not make the encoders look more certain than they are.
   double covariance_interval_s = 1.0 / 30.0;
+  /// After this many registrations in a row that pass every quality gate but fail the
+  /// Mahalanobis gate, the encoders are the suspect (a slipping wheel, a stuck counter), not
+  /// ICP: the prediction's covariance is then inflated by the fading factor d^2 / m that makes
+  /// the innovation consistent, and ICP corrects the encoders until an innovation meets the
+  /// gate again. 0: never (every such registration is rejected, the paper's behaviour).
+  int encoder_suspect_after = 4;
 
   /// "" when valid, else "name: why".
   std::string validate() const;
@@ -133,6 +139,11 @@ struct FusionResult {
   double mahalanobis2 = std::numeric_limits<double>::quiet_NaN();  ///< of the innovation; NaN if not reached
   int constrained_directions = 0;  ///< fused directions (6 = all); 0 if not reached
   MotionType motion = MotionType::kTranslation;
+  /// The encoders disagreed with ICP for encoder_suspect_after registrations in a row: the
+  /// prediction's covariance was inflated by prediction_inflation for this update.
+  bool encoders_suspect = false;
+  double prediction_inflation = 1.0;
+  int disagreements = 0;  ///< registrations in a row (this one included) beyond the Mahalanobis gate
 };
 
 /// Upper-tail quantile of the chi-square distribution: x with P(X <= x) = probability, for
@@ -166,7 +177,7 @@ class IncrementEkf {
   const Matrix6d& covariance() const { return covariance_; }
   bool hasPrediction() const { return has_prediction_; }
 
-  /// Back to no estimate (zero state and covariance, no pending prediction).
+  /// Back to no estimate (zero state and covariance, no pending prediction, no disagreement).
   void reset();
 
  private:
@@ -180,6 +191,7 @@ class IncrementEkf {
   Vector6d predicted_state_ = Vector6d::Zero();
   Matrix6d predicted_covariance_ = Matrix6d::Zero();
   MotionType predicted_motion_ = MotionType::kTranslation;
+  int disagreements_ = 0;
 };
 
 }  // namespace wheelchair_nav
