@@ -6,6 +6,7 @@ ticks_per_revolution: 0     # 0: take it from each WheelEncoders message
 max_wheel_speed: 3.0        # m/s; faster apparent wheel motion is a glitch
 max_consecutive_rejections: 5
 wheel_noise_coeff: 1.0e-4   # m; wheel travel variance per metre (covariance model)
+stuck_wheel_travel: 0.3     # m the other wheel rolls while one counter stands still: reported (a stuck counter, or a turn about that wheel)
 max_reorder: 0.5            # s; a reading up to this much older than the last is out of order (ignored), older: time jumped back (reset)
 stall_timeout: 0.5          # s
 odom_frame: odom

@@ -7,11 +7,13 @@
   <arg name="loops" default="36" doc="about 50 s of sim time each"/>
   <arg name="seed" default="1"/>
   <arg name="rate" default="1.0"/>
+  <arg name="use_nodelets" default="true" doc="false: every nodelet in a process of its own (memory per nodelet)"/>
   <include file="$(find wheelchair_nav)/launch/wheelchair_nav.launch">
     <arg name="world" value="$(find wheelchair_nav)/worlds/mocap_lab.yaml"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rate" value="$(arg rate)"/>
     <arg name="obstacle_stop" value="false"/>
+    <arg name="use_nodelets" value="$(arg use_nodelets)"/>
   </include>
   <node pkg="wheelchair_nav" type="square_driver" name="square_driver" required="true" output="screen">
     <rosparam param="finish_services">[]</rosparam>

@@ -7,7 +7,11 @@ for --minutes of sim time and, as a ROS node on the same master, samples:
   - the ICP's results per minute (icp_odometry/increment) and their latency (sim time at
     arrival minus the cloud's stamp): a queue that grows shows as a growing latency.
 After --warmup minutes, memory growth per process must stay under 5 MB and the ICP rate
-steady. Writes results/soak.json and prints the figures.
+steady. Growth is the median of the last 2 minutes' samples minus the median of the first 2
+minutes' after warm-up: the resident size of a process that frees 5 MB clouds at 30 Hz
+swings by megabytes from one sample to the next (malloc keeps freed blocks), and one sample
+against another would measure that swing, not a leak. Every sample is in the JSON.
+--standalone runs every nodelet in a process of its own, to tell which one grows.
 """
 import argparse
 import json
@@ -60,6 +64,7 @@ def main():
     parser.add_argument("--warmup", type=float, default=5.0, help="sim minutes before memory is compared")
     parser.add_argument("--rate", type=float, default=1.0, help="real-time factor (the ICP keeps up at 1)")
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--standalone", action="store_true", help="every nodelet in a process of its own")
     parser.add_argument("--json", help="default: results/soak.json")
     a = parser.parse_args()
     out = pathlib.Path(a.json) if a.json else pathlib.Path(a.results) / "soak.json"
@@ -70,7 +75,8 @@ def main():
     loops = int(a.minutes * 60 / 45) + 2  # more than enough: the bench stops by time
     log = open(run_dir / "roslaunch.log", "w")
     launch = subprocess.Popen(["roslaunch", "-p", port, "wheelchair_nav", "bench_soak.launch", f"loops:={loops}",
-                               f"seed:={a.seed}", f"rate:={a.rate}"], stdout=log, stderr=subprocess.STDOUT,
+                               f"seed:={a.seed}", f"rate:={a.rate}",
+                               f"use_nodelets:={'false' if a.standalone else 'true'}"], stdout=log, stderr=subprocess.STDOUT,
                               start_new_session=True)
     lock = threading.Lock()
     arrivals = []  # (sim time of arrival, latency s, converged)
@@ -108,11 +114,18 @@ def main():
     warm = [s for s in samples if s[0] >= a.warmup]
     growth = {}
     if warm:
-        first, last = warm[0][1], warm[-1][1]
-        for name in sorted(set(first) & set(last)):
-            if first[name] is not None and last[name] is not None:
-                growth[name] = {"after_warmup_mb": round(first[name], 1), "end_mb": round(last[name], 1),
-                                "growth_mb": round(last[name] - first[name], 2)}
+        end = warm[-1][0]
+        early = [s[1] for s in warm if s[0] < a.warmup + 2.0]
+        late = [s[1] for s in warm if s[0] > end - 2.0]
+        names = set().union(*(set(s) for s in early + late))
+        for name in sorted(names):
+            e = [s[name] for s in early if s.get(name) is not None]
+            l_ = [s[name] for s in late if s.get(name) is not None]
+            if e and l_:
+                after, final = percentile(e, 0.5), percentile(l_, 0.5)
+                growth[name] = {"after_warmup_mb": round(after, 1), "end_mb": round(final, 1),
+                                "growth_mb": round(final - after, 2),
+                                "swing_mb": round(max(e + l_) - min(e + l_), 1)}
     with lock:
         data = list(arrivals)
     per_minute = []
@@ -131,7 +144,10 @@ def main():
         "warmup_minutes": a.warmup,
         "rate": a.rate,
         "processes_died": died,
+        "standalone": a.standalone,
         "memory": growth,
+        "memory_samples": [{"sim_minute": round(t, 2), "mb": {k: (round(v, 2) if v is not None else None)
+                                                               for k, v in m.items()}} for t, m in samples],
         "max_growth_mb": max((g["growth_mb"] for g in growth.values()), default=None),
         "icp_per_minute": per_minute,
         "icp_registered_per_s_min": min(rates, default=None),
@@ -140,7 +156,8 @@ def main():
     out.write_text(json.dumps(summary, indent=2) + "\n")
     print(f"soak: {summary['sim_minutes']} sim minutes at rate {a.rate}; processes died: {len(died)}")
     for name, g in growth.items():
-        print(f"  {name}: {g['after_warmup_mb']} MB after warm-up, {g['end_mb']} MB at the end ({g['growth_mb']:+.2f} MB)")
+        print(f"  {name}: {g['after_warmup_mb']} MB after warm-up, {g['end_mb']} MB at the end ({g['growth_mb']:+.2f} MB; "
+              f"samples swing {g['swing_mb']} MB)")
     if per_minute:
         lat = [p["latency_ms_p95"] for p in per_minute if p["latency_ms_p95"] is not None]
         print(f"  ICP registered per s after warm-up: {summary['icp_registered_per_s_min']} - "

@@ -116,6 +116,38 @@ TEST(EncoderOdometry, ReadingsOutOfOrderAreIgnoredNotAReset) {
   EXPECT_EQ(swapped.update(11.0 - 0.5 - 1e-3, 0, 0, kTpr), EncoderUpdate::kTimeJumpedBack);
 }
 
+TEST(EncoderOdometry, AStaticCounterWhileTheOtherRollsIsReported) {
+  EncoderOdometryConfig cfg;
+  cfg.stuck_wheel_travel_m = 0.3;
+  EncoderOdometry odo{cfg};
+  const double metres_per_tick = 2.0 * M_PI * cfg.wheel_radius_m / kTpr;
+  const int step = 20;  // ticks per reading of the moving wheel
+  int left = 0, right = 0, i = 0;
+  auto feed = [&](int dl, int dr) { left += dl, right += dr; return odo.update(1.0 + 0.01 * i++, left, right, kTpr); };
+  for (int k = 0; k < 50; ++k) feed(step, step);  // driving straight: both counters move
+  EXPECT_STREQ(odo.stuckWheel(), "");
+  const int readings_to_report = static_cast<int>(std::ceil(0.3 / (step * metres_per_tick)));
+  for (int k = 1; k < readings_to_report; ++k) {
+    feed(0, step);
+    EXPECT_STREQ(odo.stuckWheel(), "") << k;
+  }
+  feed(0, step);
+  EXPECT_STREQ(odo.stuckWheel(), "left");
+  EXPECT_GE(odo.stuckWheelTravel(), 0.3);
+  feed(1, step);  // one tick is enough: the counter lives
+  EXPECT_STREQ(odo.stuckWheel(), "");
+  for (int k = 0; k < 2 * readings_to_report; ++k) feed(step, 0);
+  EXPECT_STREQ(odo.stuckWheel(), "right");
+  for (int k = 0; k < 200; ++k) feed(0, 0);  // standing still: nothing rolls, nothing reported anew
+  EXPECT_STREQ(odo.stuckWheel(), "right") << "the right counter has still not moved";
+  cfg.stuck_wheel_travel_m = 0.0;
+  EncoderOdometry unchecked{cfg};
+  for (int k = 0; k < 500; ++k) unchecked.update(1.0 + 0.01 * k, 0, k * step, kTpr);
+  EXPECT_STREQ(unchecked.stuckWheel(), "");
+  cfg.stuck_wheel_travel_m = -1.0;
+  EXPECT_NE(cfg.validate().find("stuck_wheel_travel"), std::string::npos);
+}
+
 TEST(EncoderOdometry, DuplicateStampIgnored) {
   EncoderOdometry odo{EncoderOdometryConfig{}};
   odo.update(1.0, 0, 0, kTpr);

@@ -41,6 +41,19 @@ TEST_F(TfFilterDrops, NamesTheUnknownFrame) {
   EXPECT_EQ(tfFilterDropReason(buffer_, "odom", header("", 99.0), why::EmptyFrameID, now_), "empty frame_id");
 }
 
+// At start-up a frame can be known (its extrinsic is there) without the chain to the target
+// (map -> odom before the first correction): that, not the age the cloud reached waiting.
+TEST_F(TfFilterDrops, NamesAMissingChainToTheTarget) {
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = "base_link";
+  t.child_frame_id = "obstacle_camera";
+  t.header.stamp = ros::Time(95.0);
+  t.transform.rotation.w = 1.0;
+  buffer_.setTransform(t, "test", true);
+  EXPECT_EQ(tfFilterDropReason(buffer_, "odom", header("obstacle_camera", 80.0), why::OutTheBack, now_),
+            "no odom -> obstacle_camera in tf yet");
+}
+
 TEST_F(TfFilterDrops, NamesStampsTooOldOrInTheFuture) {
   EXPECT_EQ(tfFilterDropReason(buffer_, "odom", header("camera", 70.0), why::OutTheBack, now_),
             "stamped 30.0 s in the past: older than the tf buffer");

@@ -10,8 +10,15 @@ namespace {
 
 StampedPose2D at(double t, double x, double y = 0.0, double yaw = 0.0) { return {t, Pose2D{x, y, yaw}}; }
 
+TrajectoryTrailConfig fine() {  // 2 cm, 0.05 rad
+  TrajectoryTrailConfig c;
+  c.min_distance = 0.02;
+  c.min_rotation = 0.05;
+  return c;
+}
+
 TEST(TrajectoryTrail, KeepsAPoseOnlyAfterEnoughMotion) {
-  TrajectoryTrail trail(TrajectoryTrailConfig{});
+  TrajectoryTrail trail(fine());
   EXPECT_TRUE(trail.add(at(0.0, 0.0)));
   EXPECT_FALSE(trail.add(at(0.1, 0.01)));       // 1 cm: under min_distance
   EXPECT_TRUE(trail.add(at(0.2, 0.03)));        // 3 cm from the kept one
@@ -21,7 +28,7 @@ TEST(TrajectoryTrail, KeepsAPoseOnlyAfterEnoughMotion) {
 }
 
 TEST(TrajectoryTrail, YawWrapIsASmallTurn) {
-  TrajectoryTrail trail(TrajectoryTrailConfig{});
+  TrajectoryTrail trail(fine());
   trail.add(at(0.0, 0.0, 0.0, M_PI - 0.01));
   EXPECT_FALSE(trail.add(at(0.1, 0.0, 0.0, -M_PI + 0.01)));  // 0.02 rad across the wrap
 }

@@ -17,6 +17,8 @@ std::string EncoderOdometryConfig::validate() const {
   else if (max_consecutive_rejections < 1) why << "max_consecutive_rejections must be >= 1, got " << max_consecutive_rejections;
   else if (!(wheel_noise_coeff >= 0.0 && std::isfinite(wheel_noise_coeff))) why << "wheel_noise_coeff must be >= 0, got " << wheel_noise_coeff;
   else if (!(max_reorder_s >= 0.0 && std::isfinite(max_reorder_s))) why << "max_reorder must be >= 0 s, got " << max_reorder_s;
+  else if (!(stuck_wheel_travel_m >= 0.0 && std::isfinite(stuck_wheel_travel_m)))
+    why << "stuck_wheel_travel must be >= 0 m, got " << stuck_wheel_travel_m;
   return why.str();
 }
 
@@ -38,6 +40,7 @@ EncoderOdometry::EncoderOdometry(EncoderOdometryConfig config) : config_(config)
 void EncoderOdometry::reset() {
   initialized_ = false;
   rejections_in_row_ = 0;
+  travel_while_left_static_ = travel_while_right_static_ = 0.0;
   pose_ = Pose2D{};
   last_increment_ = Pose2D{};
   last_dt_ = 0.0;
@@ -84,6 +87,8 @@ EncoderUpdate EncoderOdometry::update(double t, int64_t left_ticks, int64_t righ
     return EncoderUpdate::kRebaselined;
   }
   rejections_in_row_ = 0;
+  travel_while_left_static_ = left_m == 0.0 ? travel_while_left_static_ + std::abs(right_m) : 0.0;
+  travel_while_right_static_ = right_m == 0.0 ? travel_while_right_static_ + std::abs(left_m) : 0.0;
 
   propagateCovariance(left_m, right_m);
   last_increment_ = arcIncrement(left_m, right_m, config_.wheelbase_m);
@@ -96,6 +101,13 @@ EncoderUpdate EncoderOdometry::update(double t, int64_t left_ticks, int64_t righ
   last_left_ = left_ticks;
   last_right_ = right_ticks;
   return EncoderUpdate::kUpdated;
+}
+
+const char* EncoderOdometry::stuckWheel() const {
+  if (config_.stuck_wheel_travel_m <= 0.0) return "";
+  if (travel_while_left_static_ >= config_.stuck_wheel_travel_m) return "left";
+  if (travel_while_right_static_ >= config_.stuck_wheel_travel_m) return "right";
+  return "";
 }
 
 void EncoderOdometry::propagateCovariance(double left_m, double right_m) {

@@ -120,10 +120,17 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
                             fused.rejection.c_str());
     if (fused.encoders_suspect) {
       ++stats_.encoders_suspect;
-      stats_.last_encoders_suspect = msg->header.stamp;
-      NODELET_WARN_THROTTLE(2.0, "ekf_correction: encoders disagree with %d good registrations in a row "
-                            "(Mahalanobis distance^2 %.1f): encoder fault suspected (a slipping or stuck wheel), "
-                            "ICP corrects them", fused.disagreements, fused.mahalanobis2);
+      // A few in a row happen in plain driving (the covariances are estimates): noted. Three
+      // times as long is a fault: a wheel slipping on a threshold, a counter stuck.
+      if (fused.disagreements < 3 * config_.ekf.encoder_suspect_after) {
+        NODELET_INFO_THROTTLE(5.0, "ekf_correction: encoders disagree with %d good registrations in a row "
+                              "(Mahalanobis distance^2 %.1f): ICP corrects them", fused.disagreements, fused.mahalanobis2);
+      } else {
+        stats_.last_encoders_suspect = msg->header.stamp;
+        NODELET_WARN_THROTTLE(2.0, "ekf_correction: encoders disagree with %d good registrations in a row "
+                              "(Mahalanobis distance^2 %.1f): encoder fault suspected (a slipping or stuck wheel), "
+                              "ICP corrects them", fused.disagreements, fused.mahalanobis2);
+      }
     }
     publishMapToOdom(msg->header.stamp);
 

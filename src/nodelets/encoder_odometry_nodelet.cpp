@@ -139,6 +139,12 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
       case EncoderUpdate::kUpdated:
         break;
     }
+    if (const std::string wheel = odometry_->stuckWheel(); !wheel.empty()) {
+      ++stuck_wheel_readings_;
+      NODELET_WARN_THROTTLE(2.0, "encoder_odometry: the %s wheel's counter has not moved while the other wheel rolled "
+                            "%.2f m: a stuck counter (or a turn about that wheel)", wheel.c_str(),
+                            odometry_->stuckWheelTravel());
+    }
     publish(stamp);
   }
 
@@ -200,6 +206,8 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     const double age = last_reading_.isZero() ? -1.0 : (ros::Time::now() - last_reading_).toSec();
     if (last_reading_.isZero()) s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "no wheel_encoders yet");
     else if (stalled_) s.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "wheel_encoders stalled (%.1f s)", age);
+    else if (const std::string wheel = odometry_->stuckWheel(); !wheel.empty())
+      s.summary(diagnostic_msgs::DiagnosticStatus::WARN, wheel + " wheel counter static while the other wheel rolls (stuck?)");
     else if (const char* problem = newProblem())
       s.summary(diagnostic_msgs::DiagnosticStatus::WARN, problem);
     else s.summary(diagnostic_msgs::DiagnosticStatus::OK, "integrating");
@@ -211,6 +219,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     s.add("repeated stamps", count(EncoderUpdate::kDuplicateStamp));
     s.add("time jumps back (resets)", count(EncoderUpdate::kTimeJumpedBack));
     s.add("readings out of order", count(EncoderUpdate::kOutOfOrder));
+    s.add("readings with a wheel counter static (stuck?)", stuck_wheel_readings_);
     const Pose2D& pose = odometry_->pose();
     s.addf("pose (x, y, yaw)", "%.3f m, %.3f m, %.1f deg", pose.x, pose.y, pose.yaw * 180.0 / M_PI);
   }
@@ -240,6 +249,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
   bool stalled_ = false;
   std::array<size_t, 8> counts_{};  // per EncoderUpdate value
   std::array<size_t, 8> reported_{};  // counts_ at the last diagnostics report
+  size_t stuck_wheel_readings_ = 0;
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
   diagnostic_updater::FrequencyStatus* encoder_rate_ = nullptr;  // owned by diagnostics_
 };

@@ -30,7 +30,7 @@
 namespace wheelchair_nav {
 
 struct EvaluatorConfig {
-  std::vector<std::pair<std::string, std::string>> estimates;  // name, topic
+  std::vector<ParamReader::NamedTopic> estimates;  // name, topic
   std::string ground_truth_topic = "ground_truth";
   std::string output_dir;   // empty: no files, only the messages
   std::string prefix = "run";
@@ -76,7 +76,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     config_ = readConfigOrFail(getPrivateNodeHandle(), "evaluator", &readConfig);
     truth_sub_ = nh.subscribe<nav_msgs::Odometry>(config_.ground_truth_topic, 500,
                                                   [this](const nav_msgs::Odometry::ConstPtr& m) { record(m, truth_); });
-    for (const auto& [name, topic] : config_.estimates) {
+    for (const auto& [name, topic, frame] : config_.estimates) {
       auto rec = std::make_unique<Recording>();
       rec->name = name;
       Recording* raw = rec.get();

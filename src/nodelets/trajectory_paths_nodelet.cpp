@@ -23,7 +23,7 @@
 namespace wheelchair_nav {
 
 struct TrajectoryPathsConfig {
-  std::vector<std::pair<std::string, std::string>> trails;  // name, odometry topic
+  std::vector<ParamReader::NamedTopic> trails;  // name, odometry topic, frame to draw in (empty: its own)
   TrajectoryTrailConfig trail;
   double publish_period = 0.5;  // s between Path publications
 };
@@ -44,12 +44,10 @@ class TrajectoryPathsNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     config_ = readConfigOrFail(getPrivateNodeHandle(), "trajectory_paths", &readConfig);
-    for (const auto& [name, spec] : config_.trails) {
+    for (const auto& [name, topic, frame] : config_.trails) {
       auto t = std::make_unique<Trail>();
       t->name = name;
-      const auto colon = spec.find(':');
-      const std::string topic = spec.substr(0, colon);
-      if (colon != std::string::npos) t->drawn_in = spec.substr(colon + 1);
+      t->drawn_in = frame;
       t->trail = std::make_unique<TrajectoryTrail>(config_.trail);
       Trail* raw = t.get();
       t->sub = nh.subscribe<nav_msgs::Odometry>(topic, 50, [this, raw](const nav_msgs::Odometry::ConstPtr& m) { onOdom(*raw, *m); });
@@ -62,9 +60,7 @@ class TrajectoryPathsNodelet : public nodelet::Nodelet {
 
   static TrajectoryPathsConfig readConfig(const ParamReader& p) {
     TrajectoryPathsConfig c;
-    c.trails = p.namedTopics("trajectories", {"truth:ground_truth", "encoder:odom:map", "fused:odom_corrected"});
-    for (const auto& [name, spec] : c.trails)
-      if (spec.back() == ':' || spec.front() == ':') p.fail("trajectories", "entry '" + name + ":" + spec + "' has an empty topic or frame");
+    c.trails = p.namedTopics("trajectories", {"truth:ground_truth", "encoder:odom:map", "fused:odom_corrected"}, true);
     c.trail.min_distance = p.nonNegative("min_distance", c.trail.min_distance);
     c.trail.min_rotation = p.nonNegative("min_rotation", c.trail.min_rotation);
     const int max_poses = p.get("max_poses", static_cast<int>(c.trail.max_poses));

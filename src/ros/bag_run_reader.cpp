@@ -30,15 +30,22 @@ DepthImage toDepthImage(const sensor_msgs::Image& msg) {
   d.height = static_cast<int>(msg.height);
   d.units_per_metre = 1000.0;
   d.values.resize(static_cast<size_t>(d.width) * d.height);
-  if (msg.encoding == sensor_msgs::image_encodings::TYPE_16UC1 || msg.encoding == sensor_msgs::image_encodings::MONO16) {
+  const bool millimetres =
+      msg.encoding == sensor_msgs::image_encodings::TYPE_16UC1 || msg.encoding == sensor_msgs::image_encodings::MONO16;
+  const size_t pixel_bytes = millimetres ? sizeof(uint16_t) : sizeof(float);
+  if (msg.step < static_cast<size_t>(d.width) * pixel_bytes || msg.data.size() < static_cast<size_t>(msg.step) * d.height)
+    throw std::runtime_error("depth image " + std::to_string(msg.width) + "x" + std::to_string(msg.height) + " step " +
+                             std::to_string(msg.step) + " does not fit its " + std::to_string(msg.data.size()) + " bytes");
+  if (millimetres) {
     for (int v = 0; v < d.height; ++v)
       std::memcpy(&d.values[static_cast<size_t>(v) * d.width], &msg.data[static_cast<size_t>(v) * msg.step],
                   d.width * sizeof(uint16_t));
   } else if (msg.encoding == sensor_msgs::image_encodings::TYPE_32FC1) {
     for (int v = 0; v < d.height; ++v) {
-      const auto* row = reinterpret_cast<const float*>(&msg.data[static_cast<size_t>(v) * msg.step]);
+      const uint8_t* row = &msg.data[static_cast<size_t>(v) * msg.step];
       for (int u = 0; u < d.width; ++u) {
-        const float z = row[u];
+        float z;  // memcpy: a row need not be float-aligned
+        std::memcpy(&z, row + static_cast<size_t>(u) * sizeof(float), sizeof z);
         d.values[static_cast<size_t>(v) * d.width + u] =
             std::isfinite(z) && z > 0.0f && z < 65.0f ? static_cast<uint16_t>(std::lround(z * 1000.0f)) : 0;
       }

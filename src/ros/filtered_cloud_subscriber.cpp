@@ -25,6 +25,8 @@ std::string tfFilterDropReason(tf2_ros::Buffer& buffer, const std::string& targe
   if (!frame.empty() && frame[0] == '/') frame.erase(0, 1);
   if (reason == why::EmptyFrameID || frame.empty()) return "empty frame_id";
   if (!buffer._frameExists(frame)) return "frame '" + frame + "' unknown to tf";
+  if (!buffer.canTransform(target_frame, frame, ros::Time(0)))
+    return "no " + target_frame + " -> " + frame + " in tf yet";
   const double behind = (now - header.stamp).toSec();
   if (reason == why::OutTheBack || behind > buffer.getCacheLength().toSec())
     return secondsText("stamped %.1f s in the past: older than the tf buffer", behind);

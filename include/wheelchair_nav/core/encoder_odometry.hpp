@@ -2,6 +2,7 @@
 // Encoder-only dead reckoning (paper section III-A) with the defensive checks a real
 // wheelchair's counters and a replayed bag need: wrap-around, glitches, time going back.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -19,6 +20,9 @@ struct EncoderOdometryConfig {
   /// s: a reading at most this much older than the last one arrived out of order and is
   /// ignored (the counters are cumulative: nothing is lost); older still, time jumped back.
   double max_reorder_s = 0.5;
+  /// m: one wheel's counter not moving a tick while the other wheel rolls this far is
+  /// reported (stuckWheel()): a stuck counter, or a turn about that wheel. 0: not checked.
+  double stuck_wheel_travel_m = 0.3;
   /// Empty when valid, else the name of the first bad parameter and why.
   std::string validate() const;
 };
@@ -54,6 +58,12 @@ class EncoderOdometry {
   double linearVelocity() const { return linear_velocity_; }
   double angularVelocity() const { return angular_velocity_; }
   bool initialized() const { return initialized_; }
+  /// "left" or "right" while that wheel's counter has stood still for stuck_wheel_travel_m
+  /// of the other wheel's travel, else "". The odometry integrates it regardless: the
+  /// encoders alone cannot tell a stuck counter from a turn about that wheel.
+  const char* stuckWheel() const;
+  /// The other wheel's travel [m] since the stuck wheel's counter last moved.
+  double stuckWheelTravel() const { return std::max(travel_while_left_static_, travel_while_right_static_); }
   double lastStamp() const { return last_t_; }
   const EncoderOdometryConfig& config() const { return config_; }
 
@@ -66,6 +76,7 @@ class EncoderOdometry {
   int64_t last_left_ = 0;
   int64_t last_right_ = 0;
   int rejections_in_row_ = 0;
+  double travel_while_left_static_ = 0.0, travel_while_right_static_ = 0.0;
   Pose2D pose_;
   Pose2D last_increment_;
   double last_dt_ = 0.0;

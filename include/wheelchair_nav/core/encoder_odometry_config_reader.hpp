@@ -15,6 +15,7 @@ EncoderOdometryConfig readEncoderOdometryConfig(const Params& p) {
   o.max_consecutive_rejections = p.get("max_consecutive_rejections", o.max_consecutive_rejections);
   o.wheel_noise_coeff = p.get("wheel_noise_coeff", o.wheel_noise_coeff);
   o.max_reorder_s = p.get("max_reorder", o.max_reorder_s);
+  o.stuck_wheel_travel_m = p.get("stuck_wheel_travel", o.stuck_wheel_travel_m);
   p.require(o.validate());
   return o;
 }

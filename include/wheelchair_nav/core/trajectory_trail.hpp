@@ -11,9 +11,11 @@
 namespace wheelchair_nav {
 
 struct TrajectoryTrailConfig {
-  double min_distance = 0.02;  // m moved before another pose is kept
-  double min_rotation = 0.05;  // rad turned before another pose is kept (turning in place)
-  size_t max_poses = 20000;    // oldest dropped beyond this
+  // A display trail of the last ~50 m: a long session must not grow it (nor its Path
+  // messages) without end.
+  double min_distance = 0.05;  // m moved before another pose is kept
+  double min_rotation = 0.1;   // rad turned before another pose is kept (turning in place)
+  size_t max_poses = 1000;     // oldest dropped beyond this
 
   /// Empty when valid, else "field: why".
   std::string validate() const;

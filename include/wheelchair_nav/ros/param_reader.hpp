@@ -42,16 +42,29 @@ class ParamReader {
   }
   /// A list of "name:topic" entries (e.g. the evaluator's estimates), split; a malformed entry
   /// fails naming the parameter.
-  std::vector<std::pair<std::string, std::string>> namedTopics(const std::string& param,
-                                                               const std::vector<std::string>& fallback) const {
+  struct NamedTopic {
+    std::string name, topic;
+    std::string frame;  ///< the optional third field (with_frame), else empty
+  };
+  /// A list of "name:topic" entries, or "name:topic[:frame]" with `with_frame`; every field
+  /// present must be non-empty.
+  std::vector<NamedTopic> namedTopics(const std::string& param, const std::vector<std::string>& fallback,
+                                      bool with_frame = false) const {
     std::vector<std::string> specs;
     nh_.param<std::vector<std::string>>(param, specs, fallback);
-    std::vector<std::pair<std::string, std::string>> out;
+    std::vector<NamedTopic> out;
     for (const std::string& spec : specs) {
-      const auto colon = spec.find(':');
-      if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
-        fail(param, "entries must be 'name:topic', got '" + spec + "'");
-      out.emplace_back(spec.substr(0, colon), spec.substr(colon + 1));
+      std::vector<std::string> fields(1);
+      for (char ch : spec) {
+        if (ch == ':') fields.emplace_back();
+        else fields.back().push_back(ch);
+      }
+      const bool sizes_ok = fields.size() == 2 || (with_frame && fields.size() == 3);
+      bool empty_field = false;
+      for (const std::string& f : fields) empty_field = empty_field || f.empty();
+      if (!sizes_ok || empty_field)
+        fail(param, std::string("entries must be 'name:topic") + (with_frame ? "[:frame]" : "") + "', got '" + spec + "'");
+      out.push_back({fields[0], fields[1], fields.size() == 3 ? fields[2] : std::string()});
     }
     return out;
   }
