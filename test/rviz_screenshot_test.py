@@ -62,11 +62,11 @@ class RvizScreenshotTest(ControllerWatchingTest, unittest.TestCase):
         with self.lock:
             self.truth = msg.pose.pose.position
 
-    def start_display(self):
+    def start_display(self, log_path):
         read_fd, write_fd = os.pipe()
-        xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
-                                pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                                start_new_session=True)
+        with open(log_path, "w") as log:
+            xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
+                                    pass_fds=(write_fd,), stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
         self.procs.append(xvfb)
         os.close(write_fd)
         with os.fdopen(read_fd) as f:
@@ -89,7 +89,7 @@ class RvizScreenshotTest(ControllerWatchingTest, unittest.TestCase):
     def test_screenshot_shows_the_paths_and_the_map(self):
         out = pathlib.Path(rospy.get_param("~screenshot"))
         out.parent.mkdir(parents=True, exist_ok=True)
-        display = self.start_display()
+        display = self.start_display(out.with_suffix(".xvfb.log"))
         env = dict(os.environ, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
         log = open(out.with_suffix(".rviz.log"), "w")
         self.procs.append(subprocess.Popen(["rosrun", "rviz", "rviz", "-d", rospy.get_param("~rviz_config")], env=env,
