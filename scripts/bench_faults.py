@@ -54,6 +54,7 @@ ROWS = {
 NOT_FAULTS = {"none", "encoder_wrap", "cpu_load"}
 REPORT_AFTER_S = 10.0  # reports counted until this long after the fault ends
 SIM_T0 = 1.0  # the simulator's clock starts at 1 s
+CLOCK_LAG_S = 0.1  # a reading stamped at the fault's start is handled before /clock (200 Hz) gets there
 
 
 def fault_window(name):
@@ -61,9 +62,9 @@ def fault_window(name):
     if name == "extrinsic_late":
         return SIM_T0, SIM_T0 + 10.0 + REPORT_AFTER_S
     if name in NOT_FAULTS:
-        return SIM_T0 + START, float("inf")
+        return SIM_T0 + START - CLOCK_LAG_S, float("inf")
     duration = 3.0 if name == "clock_pause" else (0.0 if name in ("encoder_jump", "clock_back") else LENGTH)
-    return SIM_T0 + START, SIM_T0 + START + duration + REPORT_AFTER_S
+    return SIM_T0 + START - CLOCK_LAG_S, SIM_T0 + START + duration + REPORT_AFTER_S
 
 
 def reports(bag_path, window):
