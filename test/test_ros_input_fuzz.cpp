@@ -120,7 +120,7 @@ TEST(CloudInput, ArbitraryCloudsAreRefusedOrReadSafely) {
     for (const Eigen::Vector3f& p : stridedFinitePoints(msg, stride, Eigen::Isometry3f::Identity()))
       ASSERT_TRUE(p.allFinite());
     pcl::PointCloud<pcl::PointXYZ> cloud;
-    pcl::fromROSMsg(msg, cloud);
+    cloudFromMsg(msg, cloud);
     EXPECT_EQ(cloud.size(), static_cast<size_t>(msg.width) * msg.height) << "case " << i;
   }
   // Both branches were exercised.

@@ -182,7 +182,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     const auto start = std::chrono::steady_clock::now();
 
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    pcl::fromROSMsg(*msg, *cloud);
+    cloudFromMsg(*msg, *cloud);
     // A camera that keeps sending its last frame would register as "no motion" with full
     // confidence, and the EKF would believe it (bench faults: 2.7 m off after 5 s frozen).
     // Real depth frames always differ by their noise: an identical frame is refused.

@@ -1,5 +1,6 @@
 #include "wheelchair_nav/ros/cloud_validation.hpp"
 
+#include <pcl_conversions/pcl_conversions.h>
 #include <sensor_msgs/PointField.h>
 
 #include <limits>
@@ -28,6 +29,15 @@ std::string cloudProblem(const sensor_msgs::PointCloud2& msg) {
   if (needed > std::numeric_limits<uint32_t>::max()) return "size overflows";
   if (msg.data.size() < needed) return "data is shorter than row_step * height";
   return "";
+}
+
+void cloudFromMsg(const sensor_msgs::PointCloud2& msg, pcl::PointCloud<pcl::PointXYZ>& out) {
+  if (static_cast<size_t>(msg.width) * msg.height == 0) {
+    out.clear();
+    pcl_conversions::toPCL(msg.header, out.header);
+    return;
+  }
+  pcl::fromROSMsg(msg, out);
 }
 
 }  // namespace wheelchair_nav
