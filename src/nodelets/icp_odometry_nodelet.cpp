@@ -283,9 +283,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
   /// "; clouds dropped: why" when the last drop came after the last registered cloud.
   std::string recentDrop() const {
     if (!clouds_) return "";
-    ros::Time when;
-    const std::string why = clouds_->lastDrop(&when);
-    return !why.empty() && when >= stats_.last_cloud ? "; clouds dropped: " + why : "";
+    return clouds_->dropNoteSince(stats_.last_cloud);
   }
 
   IcpOdometryNodeConfig config_;

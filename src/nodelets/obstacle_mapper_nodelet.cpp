@@ -149,10 +149,8 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     using diagnostic_msgs::DiagnosticStatus;
     if (stamp_.isZero()) s.summary(DiagnosticStatus::WARN, "no cloud inserted yet");
     else if (age > 1.0) {
-      ros::Time when;
-      const std::string why = clouds_->lastDrop(&when);
       s.summaryf(DiagnosticStatus::WARN, "no cloud inserted for %.1f s: the map is not updated%s", age,
-                 !why.empty() && when >= stamp_ ? ("; clouds dropped: " + why).c_str() : "");
+                 clouds_->dropNoteSince(stamp_).c_str());
     }
     else s.summary(DiagnosticStatus::OK, "mapping");
     s.add("clouds inserted", inserted_clouds_);

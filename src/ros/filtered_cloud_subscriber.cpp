@@ -72,9 +72,13 @@ size_t FilteredCloudSubscriber::dropped() const {
   return dropped_;
 }
 
-std::string FilteredCloudSubscriber::lastDrop(ros::Time* when) const {
+std::string FilteredCloudSubscriber::dropNoteSince(const ros::Time& since) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (when) *when = last_drop_time_;
+  return !last_drop_.empty() && last_drop_time_ >= since ? "; clouds dropped: " + last_drop_ : "";
+}
+
+std::string FilteredCloudSubscriber::lastDrop() const {
+  std::lock_guard<std::mutex> lock(mutex_);
   return last_drop_;
 }
 

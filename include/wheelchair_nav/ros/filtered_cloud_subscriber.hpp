@@ -37,8 +37,11 @@ class FilteredCloudSubscriber {
                           CloudCallback on_cloud, DropCallback on_drop);
 
   size_t dropped() const;
-  /// Why the last cloud was dropped ("" if none was) and its arrival time.
-  std::string lastDrop(ros::Time* when = nullptr) const;
+  /// Why the last cloud was dropped ("" if none was).
+  std::string lastDrop() const;
+  /// "; clouds dropped: why" when the last drop came at or after `since`, else "" (for a
+  /// diagnostics summary that says the input stopped).
+  std::string dropNoteSince(const ros::Time& since) const;
 
  private:
   void onRaw(const sensor_msgs::PointCloud2::ConstPtr& msg);
