@@ -1,6 +1,7 @@
 #include "wheelchair_nav/core/odometry_corrector.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace wheelchair_nav {
 
@@ -9,7 +10,30 @@ namespace {
 double intervalsOf(double t0, double t1, const IncrementEkfConfig& c) {
   return std::max(1.0, (t1 - t0) / c.covariance_interval_s);
 }
+/// The learned geometry replaces the one in use after this many more learned increments (it
+/// changes slowly; re-solving for every frame would buy nothing).
+constexpr size_t kRefreshEvery = 30;
 }  // namespace
+
+std::string EncoderModelConfig::validate() const {
+  std::string problem = odometry.validate();
+  if (!problem.empty()) return "odometry." + problem;
+  problem = learning.validate();
+  if (!problem.empty()) return "learning." + problem;
+  return "";
+}
+
+OdometryCorrector::OdometryCorrector(const IncrementEkfConfig& config, const EncoderModelConfig& model)
+    : ekf_(config), model_(model), model_in_use_(model.odometry) {
+  const std::string problem = model_.validate();
+  if (!problem.empty()) throw std::invalid_argument("EncoderModelConfig: " + problem);
+  if (model_.self_calibrate) calibration_.emplace(model_.learning, model_.odometry);
+}
+
+Vector6d OdometryCorrector::predicted(const Vector6d& encoder_increment) const {
+  if (!calibration_ || calibration_->observations() == 0) return encoder_increment;
+  return recalibrateIncrement(encoder_increment, model_.learning.nominal_wheelbase_m, model_.odometry, model_in_use_);
+}
 
 CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, const IcpMeasurement& icp,
                                           const OdometryLookup& odom) {
@@ -30,19 +54,38 @@ CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, c
   if (previous_stamp != fused_until_) {
     const std::optional<Eigen::Isometry3d> odom_gap = odom(fused_until_);
     if (odom_gap) {
-      accumulator_.add(ekf_.predict(incrementFromIsometry(odom_gap->inverse() * *odom_prev),
+      accumulator_.add(ekf_.predict(predicted(incrementFromIsometry(odom_gap->inverse() * *odom_prev)),
                                     intervalsOf(fused_until_, previous_stamp, ekf_.config())));
       step.bridged = true;
     }
   }
   step.encoder_increment = incrementFromIsometry(odom_prev->inverse() * *odom_curr);
-  step.fused = ekf_.fuse(step.encoder_increment, icp, intervalsOf(previous_stamp, stamp, ekf_.config()));
+  step.predicted_increment = predicted(step.encoder_increment);
+  step.fused = ekf_.fuse(step.predicted_increment, icp, intervalsOf(previous_stamp, stamp, ekf_.config()));
   accumulator_.add(step.fused);
+  if (calibration_) learn(step, stamp - previous_stamp, icp);
   fused_until_ = stamp;
   last_stamp_ = stamp;
   map_to_odom_ = accumulator_.mapToOdom(*odom_curr);
   step.placed = true;
   return step;
+}
+
+void OdometryCorrector::learn(CorrectionStep& step, double interval, const IcpMeasurement& icp) {
+  // Only what the filter took whole and without doubt: a registration constraining every
+  // direction, inside the gate (an inflated prediction means the encoders are suspect).
+  const FusionResult& f = step.fused;
+  if (!f.icp_used) step.learning.refusal = "ICP increment not used";
+  else if (f.constrained_directions < 6) step.learning.refusal = "degenerate view";
+  else if (f.encoders_suspect) step.learning.refusal = "encoders suspect";
+  else if (step.bridged || step.restarted) step.learning.refusal = "after a gap";
+  if (!step.learning.refusal.empty()) {
+    calibration_->interrupt();
+    return;
+  }
+  step.learning = calibration_->add(step.encoder_increment, icp.increment, interval);
+  if (step.learning.learned && calibration_->observations() % kRefreshEvery == 0 && calibration_->converged())
+    model_in_use_ = calibration_->estimate();
 }
 
 void OdometryCorrector::reset() {

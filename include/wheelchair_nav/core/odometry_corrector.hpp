@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 
+#include "wheelchair_nav/core/encoder_self_calibration.hpp"
 #include "wheelchair_nav/core/increment_ekf.hpp"
 #include "wheelchair_nav/core/pose_accumulator.hpp"
 
@@ -16,18 +17,31 @@ namespace wheelchair_nav {
 /// T_odom_base at time t [s], or nothing when the odometry does not cover t.
 using OdometryLookup = std::function<std::optional<Eigen::Isometry3d>(double t)>;
 
+/// The encoder model the prediction uses, and whether it learns (EncoderSelfCalibration).
+struct EncoderModelConfig {
+  /// The geometry the odometry integrates with (the chair profile's loaded calibration).
+  EncoderCalibration odometry;
+  /// Learn the chair's systematic errors from the accepted registrations and predict with them.
+  bool self_calibrate = false;
+  EncoderSelfCalibrationConfig learning;  ///< its nominal_wheelbase_m is the profile's wheelbase
+  /// "" when valid, else "name: why".
+  std::string validate() const;
+};
+
 struct CorrectionStep {
   bool placed = false;     ///< false: the odometry did not cover both stamps; nothing changed
   bool restarted = false;  ///< the stamp went back (a looping bag): started over
   bool bridged = false;    ///< a gap before previous_stamp was filled with the encoders
-  Vector6d encoder_increment = Vector6d::Zero();
+  Vector6d encoder_increment = Vector6d::Zero();    ///< as the odometry integrated it
+  Vector6d predicted_increment = Vector6d::Zero();  ///< on the learned geometry: the EKF's prediction
   FusionResult fused;
+  SelfCalibrationVerdict learning;  ///< refusal "" and learned false when not self-calibrating
 };
 
 class OdometryCorrector {
  public:
   /// Throws std::invalid_argument with config.validate()'s message.
-  explicit OdometryCorrector(const IncrementEkfConfig& config) : ekf_(config) {}
+  explicit OdometryCorrector(const IncrementEkfConfig& config, const EncoderModelConfig& model = EncoderModelConfig());
 
   /// One ICP increment from previous_stamp to stamp (base frame, in `icp`).
   CorrectionStep correct(double previous_stamp, double stamp, const IcpMeasurement& icp, const OdometryLookup& odom);
@@ -38,10 +52,22 @@ class OdometryCorrector {
   const Eigen::Isometry3d& pose() const { return accumulator_.pose(); }
   Matrix6d mapCovariance() const { return accumulator_.mapCovariance(); }
   bool initialised() const { return initialised_; }
+  /// Forgets the pose and the filter; what was learned of the chair is kept.
   void reset();
 
+  /// The geometry the prediction uses now (the odometry's until the learning converged).
+  const EncoderCalibration& encoderModel() const { return model_in_use_; }
+  /// The self-calibration, or nullptr when not learning.
+  const EncoderSelfCalibration* selfCalibration() const { return calibration_ ? &*calibration_ : nullptr; }
+
  private:
+  Vector6d predicted(const Vector6d& encoder_increment) const;
+  void learn(CorrectionStep& step, double interval, const IcpMeasurement& icp);
+
   IncrementEkf ekf_;
+  EncoderModelConfig model_;
+  EncoderCalibration model_in_use_;
+  std::optional<EncoderSelfCalibration> calibration_;
   PoseAccumulator accumulator_;
   Eigen::Isometry3d map_to_odom_ = Eigen::Isometry3d::Identity();
   bool initialised_ = false;

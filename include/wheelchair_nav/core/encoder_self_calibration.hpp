@@ -1,0 +1,110 @@
+#pragma once
+// Learns the chair's systematic encoder errors (EncoderCalibration: UMBmark types A and B)
+// online, without ground truth, from the ICP increments the EKF accepted as well conditioned.
+// Each increment gives the wheel travels the counters measured (t_l, t_r, in nominal-radius
+// metres) and what the chair really did, from ICP (arc length ds, turn dyaw). The arc model
+// with effective radii s_l, s_r and wheelbase s_b * b is
+//   dyaw = p t_r - q t_l,  p = s_r / (s_b b), q = s_l / (s_b b)      (linear in p, q)
+//   ds   = (s_r t_r + s_l t_l) / 2 = s_l (rho t_r + t_l) / 2,  rho = s_r / s_l = p / q
+// so two least-squares fits on running sums learn them: the turns fix p + q (the wheelbase),
+// straight driving p - q (the radius ratio), and the distances the scale. ICP's yaw is the
+// precise part: the radius ratio comes from it, not from the distances.
+#include <cstddef>
+#include <string>
+
+#include "wheelchair_nav/core/encoder_calibration.hpp"
+#include "wheelchair_nav/core/increment.hpp"
+
+namespace wheelchair_nav {
+
+struct EncoderSelfCalibrationConfig {
+  double nominal_wheelbase_m = 0.56;
+  /// Observations longer than this [s] (dropped frames, a gap) are not learned from.
+  double max_interval_s = 0.1;
+  /// Wheel speeds above this [m/s] are a glitch, not a motion.
+  double max_wheel_speed = 3.0;
+  /// The estimate is used (converged()) once the data hold this much turning (sum of the
+  /// nominal turn angles [rad]) ...
+  double min_turning_rad = 3.0;
+  /// ... and this much straight driving [m] ...
+  double min_straight_m = 3.0;
+  /// ... and the wheelbase scale's one-sigma uncertainty is below this.
+  double max_wheelbase_sigma = 0.01;
+  /// After convergence, a summed window whose yaw or distance residual exceeds this many
+  /// residual sigmas is an outlier (a slipping wheel, a stuck counter) and is not learned.
+  double outlier_sigmas = 5.0;
+  /// Floors of the windows' residual sigmas for that test [rad, m], so that a near-perfect
+  /// fit does not refuse everything.
+  double min_yaw_sigma_rad = 1e-3;
+  double min_distance_sigma_m = 3e-3;
+  /// Consecutive observations summed into one before the fits: ICP's per-frame errors against
+  /// a keyframe telescope (they cancel over a keyframe's frames), the sums' do much less.
+  int window_observations = 10;
+  /// "" when valid, else "name: why".
+  std::string validate() const;
+};
+
+/// Why an observation was not learned from ("" when it was taken into the window being
+/// summed; a window that turns out an outlier is dropped whole and counted in outliers()).
+struct SelfCalibrationVerdict {
+  bool learned = false;
+  std::string refusal;
+};
+
+class EncoderSelfCalibration {
+ public:
+  /// Throws std::invalid_argument with config.validate()'s message. `assumed`: the geometry the
+  /// encoder increments fed to add() were integrated with (the loaded calibration, or nominal).
+  explicit EncoderSelfCalibration(const EncoderSelfCalibrationConfig& config,
+                                  const EncoderCalibration& assumed = EncoderCalibration());
+
+  /// One accepted, well-conditioned increment over `interval_s`: the encoder increment (as
+  /// integrated with `assumed`) and ICP's (base frame). The caller has already checked the
+  /// registration (icp_used, every direction constrained, no inflated prediction).
+  SelfCalibrationVerdict add(const Vector6d& encoder_increment, const Vector6d& icp_increment, double interval_s);
+
+  /// The next observation does not follow the last one (one was not learned from): the
+  /// window summed so far is closed.
+  void interrupt() { commitWindow(); }
+
+  /// Enough turning, straight driving and a tight enough wheelbase estimate.
+  bool converged() const;
+  /// The current estimate with its sigmas: `assumed` until the fits are solvable.
+  EncoderCalibration estimate() const;
+  const EncoderCalibration& assumed() const { return assumed_; }
+
+  /// Observations in the fits, and in windows dropped as outliers.
+  size_t observations() const { return n_; }
+  size_t outliers() const { return outliers_; }
+  double turningRad() const { return turning_rad_; }
+  double straightM() const { return straight_m_; }
+  size_t windows() const { return windows_; }
+  /// RMS residuals of the two fits (yaw [rad], distance [m]) per summed window.
+  double yawResidualRms() const;
+  double distanceResidualRms() const;
+
+  /// Forgets the data (not the assumed geometry).
+  void clear();
+
+ private:
+  struct Fit {
+    double p = 0, q = 0, rho = 1, s_l = 1, s_r = 1;
+    bool valid = false;
+  };
+  Fit solve() const;
+  void commitWindow();
+
+  EncoderSelfCalibrationConfig config_;
+  EncoderCalibration assumed_;
+  size_t n_ = 0, outliers_ = 0, windows_ = 0;
+  // The window being summed: travels and ICP motion.
+  int pending_ = 0;
+  double pending_tl_ = 0, pending_tr_ = 0, pending_yaw_ = 0, pending_ds_ = 0;
+  double turning_rad_ = 0, straight_m_ = 0;
+  // Running sums: yaw fit on (t_r, -t_l), distance fit on (t_r, t_l).
+  double rr_ = 0, rl_ = 0, ll_ = 0;   // sum t_r^2, t_r t_l, t_l^2
+  double ry_ = 0, ly_ = 0, yy_ = 0;   // sum t_r dyaw, t_l dyaw, dyaw^2
+  double rs_ = 0, ls_ = 0, ss_ = 0;   // sum t_r ds, t_l ds, ds^2
+};
+
+}  // namespace wheelchair_nav

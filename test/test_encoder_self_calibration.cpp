@@ -1,0 +1,222 @@
+// EncoderSelfCalibration on synthetic square loops: a chair with known systematic errors, its
+// counters, and ICP increments whose error drifts from keyframe to keyframe as real ICP
+// odometry's does.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "wheelchair_nav/core/diff_drive_kinematics.hpp"
+#include "wheelchair_nav/core/encoder_self_calibration.hpp"
+
+using namespace wheelchair_nav;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kB = 0.56, kR = 0.17, kDt = 1.0 / 30.0;
+
+struct Observation {
+  Vector6d encoder, icp;
+};
+
+/// CCW square loops at 0.3 m/s and 0.5 rad/s: the counters (ticks per revolution), the nominal
+/// encoder increment and ICP's. ICP's error is a random walk per keyframe (every 0.15 m or 8 deg),
+/// so its per-frame errors telescope within a keyframe.
+class SyntheticChair {
+ public:
+  SyntheticChair(EncoderCalibration truth, int ticks, uint64_t seed) : truth_(truth), ticks_(ticks), rng_(seed) {}
+
+  std::vector<Observation> loops(int n, double side = 2.0) {
+    std::vector<Observation> out;
+    for (int loop = 0; loop < n; ++loop)
+      for (int leg = 0; leg < 4; ++leg) {
+        drive(side / 0.3, 0.3, 0.0, out);
+        drive((kPi / 2) / 0.5, 0.0, 0.5, out);
+      }
+    return out;
+  }
+  /// One straight line only.
+  std::vector<Observation> straight(double metres) {
+    std::vector<Observation> out;
+    drive(metres / 0.3, 0.3, 0.0, out);
+    return out;
+  }
+  /// Turning on the spot only.
+  std::vector<Observation> pivots(double radians) {
+    std::vector<Observation> out;
+    drive(radians / 0.5, 0.0, 0.5, out);
+    return out;
+  }
+
+ private:
+  void drive(double seconds, double v, double w, std::vector<Observation>& out) {
+    std::normal_distribution<double> n01(0.0, 1.0);
+    for (double t = 0; t < seconds; t += kDt) {
+      // The true wheel travels of the motion (v, w) on the true geometry.
+      const double b_true = truth_.wheelbase_scale * kB;
+      const double left_true = (v - 0.5 * w * b_true) * kDt, right_true = (v + 0.5 * w * b_true) * kDt;
+      left_angle_ += left_true / (truth_.left_radius_scale * kR);
+      right_angle_ += right_true / (truth_.right_radius_scale * kR);
+      const long left_ticks = std::lround(std::floor(left_angle_ / (2 * kPi) * ticks_));
+      const long right_ticks = std::lround(std::floor(right_angle_ / (2 * kPi) * ticks_));
+      const double tick_m = 2 * kPi * kR / ticks_;
+      const double tl = (left_ticks - last_left_) * tick_m, tr = (right_ticks - last_right_) * tick_m;
+      last_left_ = left_ticks;
+      last_right_ = right_ticks;
+      Observation o;
+      o.encoder = incrementFromPose2D(arcIncrement(tl, tr, kB));
+      // ICP: the true motion, with an error against the keyframe that is redrawn at each one.
+      const Pose2D true_motion = arcIncrement(left_true, right_true, b_true);
+      since_key_m_ += std::abs(true_motion.x);
+      since_key_rad_ += std::abs(true_motion.yaw);
+      Pose2D icp = true_motion;
+      const double yaw_error = 3e-4 * n01(rng_), x_error = 5e-4 * n01(rng_);
+      icp.yaw += yaw_error - last_yaw_error_;
+      icp.x += x_error - last_x_error_;
+      last_yaw_error_ = yaw_error;
+      last_x_error_ = x_error;
+      if (since_key_m_ > 0.15 || since_key_rad_ > 8 * kPi / 180) {  // a new keyframe: the error is kept
+        last_yaw_error_ = last_x_error_ = 0;
+        since_key_m_ = since_key_rad_ = 0;
+      }
+      o.icp = incrementFromPose2D(icp);
+      out.push_back(o);
+    }
+  }
+
+  EncoderCalibration truth_;
+  int ticks_;
+  std::mt19937_64 rng_;
+  double left_angle_ = 0, right_angle_ = 0;
+  long last_left_ = 0, last_right_ = 0;
+  double since_key_m_ = 0, since_key_rad_ = 0, last_yaw_error_ = 0, last_x_error_ = 0;
+};
+
+EncoderCalibration chair(double wheelbase, double left, double right) {
+  EncoderCalibration c;
+  c.wheelbase_scale = wheelbase;
+  c.left_radius_scale = left;
+  c.right_radius_scale = right;
+  return c;
+}
+
+void feed(EncoderSelfCalibration& calibration, const std::vector<Observation>& observations) {
+  for (const Observation& o : observations) calibration.add(o.encoder, o.icp, kDt);
+}
+
+}  // namespace
+
+TEST(EncoderSelfCalibration, LearnsBothChairsWithinTwoLoops) {
+  for (const EncoderCalibration& truth : {chair(1.088, 0.9998, 1.0002), chair(1.1144, 1.0002, 0.9998)}) {
+    for (uint64_t seed : {1, 2, 3}) {
+      SyntheticChair sim(truth, 2048, seed);
+      EncoderSelfCalibration calibration{EncoderSelfCalibrationConfig()};
+      feed(calibration, sim.loops(2));
+      ASSERT_TRUE(calibration.converged()) << "seed " << seed;
+      const EncoderCalibration learned = calibration.estimate();
+      EXPECT_NEAR(learned.wheelbase_scale / truth.wheelbase_scale, 1.0, 0.01) << "seed " << seed;
+      EXPECT_NEAR(learned.radiusRatio() / truth.radiusRatio(), 1.0, 5e-4) << "seed " << seed;
+      EXPECT_NEAR(learned.distanceScale(), truth.distanceScale(), 0.005) << "seed " << seed;
+      // The sigmas are reported and cover the error at 4 sigma.
+      EXPECT_GT(learned.wheelbase_scale_sigma, 0.0);
+      EXPECT_LT(std::abs(learned.wheelbase_scale - truth.wheelbase_scale), 4 * learned.wheelbase_scale_sigma + 1e-3);
+      EXPECT_GT(learned.radius_ratio_sigma, 0.0);
+    }
+  }
+}
+
+TEST(EncoderSelfCalibration, NominalUntilEnoughTurningAndStraightDriving) {
+  const EncoderCalibration truth = chair(1.088, 0.9998, 1.0002);
+  {
+    SyntheticChair sim(truth, 4096, 1);
+    EncoderSelfCalibration calibration{EncoderSelfCalibrationConfig()};
+    feed(calibration, sim.straight(10.0));  // no turn: the wheelbase is not observable
+    EXPECT_FALSE(calibration.converged());
+    EXPECT_TRUE(calibration.estimate().isNominal() || calibration.estimate().wheelbase_scale_sigma > 0.01);
+  }
+  {
+    SyntheticChair sim(truth, 4096, 1);
+    EncoderSelfCalibration calibration{EncoderSelfCalibrationConfig()};
+    feed(calibration, sim.pivots(20.0));  // no straight line: the radius ratio is not
+    EXPECT_FALSE(calibration.converged());
+  }
+}
+
+TEST(EncoderSelfCalibration, RefusesSlipAStuckCounterGapsAndGlitches) {
+  const EncoderCalibration truth = chair(1.088, 0.9998, 1.0002);
+  SyntheticChair sim(truth, 4096, 4);
+  EncoderSelfCalibration calibration{EncoderSelfCalibrationConfig()};
+  feed(calibration, sim.loops(2));
+  ASSERT_TRUE(calibration.converged());
+  const EncoderCalibration before = calibration.estimate();
+  const std::vector<Observation> more = sim.loops(1);
+
+  // A slipping wheel: the encoders say 1.5x what ICP (the floor) says, for a whole loop.
+  const size_t learned_before = calibration.observations();
+  for (const Observation& o : more) {
+    Vector6d slipping = o.encoder;
+    slipping[kIncX] *= 1.5;
+    slipping[kIncYaw] *= 1.5;
+    calibration.add(slipping, o.icp, kDt);
+  }
+  calibration.interrupt();
+  EXPECT_GT(calibration.outliers(), more.size() * 9 / 10);
+  EXPECT_LT(calibration.observations() - learned_before, more.size() / 10);
+  // A stuck right counter while driving straight.
+  const Vector6d stuck = incrementFromPose2D(arcIncrement(0.01, 0.0, kB));
+  const SelfCalibrationVerdict verdict = calibration.add(stuck, incrementFromPose2D(arcIncrement(0.01, 0.01, kB)), kDt);
+  EXPECT_FALSE(verdict.learned);
+  EXPECT_NE(verdict.refusal.find("stuck"), std::string::npos);
+  // A gap (dropped frames, a time jump) and an absurd wheel speed.
+  EXPECT_FALSE(calibration.add(more[0].encoder, more[0].icp, 2.0).learned);
+  EXPECT_FALSE(calibration.add(more[0].encoder, more[0].icp, -kDt).learned);
+  EXPECT_FALSE(calibration.add(incrementFromPose2D(Pose2D{1.0, 0, 0}), more[0].icp, kDt).learned);
+  Vector6d nan = more[0].encoder;
+  nan[kIncX] = std::nan("");
+  EXPECT_FALSE(calibration.add(nan, more[0].icp, kDt).learned);
+
+  const EncoderCalibration after = calibration.estimate();
+  EXPECT_NEAR(after.wheelbase_scale, before.wheelbase_scale, 0.002);
+  EXPECT_NEAR(after.radiusRatio(), before.radiusRatio(), 2e-4);
+}
+
+TEST(EncoderSelfCalibration, LearnsOnTopOfALoadedCalibration) {
+  // The odometry already integrates with an earlier (slightly wrong) estimate: what is learned
+  // is still the absolute geometry.
+  const EncoderCalibration truth = chair(1.088, 0.9998, 1.0002);
+  const EncoderCalibration loaded = chair(1.05, 1.0, 1.0);
+  SyntheticChair sim(truth, 4096, 5);
+  EncoderSelfCalibration calibration{EncoderSelfCalibrationConfig(), loaded};
+  for (const Observation& o : sim.loops(2))
+    calibration.add(recalibrateIncrement(o.encoder, kB, EncoderCalibration(), loaded), o.icp, kDt);
+  ASSERT_TRUE(calibration.converged());
+  EXPECT_NEAR(calibration.estimate().wheelbase_scale / truth.wheelbase_scale, 1.0, 0.01);
+  EXPECT_NEAR(calibration.estimate().radiusRatio() / truth.radiusRatio(), 1.0, 5e-4);
+}
+
+TEST(EncoderCalibration, RecalibrationRoundTripsAndValidates) {
+  const EncoderCalibration nominal, c = chair(1.1, 0.99, 1.01);
+  const Vector6d inc = incrementFromPose2D(arcIncrement(0.012, 0.02, kB));
+  const Vector6d there = recalibrateIncrement(inc, kB, nominal, c);
+  const Vector6d back = recalibrateIncrement(there, kB, c, nominal);
+  EXPECT_LT((back - inc).norm(), 1e-12);
+  // Re-integration is the arc of the effective geometry.
+  const Pose2D expected = arcIncrement(0.99 * 0.012, 1.01 * 0.02, 1.1 * kB);
+  EXPECT_NEAR(there[kIncX], expected.x, 1e-12);
+  EXPECT_NEAR(there[kIncY], expected.y, 1e-12);
+  EXPECT_NEAR(there[kIncYaw], expected.yaw, 1e-12);
+  EXPECT_EQ(nominal.validate(), "");
+  EXPECT_NE(chair(0.1, 1, 1).validate(), "");
+  EXPECT_NE(chair(1, std::nan(""), 1).validate(), "");
+  EXPECT_THROW(EncoderSelfCalibration(EncoderSelfCalibrationConfig(), chair(3, 1, 1)), std::invalid_argument);
+  EncoderSelfCalibrationConfig bad;
+  bad.window_observations = 0;
+  EXPECT_THROW(EncoderSelfCalibration{bad}, std::invalid_argument);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
