@@ -9,6 +9,9 @@ mahalanobis_gate: true
 gate_probability: 0.999
 degeneracy_threshold: 1.0e-2
 encoder_suspect_after: 4     # registrations in a row beyond the gate: the encoders are suspect, ICP corrects them (0: never)
+adaptive_noise: true         # covariance matching: the recent innovations set the level of W and V (per motion type)
+adaptive_window: 300         # registrations (about 10 s) the level is the median over
+adaptive_min_samples: 30
 covariance_interval: 0.0333333   # s the encoder covariances are for (one frame); longer increments scale them
 rotation_threshold_rad_per_m: 1.0
 min_rotation_rad: 1.0e-3
@@ -18,3 +21,15 @@ base_frame: base_link
 transform_tolerance: 0.1
 republish_period: 0.1
 fallback_after: 1.0         # s without a fused ICP increment: /diagnostics reports the encoders-only fallback
+# Self-calibration (EncoderSelfCalibration): the chair's wheelbase scale, radius ratio and
+# distance scale learned from the registrations the filter accepted whole; the prediction uses
+# them once converged. chair_file (the profile, from the launch file's `chair` arg) gives the
+# nominal wheelbase and the calibration the encoder odometry loaded; ~save_calibration (a
+# std_srvs/Trigger) and save_calibration_on_shutdown write the estimate into calibration_output
+# ("" : the chair profile itself).
+self_calibrate: true
+self_calibration_min_turning: 3.0          # rad of turning seen before the estimate is used
+self_calibration_min_straight: 3.0         # m of straight driving seen before it is used
+self_calibration_max_wheelbase_sigma: 0.01 # ... and the wheelbase scale known this well (1 sigma)
+save_calibration_on_shutdown: false
+calibration_output: ""

@@ -2,7 +2,7 @@
 # fused increment of the base frame between two registered clouds.
 Header header                          # stamp: the cloud's stamp; frame_id: the base frame
 time previous_stamp
-geometry_msgs/Transform encoder_increment
+geometry_msgs/Transform encoder_increment      # the prediction: the odometry's increment on the learned geometry (self-calibration)
 geometry_msgs/Transform icp_increment
 geometry_msgs/Transform fused_increment
 string motion                          # translation | rotation: which W and V were used

@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -235,6 +236,10 @@ std::string IncrementEkfConfig::validate() const {
   if (!(gate_probability > 0 && gate_probability < 1)) return "gate_probability: must be in (0, 1)";
   if (!(degeneracy_threshold >= 0 && degeneracy_threshold < 1)) return "degeneracy_threshold: must be in [0, 1)";
   if (encoder_suspect_after < 0) return "encoder_suspect_after: must be >= 0 (0 disables)";
+  if (adaptive_window < 1) return "adaptive_window: must be >= 1";
+  if (adaptive_min_samples < 1 || adaptive_min_samples > adaptive_window)
+    return "adaptive_min_samples: must be in [1, adaptive_window]";
+  if (!(std::isfinite(adaptive_max_scale) && adaptive_max_scale >= 1)) return "adaptive_max_scale: must be finite and >= 1";
   return "";
 }
 
@@ -322,6 +327,17 @@ std::string IncrementEkf::measurementCovariance(const IcpMeasurement& icp, Motio
   return "";
 }
 
+double IncrementEkf::noiseScale(MotionType motion) const {
+  const std::deque<double>& d2 = recent_d2_[motion == MotionType::kRotation ? 1 : 0];
+  if (!config_.adaptive_noise || d2.size() < static_cast<size_t>(config_.adaptive_min_samples)) return 1.0;
+  std::vector<double> sorted(d2.begin(), d2.end());
+  const size_t mid = sorted.size() / 2;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(mid), sorted.end());
+  // The median of chi-square(6) is 5.348: a consistent filter has scale 1.
+  const double scale = sorted[mid] / 5.348120627;
+  return std::clamp(scale, 1.0 / config_.adaptive_max_scale, config_.adaptive_max_scale);
+}
+
 FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
   if (!has_prediction_) throw std::logic_error("IncrementEkf::update: no prediction to update (call predict first)");
   has_prediction_ = false;
@@ -372,7 +388,7 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
 
   const Eigen::MatrixXd H = U.transpose();  // m x 6
   const Eigen::VectorXd innovation = H * incrementDifference(icp.increment, predicted_state_);
-  const Eigen::MatrixXd Vc = H * V * H.transpose();
+  Eigen::MatrixXd Vc = H * V * H.transpose();
   if (Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (Vc + Vc.transpose())).eigenvalues().minCoeff() <
       -1e-12 * Vc.cwiseAbs().maxCoeff())
     return rejected("measurement covariance not positive semi-definite");
@@ -383,8 +399,21 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
   Eigen::LLT<Eigen::MatrixXd> S_llt = innovationCovariance(1.0);
   if (S_llt.info() != Eigen::Success) return rejected("innovation covariance not positive definite");
 
-  r.mahalanobis2 = innovation.dot(S_llt.solve(innovation));
-  if (!std::isfinite(r.mahalanobis2)) return rejected("non-finite innovation");
+  const double raw_d2 = innovation.dot(S_llt.solve(innovation));
+  if (!std::isfinite(raw_d2)) return rejected("non-finite innovation");
+  // Covariance matching: the level of W and V from the recent innovations (this one included
+  // only after it is used, so that it is judged against the past).
+  const double scale = noiseScale(predicted_motion_);
+  if (config_.adaptive_noise && m == 6) {
+    std::deque<double>& d2 = recent_d2_[predicted_motion_ == MotionType::kRotation ? 1 : 0];
+    d2.push_back(raw_d2);
+    if (d2.size() > static_cast<size_t>(config_.adaptive_window)) d2.pop_front();
+  }
+  r.noise_scale = scale;
+  Vc *= scale;
+  const double prediction_scale = scale;
+  S_llt = innovationCovariance(prediction_scale);
+  r.mahalanobis2 = raw_d2 / scale;
   if (config_.mahalanobis_gate) {
     const double gate = chiSquareQuantile(config_.gate_probability, m);
     if (r.mahalanobis2 <= gate) {
@@ -398,14 +427,14 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
       // after another: the encoders are wrong. Fading factor d^2 / m: the expected d^2 is m.
       r.encoders_suspect = true;
       r.prediction_inflation = r.mahalanobis2 / m;
-      S_llt = innovationCovariance(r.prediction_inflation);
+      S_llt = innovationCovariance(prediction_scale * r.prediction_inflation);
       if (S_llt.info() != Eigen::Success) return rejected(why + "; inflated innovation covariance not positive definite");
     }
   }
 
   // Eq. 8. K = P^ H^T S^-1 = (S^-1 H P^)^T since P^ and S are symmetric; Joseph form of P so
   // that it stays symmetric positive semi-definite with any gain.
-  const Matrix6d P_hat = r.prediction_inflation * predicted_covariance_;
+  const Matrix6d P_hat = prediction_scale * r.prediction_inflation * predicted_covariance_;
   const Eigen::MatrixXd K = S_llt.solve(H * P_hat).transpose();  // 6 x m
   Vector6d fused = predicted_state_ + K * innovation;
   for (int i = kIncRoll; i <= kIncYaw; ++i) fused[i] = normalizeAngle(fused[i]);

@@ -15,11 +15,16 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <std_srvs/Trigger.h>
+
+#include <ctime>
+#include <fstream>
 #include <memory>
 #include <mutex>
 
 #include "wheelchair_nav/IcpIncrement.h"
 #include "wheelchair_nav/IncrementFusion.h"
+#include "wheelchair_nav/core/chair_profile.hpp"
 #include "wheelchair_nav/core/ekf_config_reader.hpp"
 #include "wheelchair_nav/core/odometry_corrector.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
@@ -37,6 +42,12 @@ struct EkfCorrectionNodeConfig {
   double transform_tolerance = 0.1;   // s map -> odom is post-dated by, as amcl does
   double republish_period = 0.1;      // s: map -> odom is re-sent this often without ICP
   double fallback_after = 1.0;        // s without a fused ICP increment: "encoders only" in /diagnostics
+  // The chair profile: its nominal wheelbase and the calibration the encoder odometry loaded
+  // from it; the self-calibration learns from there and saves into calibration_output.
+  std::string chair_file;
+  EncoderModelConfig encoder_model;
+  std::string calibration_output;     // "" : the chair profile itself
+  bool save_calibration_on_shutdown = false;
 };
 
 class EkfCorrectionNodelet : public nodelet::Nodelet {
@@ -44,7 +55,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     config_ = readConfigOrFail(getPrivateNodeHandle(), "ekf_correction", &readConfig);
-    corrector_ = std::make_unique<OdometryCorrector>(config_.ekf);
+    corrector_ = std::make_unique<OdometryCorrector>(config_.ekf, config_.encoder_model);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
@@ -60,6 +71,11 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     republish_timer_ = nh.createTimer(ros::Duration(config_.republish_period), &EkfCorrectionNodelet::onRepublish, this);
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("EKF correction", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    if (config_.encoder_model.self_calibrate) {
+      diagnostics_->add("Encoder self-calibration",
+                        [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnoseCalibration(s); });
+      save_service_ = getPrivateNodeHandle().advertiseService("save_calibration", &EkfCorrectionNodelet::onSave, this);
+    }
     NODELET_INFO("ekf_correction: %s -> %s from %s", config_.map_frame.c_str(), config_.odom_frame.c_str(),
                  config_.calibration_file.empty() ? "default covariances" : config_.calibration_file.c_str());
   }
@@ -75,7 +91,106 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     c.transform_tolerance = p.nonNegative("transform_tolerance", c.transform_tolerance);
     c.republish_period = p.positive("republish_period", c.republish_period);
     c.fallback_after = p.positive("fallback_after", c.fallback_after);
+    c.chair_file = p.get<std::string>("chair_file", "");
+    EncoderModelConfig& m = c.encoder_model;
+    if (!c.chair_file.empty()) {
+      try {
+        const ChairProfile chair = loadChairProfile(c.chair_file);
+        m.learning.nominal_wheelbase_m = chair.wheelbase_m;
+        if (chair.has_calibration) m.odometry = chair.calibration;
+      } catch (const std::exception& e) {
+        p.fail("chair_file", e.what());
+      }
+    }
+    m.self_calibrate = p.get("self_calibrate", m.self_calibrate);
+    m.learning.min_turning_rad = p.get("self_calibration_min_turning", m.learning.min_turning_rad);
+    m.learning.min_straight_m = p.get("self_calibration_min_straight", m.learning.min_straight_m);
+    m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
+    if (m.self_calibrate && c.chair_file.empty())
+      p.fail("chair_file", "self_calibrate needs the chair profile (its nominal wheelbase, and where to save)");
+    p.require(m.validate());
+    c.calibration_output = p.get<std::string>("calibration_output", "");
+    c.save_calibration_on_shutdown = p.get("save_calibration_on_shutdown", c.save_calibration_on_shutdown);
     return c;
+  }
+
+ public:
+  ~EkfCorrectionNodelet() override {
+    if (!corrector_ || !config_.save_calibration_on_shutdown) return;
+    std::string message;
+    saveCalibration(&message);
+    NODELET_INFO("ekf_correction: on shutdown: %s", message.c_str());
+  }
+
+ private:
+  /// Writes the learned calibration into the profile; false (and why) when there is none yet.
+  bool saveCalibration(std::string* message) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const EncoderSelfCalibration* learned = corrector_->selfCalibration();
+    if (!learned || !learned->converged()) {
+      *message = "no calibration saved: the self-calibration has not converged yet";
+      return false;
+    }
+    const std::string path = config_.calibration_output.empty() ? config_.chair_file : config_.calibration_output;
+    const EncoderCalibration c = learned->estimate();
+    char date[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(date, sizeof(date), "%Y-%m-%dT%H:%M:%S", std::gmtime(&now));
+    try {
+      if (path != config_.chair_file) {
+        // A new file: the profile's lines, then the calibration block.
+        std::ifstream in(config_.chair_file);
+        std::ofstream out(path);
+        out << in.rdbuf();
+        if (!out) throw std::runtime_error("cannot write '" + path + "'");
+      }
+      saveChairCalibration(path, c, {{"source", "ekf_correction self-calibration"}, {"date", date},
+                                     {"observations", std::to_string(learned->observations())},
+                                     {"outliers", std::to_string(learned->outliers())}});
+    } catch (const std::exception& e) {
+      *message = std::string("saving the calibration failed: ") + e.what();
+      return false;
+    }
+    *message = "calibration saved to " + path + ": " + describe(c);
+    return true;
+  }
+
+  static std::string describe(const EncoderCalibration& c) {
+    char text[256];
+    std::snprintf(text, sizeof(text), "wheelbase scale %.4f +- %.4f, radius ratio %.5f +- %.5f, distance scale %.4f +- %.4f",
+                  c.wheelbase_scale, c.wheelbase_scale_sigma, c.radiusRatio(), c.radius_ratio_sigma, c.distanceScale(),
+                  c.distance_scale_sigma);
+    return text;
+  }
+
+  bool onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    res.success = saveCalibration(&res.message);
+    if (res.success) NODELET_INFO("ekf_correction: %s", res.message.c_str());
+    else NODELET_WARN("ekf_correction: %s", res.message.c_str());
+    return true;
+  }
+
+  void diagnoseCalibration(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const EncoderSelfCalibration* learned = corrector_->selfCalibration();
+    using diagnostic_msgs::DiagnosticStatus;
+    const EncoderCalibration estimate = learned->estimate();
+    if (learned->converged()) s.summary(DiagnosticStatus::OK, "learned: " + describe(estimate));
+    else s.summary(DiagnosticStatus::OK, "learning (the loaded calibration is used until it converges)");
+    s.add("in use: wheelbase scale", corrector_->encoderModel().wheelbase_scale);
+    s.add("in use: radius ratio", corrector_->encoderModel().radiusRatio());
+    s.add("in use: distance scale", corrector_->encoderModel().distanceScale());
+    s.add("estimate: wheelbase scale", estimate.wheelbase_scale);
+    s.add("estimate: wheelbase scale sigma", estimate.wheelbase_scale_sigma);
+    s.add("estimate: radius ratio", estimate.radiusRatio());
+    s.add("estimate: radius ratio sigma", estimate.radius_ratio_sigma);
+    s.add("estimate: distance scale", estimate.distanceScale());
+    s.add("estimate: distance scale sigma", estimate.distance_scale_sigma);
+    s.add("observations learned", learned->observations());
+    s.add("observations refused as outliers", learned->outliers());
+    s.add("turning seen [rad]", learned->turningRad());
+    s.add("straight driving seen [m]", learned->straightM());
+    s.add("last refusal", stats_.last_learning_refusal);
   }
 
   std::optional<Eigen::Isometry3d> odomPose(const ros::Time& stamp) {
@@ -109,6 +224,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
       last_sent_stamp_ = ros::Time();
     }
     if (!step.placed) return;  // no odometry at its stamps (warned by odomPose); the next one will
+    if (!step.learning.refusal.empty()) stats_.last_learning_refusal = step.learning.refusal;
     const FusionResult& fused = step.fused;
     ++(fused.icp_used ? stats_.fused : stats_.rejected);
     if (fused.icp_used) stats_.last_fused = msg->header.stamp;
@@ -137,7 +253,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     auto out = boost::make_shared<IncrementFusion>();
     out->header = msg->header;
     out->previous_stamp = msg->previous_stamp;
-    out->encoder_increment = toTransformMsg(isometryFromIncrement(step.encoder_increment));
+    out->encoder_increment = toTransformMsg(isometryFromIncrement(step.predicted_increment));
     out->icp_increment = msg->increment;
     out->fused_increment = toTransformMsg(isometryFromIncrement(fused.increment));
     out->motion = motionTypeName(fused.motion);
@@ -248,7 +364,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   struct Stats {
     size_t fused = 0, rejected = 0, restarts = 0;
     ros::Time last_fused, last_increment;
-    std::string last_rejection;
+    std::string last_rejection, last_learning_refusal;
     size_t encoders_suspect = 0;
     ros::Time last_encoders_suspect;
     double last_mahalanobis2 = 0.0;
@@ -260,6 +376,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   ros::Publisher fusion_pub_, corrected_pub_;
   ros::Subscriber odom_sub_;
+  ros::ServiceServer save_service_;
   message_filters::Subscriber<IcpIncrement> increment_filter_sub_;
   std::unique_ptr<tf2_ros::MessageFilter<IcpIncrement>> increment_filter_;
   ros::Timer republish_timer_;

@@ -36,6 +36,9 @@ IncrementEkfConfig readIncrementEkfConfig(const Params& p, std::string* calibrat
   e.degeneracy_threshold = p.get("degeneracy_threshold", e.degeneracy_threshold);
   e.covariance_interval_s = p.get("covariance_interval", e.covariance_interval_s);
   e.encoder_suspect_after = p.get("encoder_suspect_after", e.encoder_suspect_after);
+  e.adaptive_noise = p.get("adaptive_noise", e.adaptive_noise);
+  e.adaptive_window = p.get("adaptive_window", e.adaptive_window);
+  e.adaptive_min_samples = p.get("adaptive_min_samples", e.adaptive_min_samples);
   e.motion_rule.rotation_threshold_rad_per_m = p.get("rotation_threshold_rad_per_m", e.motion_rule.rotation_threshold_rad_per_m);
   e.motion_rule.min_rotation_rad = p.get("min_rotation_rad", e.motion_rule.min_rotation_rad);
   p.require(e.validate());

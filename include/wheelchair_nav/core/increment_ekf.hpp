@@ -4,6 +4,7 @@
 // state is the increment itself, so "the previous state has no effect on the current one".
 // Added to the paper: gating of bad registrations (the encoder prediction then stands, the
 // paper's worst case) and fusing only the directions a degenerate scene constrains.
+#include <deque>
 #include <limits>
 #include <map>
 #include <string>
@@ -112,6 +113,15 @@ struct IncrementEkfConfig {
   /// the innovation consistent, and ICP corrects the encoders until an innovation meets the
   /// gate again. 0: never (every such registration is rejected, the paper's behaviour).
   int encoder_suspect_after = 4;
+  /// Covariance matching (Mehra): the calibrated W and V set the shape of the innovation
+  /// covariance S, the innovations its level. Per motion type, the median squared Mahalanobis
+  /// distance of the last adaptive_window full-rank registrations that passed the quality gates
+  /// (whatever the Mahalanobis gate said), over the chi-square(6) median, scales W and V alike:
+  /// the gain is unchanged, the gate and the reported covariances become consistent.
+  bool adaptive_noise = false;
+  int adaptive_window = 300;
+  int adaptive_min_samples = 30;  ///< fewer samples: scale 1
+  double adaptive_max_scale = 100.0;  ///< the scale stays within [1 / this, this]
 
   /// "" when valid, else "name: why".
   std::string validate() const;
@@ -144,6 +154,7 @@ struct FusionResult {
   bool encoders_suspect = false;
   double prediction_inflation = 1.0;
   int disagreements = 0;  ///< registrations in a row (this one included) beyond the Mahalanobis gate
+  double noise_scale = 1.0;  ///< the covariance-matching scale applied to W and V (adaptive_noise)
 };
 
 /// Upper-tail quantile of the chi-square distribution: x with P(X <= x) = probability, for
@@ -177,7 +188,11 @@ class IncrementEkf {
   const Matrix6d& covariance() const { return covariance_; }
   bool hasPrediction() const { return has_prediction_; }
 
-  /// Back to no estimate (zero state and covariance, no pending prediction, no disagreement).
+  /// The covariance-matching scale now in use for a motion type (1 without adaptive_noise).
+  double noiseScaleFor(MotionType motion) const { return noiseScale(motion); }
+
+  /// Back to no estimate (zero state and covariance, no pending prediction, no disagreement;
+  /// the adaptive scale's samples are kept: they describe the sensors, not the pose).
   void reset();
 
  private:
@@ -192,6 +207,9 @@ class IncrementEkf {
   Matrix6d predicted_covariance_ = Matrix6d::Zero();
   MotionType predicted_motion_ = MotionType::kTranslation;
   int disagreements_ = 0;
+  /// Raw squared Mahalanobis distances of recent full-rank registrations, per motion type.
+  std::deque<double> recent_d2_[2];
+  double noiseScale(MotionType motion) const;
 };
 
 }  // namespace wheelchair_nav
