@@ -31,7 +31,7 @@ OdometryCorrector::OdometryCorrector(const IncrementEkfConfig& config, const Enc
 }
 
 Vector6d OdometryCorrector::predicted(const Vector6d& encoder_increment) const {
-  if (!calibration_ || calibration_->observations() == 0) return encoder_increment;
+  if (!calibration_) return encoder_increment;
   return recalibrateIncrement(encoder_increment, model_.learning.nominal_wheelbase_m, model_.odometry, model_in_use_);
 }
 
