@@ -8,6 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "wheelchair_nav/core/triangle_mesh.hpp"
 #include "wheelchair_nav/core/world.hpp"
@@ -60,6 +62,15 @@ bool footprintIntersects(const Cylinder& cyl, const Rect& r) {
   const double nx = std::clamp(cyl.center.x(), r.x_min, r.x_max);
   const double ny = std::clamp(cyl.center.y(), r.y_min, r.y_max);
   return std::hypot(cyl.center.x() - nx, cyl.center.y() - ny) < cyl.radius;
+}
+
+/// The ground swept by the footprints (radius 0.45 m) of a CCW square loop of `side` from (0, 0)
+/// facing +x, inflated by `margin`: one rectangle per leg (it also covers the turns in place at
+/// the corners, as conservative as a rectangle around each leg's stadium).
+std::vector<Rect> loopFootprintRects(double side, double margin) {
+  const double r = 0.45 + margin;
+  return {{-r, side + r, -r, r}, {side - r, side + r, -r, side + r},
+          {-r, side + r, side - r, side + r}, {-r, r, -r, side + r}};
 }
 
 }  // namespace
@@ -235,6 +246,33 @@ TEST(ShippedWorlds, FootprintCheckDetectsIntrusions) {
   EXPECT_FALSE(footprintIntersects(Box{{3.15, 0.0, 0.5}, {0.4, 0.4, 1.0}, 0.0}, area));
   EXPECT_TRUE(footprintIntersects(Cylinder{{3.0, 3.0}, 0.0, 1.0, 0.2}, area));
   EXPECT_FALSE(footprintIntersects(Cylinder{{3.1, 3.1}, 0.0, 1.0, 0.2}, area));
+}
+
+TEST(ShippedWorlds, RobustnessMatrixWorldsKeepTheirLoopClear) {
+  // The worlds of `bench matrix` and the loop side it drives in each.
+  const std::pair<std::string, double> worlds[] = {{"sparse_room", 2.0}, {"corridor_loop", 4.0}, {"cluttered_room", 2.0}};
+  for (const auto& [name, side] : worlds) {
+    SCOPED_TRACE(name);
+    const World w = loadWorldYaml(kSourceDir + "/worlds/" + name + ".yaml");
+    EXPECT_EQ(w.name, name);
+    EXPECT_TRUE(w.start_pose.isZero());
+    EXPECT_GE(w.boxes.size(), 4u);  // at least the walls
+    for (const Rect& area : loopFootprintRects(side, 0.3)) {
+      for (size_t i = 0; i < w.boxes.size(); ++i)
+        EXPECT_FALSE(footprintIntersects(w.boxes[i], area))
+            << "box " << i << " at " << w.boxes[i].center.transpose() << " is within 0.3 m of the loop's footprints";
+      for (size_t i = 0; i < w.cylinders.size(); ++i)
+        EXPECT_FALSE(footprintIntersects(w.cylinders[i], area))
+            << "cylinder " << i << " at " << w.cylinders[i].center.transpose() << " is within 0.3 m of the loop's footprints";
+    }
+  }
+  // The corridor is tight: its walls and block are 0.55 m from the footprints, so a 0.6 m
+  // margin must find them (the check is not vacuous).
+  const World corridor = loadWorldYaml(kSourceDir + "/worlds/corridor_loop.yaml");
+  bool found = false;
+  for (const Rect& area : loopFootprintRects(4.0, 0.6))
+    for (const Box& b : corridor.boxes) found = found || footprintIntersects(b, area);
+  EXPECT_TRUE(found);
 }
 
 TEST(ShippedWorlds, EmptyWallHasOnlyWalls) {

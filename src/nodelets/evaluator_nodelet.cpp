@@ -49,6 +49,10 @@ struct EvaluatorConfig {
 struct PipelineStats {
   int frames_received = 0, frames_registered = 0, frames_rejected = 0, frames_fused = 0;
   std::vector<double> icp_ms;
+  // NIS per constrained direction of the fused increments (mahalanobis2 / constrained_directions):
+  // its sum and count over those with a finite mahalanobis2 (about 1 when the covariances fit).
+  double nis_per_dof_sum = 0.0;
+  int nis_count = 0;
 };
 
 class EvaluatorNodelet : public nodelet::Nodelet {
@@ -101,6 +105,10 @@ class EvaluatorNodelet : public nodelet::Nodelet {
       fusion_sub_ = nh.subscribe<IncrementFusion>(config_.fusion_topic, 50, [this](const IncrementFusion::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex_);
         ++(m->icp_used ? stats_.frames_fused : stats_.frames_rejected);
+        if (m->icp_used && std::isfinite(m->mahalanobis2) && m->constrained_directions > 0) {
+          stats_.nis_per_dof_sum += m->mahalanobis2 / m->constrained_directions;
+          ++stats_.nis_count;
+        }
       });
     finish_srv_ = getPrivateNodeHandle().advertiseService("finish", &EvaluatorNodelet::onFinish, this);
     NODELET_INFO("evaluator: %zu estimates against %s", recordings_.size(), config_.ground_truth_topic.c_str());
@@ -214,8 +222,22 @@ class EvaluatorNodelet : public nodelet::Nodelet {
       out << ",\n  \"icp\": {\"ms_p50\": " << ms(0.5) << ", \"ms_p95\": " << ms(0.95)
           << ", \"results\": " << stats_.icp_ms.size() << "}";
     }
-    if (!config_.fusion_topic.empty())
+    // Ratios without a denominator are null (JSON has no NaN).
+    if (!config_.cloud_topic.empty() && !config_.icp_increment_topic.empty()) {
+      out << ",\n  \"frames_ratio\": ";
+      if (stats_.frames_received > 0)
+        out << static_cast<double>(stats_.frames_registered) / stats_.frames_received;
+      else
+        out << "null";
+    }
+    if (!config_.fusion_topic.empty()) {
       out << ",\n  \"frames_rejected\": " << stats_.frames_rejected << ",\n  \"frames_fused\": " << stats_.frames_fused;
+      out << ",\n  \"nis_per_dof\": ";
+      if (stats_.nis_count > 0)
+        out << stats_.nis_per_dof_sum / stats_.nis_count;
+      else
+        out << "null";
+    }
     return out.str();
   }
 
