@@ -2,8 +2,10 @@
 """./wheelchair bench matrix: the robustness matrix (issue 12), online CCW square loops over
 worlds x chairs x seeds, one run after another.
 
-Each run is `bench square --mode online` (encoder control, ICP + EKF online) in one world with
-one true platform (the simulator's) and the matching chair profile (what the stack is told).
+Each run is `bench square --mode online --scheme fused` (ICP + EKF online, the controller on
+the ICP-updated pose, so that the chair really drives the loop: under encoder control it would
+drift 8-11 % into a corridor's walls) in one world with one true platform (the simulator's) and
+the matching chair profile (what the stack is told). --scheme encoder gives the paper's setup.
 Prints one row per cell (the median over its seeds), a "worst" and a "median" row, PASS/FAIL
 per cell and overall against issue 12's targets, and writes the JSON (default
 results/matrix.json) after every run, so that an interrupted matrix keeps what it has.
@@ -111,6 +113,8 @@ def print_table(cells, rows):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--results", default="results")
+    parser.add_argument("--scheme", choices=["fused", "encoder"], default="fused",
+                        help="the pose the controller closes on (default fused: the chair drives the loop)")
     parser.add_argument("--seeds", type=seeds_arg, default=seeds_arg("1-2"), help="e.g. 1-3 or 1,4 (default 1-2)")
     parser.add_argument("--loops", type=int, default=3)
     parser.add_argument("--worlds", type=names_arg(WORLDS), default=list(WORLDS))
@@ -145,7 +149,7 @@ def main():
         for seed in a.seeds:
             print(f"matrix: {world} x {chair}, seed {seed}, {a.loops} loop(s) of {side:g} m ...", flush=True)
             figures, run_dir = run_square(a.results, a.loops, seed, "ccw", world=ROOT / "worlds" / f"{world}.yaml",
-                                          platform=ROOT / "config" / CHAIRS[chair], plots=False, scheme="encoder",
+                                          platform=ROOT / "config" / CHAIRS[chair], plots=False, scheme=a.scheme,
                                           mode="online", launch_args=launch_args,
                                           tag=f"matrix/{world}_{chair}_seed{seed}_loops{a.loops}")
             run = ({"seed": seed, "failed": True, "log": str(run_dir / "roslaunch.log")} if figures is None

@@ -225,6 +225,11 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     }
     if (!step.placed) return;  // no odometry at its stamps (warned by odomPose); the next one will
     if (!step.learning.refusal.empty()) stats_.last_learning_refusal = step.learning.refusal;
+    if (corrector_->selfCalibration() && corrector_->encoderModel().wheelbase_scale != model_logged_.wheelbase_scale) {
+      model_logged_ = corrector_->encoderModel();
+      NODELET_INFO_THROTTLE(30.0, "ekf_correction: predicting with the learned encoder geometry: %s",
+                            describe(model_logged_).c_str());
+    }
     const FusionResult& fused = step.fused;
     ++(fused.icp_used ? stats_.fused : stats_.rejected);
     if (fused.icp_used) stats_.last_fused = msg->header.stamp;
@@ -369,7 +374,8 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     ros::Time last_encoders_suspect;
     double last_mahalanobis2 = 0.0;
   } stats_;
-  size_t reported_restarts_ = 0;  // stats_.restarts at the last diagnostics report
+  size_t reported_restarts_ = 0;
+  EncoderCalibration model_logged_;  // the learned geometry last logged  // stats_.restarts at the last diagnostics report
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
