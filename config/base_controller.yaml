@@ -1,8 +1,6 @@
-# Rotate-then-translate controller (paper IV-A), at the experiments' slow speeds.
-max_linear_velocity: 0.3
-max_angular_velocity: 0.5
-max_linear_acceleration: 0.3
-max_angular_acceleration: 0.8
+# Rotate-then-translate controller (paper IV-A). Its velocity and acceleration limits are the
+# chair's: the controller block of the chair profile (private parameter chair_file, launch arg
+# chair); dynamic_reconfigure tunes them live.
 min_linear_velocity: 0.03
 min_angular_velocity: 0.05
 rotation_gain: 1.5

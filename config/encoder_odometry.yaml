@@ -1,8 +1,7 @@
-# Encoder odometry: the nominal, uncalibrated geometry (the paper did not calibrate).
-wheel_radius: 0.17
-wheelbase: 0.56
-counter_bits: 32            # width of the hardware counters
-ticks_per_revolution: 0     # 0: take it from each WheelEncoders message
+# Encoder odometry. The chair facts (wheel_radius, wheelbase, ticks_per_revolution,
+# counter_bits, and the learned calibration) are in the chair profile, the private parameter
+# chair_file (config/chairs/<name>.yaml, launch arg chair); counter_bits may be overridden here
+# or by the launch arg counter_bits.
 max_wheel_speed: 3.0        # m/s; faster apparent wheel motion is a glitch
 max_consecutive_rejections: 5
 wheel_noise_coeff: 1.0e-4   # m; wheel travel variance per metre (covariance model)
@@ -15,7 +14,7 @@ publish_tf: true
 expected_rate: 100.0        # Hz of the readings, for /diagnostics (WARN outside half to double)
 # The readings: wheel_encoders (this package's WheelEncoders, tick counters) or joint_states
 # (sensor_msgs/JointState wheel positions in rad, e.g. from ros_control; then
-# ticks_per_revolution above must be set: the resolution the positions are quantised to).
+# the chair profile's ticks_per_revolution must be set: the resolution the positions are quantised to).
 input: wheel_encoders
 left_wheel_joint: left_wheel_joint
 right_wheel_joint: right_wheel_joint

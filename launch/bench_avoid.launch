@@ -7,7 +7,8 @@
   <arg name="scheme" default="fused"/>
   <arg name="seed" default="1"/>
   <arg name="world" default="$(find wheelchair_nav)/worlds/paper_avoidance.yaml"/>
-  <arg name="platform_file" default="$(find wheelchair_nav)/config/platform_paper.yaml"/>
+  <arg name="platform_file" default="$(find wheelchair_nav)/config/platform_paper.yaml" doc="the simulated truth (what the floor does)"/>
+  <arg name="chair" default="$(find wheelchair_nav)/config/chairs/paper.yaml" doc="the chair profile (config/chairs/NAME.yaml): what the software is told about the chair"/>
   <arg name="rate" default="1.0" doc="real-time factor (ICP online needs 1.0)"/>
   <arg name="goal_x" default="-2.5"/>
   <arg name="goal_y" default="2.5"/>
@@ -21,6 +22,7 @@
   <arg name="frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="platform_file" value="$(arg platform_file)"/>
@@ -28,6 +30,7 @@
     <arg name="rate" value="$(arg rate)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
   </include>
   <group if="$(eval scheme == 'fused')">
@@ -35,6 +38,7 @@
       <arg name="manager" value="$(arg manager)"/>
     </include>
     <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
+      <arg name="chair" value="$(arg chair)"/>
       <arg name="manager" value="$(arg manager)"/>
     </include>
   </group>
@@ -43,6 +47,7 @@
     <arg name="map_frame" value="$(arg frame)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/base_controller.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="pose_frame" value="$(arg frame)"/>
     <arg name="obstacle_points" value="obstacle_camera/depth/points"/>

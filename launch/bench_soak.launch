@@ -5,10 +5,12 @@
      script samples every process's memory, the ICP's rate and its latency. -->
 <launch>
   <arg name="loops" default="36" doc="about 50 s of sim time each"/>
+  <arg name="chair" default="$(find wheelchair_nav)/config/chairs/paper.yaml" doc="the chair profile (config/chairs/NAME.yaml): what the software is told about the chair"/>
   <arg name="seed" default="1"/>
   <arg name="rate" default="1.0"/>
   <arg name="use_nodelets" default="true" doc="false: every nodelet in a process of its own (memory per nodelet)"/>
   <include file="$(find wheelchair_nav)/launch/wheelchair_nav.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="world" value="$(find wheelchair_nav)/worlds/mocap_lab.yaml"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rate" value="$(arg rate)"/>

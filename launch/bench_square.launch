@@ -11,7 +11,8 @@
   <arg name="direction" default="ccw"/>
   <arg name="seed" default="1"/>
   <arg name="world" default="$(find wheelchair_nav)/worlds/mocap_lab.yaml"/>
-  <arg name="platform_file" default="$(find wheelchair_nav)/config/platform_paper.yaml"/>
+  <arg name="platform_file" default="$(find wheelchair_nav)/config/platform_paper.yaml" doc="the simulated truth (what the floor does)"/>
+  <arg name="chair" default="$(find wheelchair_nav)/config/chairs/paper.yaml" doc="the chair profile (config/chairs/NAME.yaml): what the software is told about the chair"/>
   <arg name="scheme" default="encoder"/>
   <arg name="fused" default="$(eval scheme == 'fused')"/>
   <arg name="mode" default="online"/>
@@ -34,6 +35,7 @@
   <arg name="pose_frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="platform_file" value="$(arg platform_file)"/>
@@ -49,6 +51,7 @@
     <arg name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="counter_bits" value="$(arg encoder_counter_bits)"/>
   </include>
@@ -60,11 +63,13 @@
       <arg name="target" value="$(arg icp_target)"/>
     </include>
     <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
+      <arg name="chair" value="$(arg chair)"/>
       <arg name="manager" value="$(arg manager)"/>
       <arg name="calibration" value="$(arg calibration)"/>
     </include>
   </group>
   <include file="$(find wheelchair_nav)/launch/base_controller.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="pose_frame" value="$(arg pose_frame)"/>
   </include>

@@ -13,6 +13,7 @@
   <arg name="evaluate" default="true" doc="compare with the bag's ground_truth"/>
   <arg name="output_dir" default=""/>
   <arg name="json" default=""/>
+  <arg name="chair" default="$(find wheelchair_nav)/config/chairs/paper.yaml" doc="the chair profile (config/chairs/NAME.yaml): what the software is told about the chair"/>
   <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_calibrated.yaml"/>
   <arg name="icp_calibrated" default="$(find wheelchair_nav)/config/icp_calibrated.yaml"/>
   <arg name="manager" default="wheelchair_nav_manager"/>
@@ -28,6 +29,7 @@
     <arg name="manager" value="$(arg manager)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/icp_odometry.launch">
@@ -35,6 +37,7 @@
     <arg name="calibrated" value="$(arg icp_calibrated)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="calibration" value="$(arg calibration)"/>
   </include>

@@ -9,6 +9,7 @@
   <arg name="world" default="$(find wheelchair_nav)/worlds/mocap_lab.yaml" doc="world YAML file"/>
   <arg name="platform" default="paper" doc="platform profile name: config/platform_NAME.yaml"/>
   <arg name="platform_file" default="$(find wheelchair_nav)/config/platform_$(arg platform).yaml"/>
+  <arg name="chair" default="$(find wheelchair_nav)/config/chairs/paper.yaml" doc="the chair profile (config/chairs/NAME.yaml): what the software is told: its Kinect mounts are published on tf_static (the platform file is the truth, rendered)"/>
   <arg name="seed" default="1"/>
   <arg name="rate" default="1.0" doc="real-time factor; 0 runs as fast as possible"/>
   <arg name="cameras" default="true" doc="render the two Kinects (and make clouds)"/>
@@ -27,6 +28,7 @@
 
   <node pkg="nodelet" type="nodelet" name="simulator" args="$(eval ('load wheelchair_nav/simulator ' + manager) if use_nodelets else 'standalone wheelchair_nav/simulator')" output="screen">
     <param name="platform_file" value="$(arg platform_file)"/>
+    <param name="chair_file" value="$(arg chair)"/>
     <param name="world_file" value="$(arg world)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="rate" value="$(arg rate)"/>

@@ -10,7 +10,8 @@
   <arg name="record" default="false" doc="record a compact bag (launch/record.launch) to bag:="/>
   <arg name="bag" default="/tmp/wheelchair_nav.bag"/>
   <arg name="world" default="$(find wheelchair_nav)/worlds/paper_avoidance.yaml"/>
-  <arg name="platform" default="paper"/>
+  <arg name="platform" default="paper" doc="with sim: the simulated truth, config/platform_NAME.yaml"/>
+  <arg name="chair" default="$(find wheelchair_nav)/config/chairs/paper.yaml" doc="the chair profile (config/chairs/NAME.yaml): what the software is told about the chair"/>
   <arg name="seed" default="1"/>
   <arg name="rate" default="1.0"/>
   <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_calibrated.yaml"/>
@@ -26,6 +27,7 @@
   <arg name="frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
   <include if="$(arg sim)" file="$(find wheelchair_nav)/launch/sim.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="world" value="$(arg world)"/>
@@ -40,6 +42,7 @@
   </include>
 
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
   </include>
@@ -55,6 +58,7 @@
     <arg name="calibrated" value="$(arg icp_calibrated)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="calibration" value="$(arg calibration)"/>
@@ -65,12 +69,14 @@
     <arg name="map_frame" value="$(arg frame)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/base_controller.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="pose_frame" value="$(arg frame)"/>
     <arg name="obstacle_points" value="$(eval 'obstacle_camera/depth/points' if obstacle_stop else '')"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/rviz.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="rviz" value="$(arg rviz)"/>

@@ -16,12 +16,14 @@ import wheelchair_bench as wb  # noqa: E402
 
 def run_square(results, loops, seed, direction, world=None, platform=None, rate=None, json_path=None, tag=None,
                plots=True, scheme="encoder", mode=None, calibration=None, calibrate_to=None, record=None,
-               launch_args=None):
+               launch_args=None, chair=None):
     """Runs one experiment; returns (figures dict or None, run directory).
 
     mode None: encoder odometry only. mode online|offline: the ICP odometry and the EKF run
     too and the ICP-updated estimate is evaluated ("fused"); scheme picks the controller's pose.
     launch_args: more bench_square.launch arguments (bench faults: faults, encoder_counter_bits).
+    platform: the simulated truth (config/platform_*.yaml); chair: the chair profile the
+    software is told (config/chairs/*.yaml; default the launch file's, the paper chair).
     """
     fused = mode is not None or scheme == "fused"
     mode = mode or "online"
@@ -47,6 +49,8 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
         args["world"] = pathlib.Path(world).resolve()
     if platform:
         args["platform_file"] = pathlib.Path(platform).resolve()
+    if chair:
+        args["chair"] = pathlib.Path(chair).resolve()
     args.update(launch_args or {})
     # Sim time per loop is about 50 s; allow generously for a loaded machine.
     # Offline runs in lockstep at about half real time on 2 cores.
@@ -83,7 +87,8 @@ def main():
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--direction", choices=["cw", "ccw"], default="ccw")
     parser.add_argument("--world", help="world YAML file (default worlds/mocap_lab.yaml)")
-    parser.add_argument("--platform", help="platform YAML file (default config/platform_paper.yaml)")
+    parser.add_argument("--platform", help="the simulated truth: platform YAML file (default config/platform_paper.yaml)")
+    parser.add_argument("--chair", help="the chair profile the software is told (default config/chairs/paper.yaml)")
     parser.add_argument("--rate", type=float, help="real-time factor (default: 5 encoder-only, 1 online, 3 offline)")
     parser.add_argument("--scheme", choices=["encoder", "fused"], default="encoder",
                         help="pose the controller closes on: odom (encoder) or map (ICP-updated)")
@@ -98,7 +103,7 @@ def main():
     json_path = a.json or str(pathlib.Path(a.results) / "square.json")
     figures, run_dir = run_square(a.results, a.loops, a.seed, a.direction, a.world, a.platform, a.rate, json_path,
                                   scheme=a.scheme, mode=a.mode, calibration=a.calibration, calibrate_to=a.calibrate_to,
-                                  record=a.record)
+                                  record=a.record, chair=a.chair)
     if figures is None:
         return 1
     e = figures["encoder"]

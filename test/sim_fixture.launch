@@ -4,6 +4,7 @@
   <arg name="rate" default="5"/>
   <arg name="seed" default="4"/>
   <arg name="platform" default="paper"/>
+  <arg name="chair" default="$(find wheelchair_nav)/config/chairs/paper.yaml" doc="the chair profile (config/chairs/NAME.yaml): what the software is told about the chair"/>
   <arg name="cameras" default="false"/>
   <arg name="encoder_counter_bits" default="32"/>
   <arg name="encoder_initial_ticks" default="0"/>
@@ -15,6 +16,7 @@
   <arg name="obstacle_points" default="" doc="the controller's obstacle stop on this cloud (needs cameras)"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="rate" value="$(arg rate)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="platform" value="$(arg platform)"/>
@@ -25,14 +27,18 @@
     <arg name="glitch_time" value="$(arg glitch_time)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
+    <arg name="chair" value="$(arg chair)"/>
     <arg name="counter_bits" value="$(arg encoder_counter_bits)"/>
   </include>
   <group if="$(arg fused)">
     <include file="$(find wheelchair_nav)/launch/icp_odometry.launch"/>
-    <include file="$(find wheelchair_nav)/launch/ekf_correction.launch"/>
+    <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
+      <arg name="chair" value="$(arg chair)"/>
+    </include>
   </group>
   <group if="$(arg with_controller)">
     <include file="$(find wheelchair_nav)/launch/base_controller.launch">
+      <arg name="chair" value="$(arg chair)"/>
       <arg name="pose_frame" value="$(arg pose_frame)"/>
       <arg name="obstacle_points" value="$(arg obstacle_points)"/>
     </include>

@@ -19,6 +19,8 @@ std::string EncoderOdometryConfig::validate() const {
   else if (!(max_reorder_s >= 0.0 && std::isfinite(max_reorder_s))) why << "max_reorder must be >= 0 s, got " << max_reorder_s;
   else if (!(stuck_wheel_travel_m >= 0.0 && std::isfinite(stuck_wheel_travel_m)))
     why << "stuck_wheel_travel must be >= 0 m, got " << stuck_wheel_travel_m;
+  else if (const std::string problem = calibration.validate(); !problem.empty())
+    why << "calibration." << problem;
   return why.str();
 }
 
@@ -69,9 +71,12 @@ EncoderUpdate EncoderOdometry::update(double t, int64_t left_ticks, int64_t righ
   if (t == last_t_) return EncoderUpdate::kDuplicateStamp;
 
   const double dt = t - last_t_;
-  const double metres_per_tick = 2.0 * M_PI * config_.wheel_radius_m / ticks_per_revolution;
-  const double left_m = tickDelta(last_left_, left_ticks, config_.counter_bits) * metres_per_tick;
-  const double right_m = tickDelta(last_right_, right_ticks, config_.counter_bits) * metres_per_tick;
+  // Each wheel on its effective radius (the nominal one without a calibration).
+  const double left_metres_per_tick = 2.0 * M_PI * config_.leftRadius() / ticks_per_revolution;
+  const double right_metres_per_tick = 2.0 * M_PI * config_.rightRadius() / ticks_per_revolution;
+  const double metres_per_tick = std::max(left_metres_per_tick, right_metres_per_tick);
+  const double left_m = tickDelta(last_left_, left_ticks, config_.counter_bits) * left_metres_per_tick;
+  const double right_m = tickDelta(last_right_, right_ticks, config_.counter_bits) * right_metres_per_tick;
 
   // A wheelchair's wheel cannot cover more than max_wheel_speed * dt (plus one tick of
   // quantisation); anything beyond is a corrupted reading, not motion.
@@ -91,9 +96,10 @@ EncoderUpdate EncoderOdometry::update(double t, int64_t left_ticks, int64_t righ
   travel_while_right_static_ = right_m == 0.0 ? travel_while_right_static_ + std::abs(left_m) : 0.0;
 
   propagateCovariance(left_m, right_m);
-  last_increment_ = arcIncrement(left_m, right_m, config_.wheelbase_m);
+  const double wheelbase = config_.effectiveWheelbase();
+  last_increment_ = arcIncrement(left_m, right_m, wheelbase);
   pose_ = pose_ * last_increment_;
-  const BaseDisplacement disp = wheelToBase(left_m, right_m, config_.wheelbase_m);
+  const BaseDisplacement disp = wheelToBase(left_m, right_m, wheelbase);
   linear_velocity_ = disp.distance_m / dt;
   angular_velocity_ = disp.rotation_rad / dt;
   last_dt_ = dt;
@@ -113,7 +119,7 @@ const char* EncoderOdometry::stuckWheel() const {
 void EncoderOdometry::propagateCovariance(double left_m, double right_m) {
   // First-order propagation of independent wheel-travel noise (variance grows with the
   // distance each wheel rolls) through the midpoint form of the arc model.
-  const double b = config_.wheelbase_m;
+  const double b = config_.effectiveWheelbase();
   const double ds = 0.5 * (left_m + right_m);
   const double dth = (right_m - left_m) / b;
   const double heading = pose_.yaw + 0.5 * dth;

@@ -28,6 +28,7 @@
 
 #include "wheelchair_nav/BaseControllerConfig.h"
 #include "wheelchair_nav/ControllerState.h"
+#include "wheelchair_nav/core/chair_profile.hpp"
 #include "wheelchair_nav/core/obstacle_stop.hpp"
 #include "wheelchair_nav/core/rotate_translate_controller.hpp"
 #include "wheelchair_nav/ros/cloud_points.hpp"
@@ -40,6 +41,8 @@
 namespace wheelchair_nav {
 
 struct BaseControllerNodeConfig {
+  std::string chair_file;
+  std::string chair_name;
   RotateTranslateConfig control;
   std::string pose_frame = "odom";
   std::string base_frame = "base_link";
@@ -58,6 +61,17 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     config_ = readConfigOrFail(getPrivateNodeHandle(), "base_controller", &readConfig);
+    // dynamic_reconfigure starts from the private parameters of the same names: they get the
+    // chair profile's limits, else its defaults would replace them at the first callback.
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    pnh.setParam("max_linear_velocity", config_.control.max_linear_velocity);
+    pnh.setParam("max_angular_velocity", config_.control.max_angular_velocity);
+    pnh.setParam("max_linear_acceleration", config_.control.max_linear_acceleration);
+    pnh.setParam("max_angular_acceleration", config_.control.max_angular_acceleration);
+    NODELET_INFO("base_controller: chair '%s' (%s): limits %.2f m/s, %.2f rad/s, %.2f m/s^2, %.2f rad/s^2",
+                 config_.chair_name.c_str(), config_.chair_file.c_str(), config_.control.max_linear_velocity,
+                 config_.control.max_angular_velocity, config_.control.max_linear_acceleration,
+                 config_.control.max_angular_acceleration);
     controller_ = std::make_unique<RotateTranslateController>(config_.control);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
@@ -85,10 +99,23 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   static BaseControllerNodeConfig readConfig(const ParamReader& p) {
     BaseControllerNodeConfig c;
     RotateTranslateConfig& k = c.control;
-    k.max_linear_velocity = p.get("max_linear_velocity", k.max_linear_velocity);
-    k.max_angular_velocity = p.get("max_angular_velocity", k.max_angular_velocity);
-    k.max_linear_acceleration = p.get("max_linear_acceleration", k.max_linear_acceleration);
-    k.max_angular_acceleration = p.get("max_angular_acceleration", k.max_angular_acceleration);
+    // The limits are the chair's: its profile's controller block (live tuning: dynamic_reconfigure).
+    c.chair_file = p.nonEmpty("chair_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/chairs/paper.yaml");
+    const ChairProfile chair = loadChairProfile(c.chair_file);
+    c.chair_name = chair.name;
+    k.max_linear_velocity = chair.controller.max_linear_velocity;
+    k.max_angular_velocity = chair.controller.max_angular_velocity;
+    k.max_linear_acceleration = chair.controller.max_linear_acceleration;
+    k.max_angular_acceleration = chair.controller.max_angular_acceleration;
+    for (const auto& [name, value] : {std::pair<const char*, double>{"max_linear_velocity", k.max_linear_velocity},
+                                      {"max_angular_velocity", k.max_angular_velocity},
+                                      {"max_linear_acceleration", k.max_linear_acceleration},
+                                      {"max_angular_acceleration", k.max_angular_acceleration}}) {
+      double given = value;
+      if (p.handle().getParam(name, given) && given != value)
+        ROS_WARN("base_controller: parameter '%s' = %g ignored at start-up: the limit is the chair profile's (%g, "
+                 "%s)", p.handle().resolveName(name).c_str(), given, value, c.chair_file.c_str());
+    }
     k.min_linear_velocity = p.get("min_linear_velocity", k.min_linear_velocity);
     k.min_angular_velocity = p.get("min_angular_velocity", k.min_angular_velocity);
     k.rotation_gain = p.get("rotation_gain", k.rotation_gain);

@@ -18,6 +18,7 @@
 #include <mutex>
 
 #include "wheelchair_nav/WheelEncoders.h"
+#include "wheelchair_nav/core/chair_profile.hpp"
 #include "wheelchair_nav/core/encoder_odometry_config_reader.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
@@ -25,6 +26,8 @@
 namespace wheelchair_nav {
 
 struct EncoderOdometryNodeConfig {
+  std::string chair_file;
+  ChairProfile chair;
   EncoderOdometryConfig odometry;
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
@@ -52,21 +55,30 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     else
       encoder_sub_ = nh.subscribe("wheel_encoders", 100, &EncoderOdometryNodelet::onEncoders, this);
     stall_timer_ = nh.createTimer(ros::Duration(config_.stall_timeout), &EncoderOdometryNodelet::checkStall, this);
-    NODELET_INFO("encoder_odometry: wheel radius %.4f m, wheelbase %.4f m, %d-bit counters, %s -> %s",
+    NODELET_INFO("encoder_odometry: chair '%s' (%s): wheel radius %.4f m, wheelbase %.4f m, %d-bit counters, "
+                 "ticks per revolution %s, %s -> %s", config_.chair.name.c_str(), config_.chair_file.c_str(),
                  config_.odometry.wheel_radius_m, config_.odometry.wheelbase_m, config_.odometry.counter_bits,
+                 config_.ticks_per_revolution > 0 ? std::to_string(config_.ticks_per_revolution).c_str() : "from each message",
                  config_.odom_frame.c_str(), config_.base_frame.c_str());
+    NODELET_INFO("encoder_odometry: calibration %s", config_.chair.calibrationSummary().c_str());
   }
 
   static EncoderOdometryNodeConfig readConfig(const ParamReader& p) {
     EncoderOdometryNodeConfig c;
-    c.odometry = readEncoderOdometryConfig(p);
+    // The chair facts live in one place, the chair profile; counter_bits may be overridden
+    // (bench faults injects a 16-bit counter wrap with it).
+    c.chair_file = p.nonEmpty("chair_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/chairs/paper.yaml");
+    for (const char* moved : {"wheel_radius", "wheelbase", "ticks_per_revolution"})
+      if (p.handle().hasParam(moved))
+        p.fail(moved, "is a chair fact: set it in the chair profile (chair_file '" + c.chair_file + "'), not here");
+    c.chair = loadChairProfile(c.chair_file);
+    c.odometry = readEncoderOdometryConfig(p, encoderOdometryConfigFromChair(c.chair));
     c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
     c.base_frame = p.nonEmpty("base_frame", c.base_frame);
     ParamReader::requireUniqueFrames({{"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
     c.publish_tf = p.get("publish_tf", c.publish_tf);
     c.stall_timeout = p.positive("stall_timeout", c.stall_timeout);
-    c.ticks_per_revolution = p.get("ticks_per_revolution", 0);
-    if (c.ticks_per_revolution < 0) p.fail("ticks_per_revolution", "must be >= 0 (0: from the message)");
+    c.ticks_per_revolution = c.chair.ticks_per_revolution;
     c.expected_rate = p.positive("expected_rate", c.expected_rate);
     const std::string input = p.get<std::string>("input", "wheel_encoders");
     if (input != "wheel_encoders" && input != "joint_states")
@@ -75,11 +87,17 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     c.left_wheel_joint = p.nonEmpty("left_wheel_joint", c.left_wheel_joint);
     c.right_wheel_joint = p.nonEmpty("right_wheel_joint", c.right_wheel_joint);
     if (c.joint_states && c.ticks_per_revolution == 0)
-      p.fail("ticks_per_revolution", "must be > 0 with input: joint_states (the resolution to quantise to)");
+      p.fail("input", "joint_states needs the chair profile's ticks_per_revolution > 0 (the resolution to quantise to; "
+                      "chair_file '" + c.chair_file + "')");
     return c;
   }
 
   void onEncoders(const WheelEncoders::ConstPtr& msg) {
+    if (config_.ticks_per_revolution > 0 && msg->ticks_per_revolution != 0 &&
+        msg->ticks_per_revolution != static_cast<uint32_t>(config_.ticks_per_revolution))
+      NODELET_WARN_ONCE("encoder_odometry: the readings say %u ticks per revolution, the chair profile %d: using the "
+                        "profile's (set it to 0 to take each message's)", msg->ticks_per_revolution,
+                        config_.ticks_per_revolution);
     const uint32_t tpr = config_.ticks_per_revolution > 0 ? config_.ticks_per_revolution : msg->ticks_per_revolution;
     if (tpr == 0) {
       NODELET_ERROR_THROTTLE(5.0, "encoder_odometry: ticks_per_revolution is 0 in the message and not set as a parameter; ignoring readings");

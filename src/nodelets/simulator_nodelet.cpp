@@ -30,6 +30,7 @@
 #include <thread>
 
 #include "wheelchair_nav/WheelEncoders.h"
+#include "wheelchair_nav/core/chair_profile.hpp"
 #include "wheelchair_nav/core/fault_schedule.hpp"
 #include "wheelchair_nav/core/simulated_kinect.hpp"
 #include "wheelchair_nav/core/simulated_wheelchair.hpp"
@@ -63,7 +64,12 @@ struct SimulatorConfig {
   // that rviz draws the truth with the estimates. Empty: not published.
   std::string map_frame = "map";
   std::string platform_file;
-  PlatformModel platform;
+  PlatformModel platform;  // the truth: what the floor does and where the Kinects really are
+  // The chair profile: what the chair's software is told. Its Kinect mounts are the extrinsics
+  // published on tf_static (what a URDF on a real chair would give); they may differ from the
+  // platform's, with which the Kinects are rendered.
+  std::string chair_file;
+  ChairProfile chair;
   // Lockstep: after each camera frame, wait (up to lockstep_timeout wall seconds) until every
   // topic in lockstep_topics has published a message stamped at or after that frame, so that an
   // offline run processes every frame however slow its consumers are.
@@ -129,7 +135,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
                                                       ++camera_seed);
         ch.image_pub = nh.advertise<sensor_msgs::Image>(mount.name + "/depth/image_raw", 2);
         ch.info_pub = nh.advertise<sensor_msgs::CameraInfo>(mount.name + "/depth/camera_info", 2);
-        static_transforms.push_back(toTransform(mount.T_base_link, config_.base_frame, mount.name + "_link", ros::Time(0)));
+        const CameraMount* told = config_.chair.camera(mount.name);  // present: readConfig checked
+        static_transforms.push_back(toTransform(told->T_base_link, config_.base_frame, mount.name + "_link", ros::Time(0)));
+        logMountDifference(mount, *told);
         static_transforms.push_back(
             toTransform(linkToOptical(), mount.name + "_link", mount.name + "_depth_optical_frame", ros::Time(0)));
         cameras_.push_back(std::move(ch));
@@ -206,6 +214,13 @@ class SimulatorNodelet : public nodelet::Nodelet {
       p.fail("map_frame", "'" + c.map_frame + "' is the same frame as another *_frame parameter");
     c.platform_file = p.nonEmpty("platform_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/platform_paper.yaml");
     c.platform = loadPlatformYaml(c.platform_file);
+    c.chair_file = p.nonEmpty("chair_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/chairs/paper.yaml");
+    c.chair = loadChairProfile(c.chair_file);
+    if (c.cameras_enabled)
+      for (const CameraMount& mount : c.platform.cameras)
+        if (!c.chair.camera(mount.name))
+          p.fail("chair_file", "'" + c.chair_file + "' has no mount for the camera '" + mount.name +
+                                   "' the platform renders (platform_file '" + c.platform_file + "')");
     std::vector<Fault> faults;
     for (const std::string& spec : p.get<std::vector<std::string>>("faults", {})) {
       try {
@@ -216,6 +231,16 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
     c.faults = FaultSchedule(std::move(faults));
     return c;
+  }
+
+  /// The extrinsics published are the chair profile's; say so when they are not the truth.
+  void logMountDifference(const CameraMount& truth, const CameraMount& told) const {
+    const Eigen::Isometry3d error = told.T_base_link.inverse() * truth.T_base_link;
+    const double metres = error.translation().norm();
+    const double degrees = Eigen::AngleAxisd(error.linear()).angle() * 180.0 / M_PI;
+    if (metres > 1e-6 || degrees > 1e-4)
+      NODELET_INFO("simulator: %s: the chair profile's mount (published on tf_static) is %.3f m / %.3f deg off the "
+                   "platform's true one (rendered)", truth.name.c_str(), metres, degrees);
   }
 
   static geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& T, const std::string& parent,

@@ -2,8 +2,8 @@
 // lowest drift against ground truth, then estimates the EKF's four covariance matrices from
 // the encoder and ICP increment errors, and writes both as YAML the nodelets load.
 //
-//   calibrate_from_bag BAG [--icp-params F] [--icp-calibrated F] [--ekf-params F] [--encoder-params F]
-//                      [--calibration F] [--search] [--search-frames N] [--budget-ms MS]
+//   calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F] [--ekf-params F]
+//                      [--encoder-params F] [--calibration F] [--search] [--search-frames N] [--budget-ms MS]
 //                      [--window N] [--min-samples N] [--output-covariances F] [--output-icp F] [--json F]
 //
 // Every frame is registered, none dropped (offline). The search is a coordinate descent over
@@ -40,6 +40,7 @@ struct Options {
   std::string icp_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/icp_odometry.yaml";
   std::string ekf_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/ekf_correction.yaml";
   std::string encoder_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/encoder_odometry.yaml";
+  std::string chair = WHEELCHAIR_NAV_SOURCE_DIR "/config/chairs/paper.yaml";  // the chair profile
   std::string icp_calibrated = WHEELCHAIR_NAV_SOURCE_DIR "/config/icp_calibrated.yaml";
   std::string calibration = WHEELCHAIR_NAV_SOURCE_DIR "/config/covariances_calibrated.yaml";
   bool search = false;
@@ -52,7 +53,7 @@ struct Options {
 
 [[noreturn]] void usage(const char* message) {
   if (message) std::cerr << "calibrate_from_bag: " << message << "\n";
-  std::cerr << "usage: calibrate_from_bag BAG [--icp-params F] [--icp-calibrated F|\"\"] [--ekf-params F] [--encoder-params F]\n"
+  std::cerr << "usage: calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F|\"\"] [--ekf-params F] [--encoder-params F]\n"
                "         [--calibration F] [--search] [--search-frames N] [--budget-ms MS] [--window N] [--min-samples N]\n"
                "         [--output-covariances F] [--output-icp F] [--json F]\n";
   std::exit(message ? 2 : 0);
@@ -78,6 +79,7 @@ Options parseOptions(int argc, char** argv) {
     else if (arg == "--icp-calibrated") o.icp_calibrated = value;
     else if (arg == "--ekf-params") o.ekf_params = value;
     else if (arg == "--encoder-params") o.encoder_params = value;
+    else if (arg == "--chair") o.chair = value;
     else if (arg == "--calibration") o.calibration = value;
     else if (arg == "--search-frames") o.search_frames = std::stoul(value);
     else if (arg == "--budget-ms") o.budget_ms = std::stod(value);
@@ -200,7 +202,9 @@ std::string describe(const char* name, const TrajectoryErrors& e) {
 int main(int argc, char** argv) {
   const Options o = parseOptions(argc, argv);
   try {
-    const EncoderOdometryConfig enc = readEncoderOdometryConfig(YamlParamReader(o.encoder_params));
+    // As the nodelet: the chair facts from the chair profile, the rest from the parameters.
+    const EncoderOdometryConfig enc =
+        readEncoderOdometryConfig(YamlParamReader(o.encoder_params), encoderOdometryConfigFromChair(loadChairProfile(o.chair)));
     // As icp_odometry.launch loads them: the defaults, then the calibrated registration keys.
     IcpConfig icp = readIcpConfig(YamlParamReader(std::vector<std::string>{o.icp_params, o.icp_calibrated}));
     const IncrementEkfConfig ekf = readIncrementEkfConfig(YamlParamReader(o.ekf_params), nullptr, o.calibration);

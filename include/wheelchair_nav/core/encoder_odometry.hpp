@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "wheelchair_nav/core/encoder_calibration.hpp"
 #include "wheelchair_nav/core/pose2d.hpp"
 
 namespace wheelchair_nav {
@@ -23,6 +24,13 @@ struct EncoderOdometryConfig {
   /// m: one wheel's counter not moving a tick while the other wheel rolls this far is
   /// reported (stuckWheel()): a stuck counter, or a turn about that wheel. 0: not checked.
   double stuck_wheel_travel_m = 0.3;
+  /// The chair's learned calibration (the chair profile's `calibration:` block): the odometry
+  /// integrates with the effective radii (wheel_radius_m x left/right_radius_scale) and
+  /// wheelbase (wheelbase_m x wheelbase_scale). Default: the nominal geometry.
+  EncoderCalibration calibration;
+  double leftRadius() const { return wheel_radius_m * calibration.left_radius_scale; }
+  double rightRadius() const { return wheel_radius_m * calibration.right_radius_scale; }
+  double effectiveWheelbase() const { return wheelbase_m * calibration.wheelbase_scale; }
   /// Empty when valid, else the name of the first bad parameter and why.
   std::string validate() const;
 };

@@ -1,13 +1,25 @@
 #pragma once
 // The encoder odometry's parameter names, shared by the nodelet and the offline tools.
+#include "wheelchair_nav/core/chair_profile.hpp"
 #include "wheelchair_nav/core/encoder_odometry.hpp"
 
 namespace wheelchair_nav {
 
-/// `Params` as for readIcpConfig().
+/// The chair facts of the encoder odometry, from the chair profile: the nominal geometry, the
+/// counters' width, and the learned calibration when the profile has one.
+inline EncoderOdometryConfig encoderOdometryConfigFromChair(const ChairProfile& chair,
+                                                            EncoderOdometryConfig o = EncoderOdometryConfig{}) {
+  o.wheel_radius_m = chair.wheel_radius_m;
+  o.wheelbase_m = chair.wheelbase_m;
+  o.counter_bits = chair.counter_bits;
+  o.calibration = chair.has_calibration ? chair.calibration : EncoderCalibration{};
+  return o;
+}
+
+/// `Params` as for readIcpConfig(). Keys not given keep `o`'s values (e.g. a chair profile's,
+/// see encoderOdometryConfigFromChair).
 template <typename Params>
-EncoderOdometryConfig readEncoderOdometryConfig(const Params& p) {
-  EncoderOdometryConfig o;
+EncoderOdometryConfig readEncoderOdometryConfig(const Params& p, EncoderOdometryConfig o = EncoderOdometryConfig{}) {
   o.wheel_radius_m = p.get("wheel_radius", o.wheel_radius_m);
   o.wheelbase_m = p.get("wheelbase", o.wheelbase_m);
   o.counter_bits = p.get("counter_bits", o.counter_bits);
