@@ -153,17 +153,16 @@ TEST(EncoderSelfCalibration, RefusesSlipAStuckCounterGapsAndGlitches) {
   const EncoderCalibration before = calibration.estimate();
   const std::vector<Observation> more = sim.loops(1);
 
-  // A slipping wheel: the encoders say 1.5x what ICP (the floor) says, for a whole loop.
-  const size_t learned_before = calibration.observations();
+  // A slipping left wheel: its counter says 1.5x what the floor (ICP) says, for a whole loop.
+  const size_t turn_before = calibration.observations(), distance_before = calibration.distanceObservations();
   for (const Observation& o : more) {
-    Vector6d slipping = o.encoder;
-    slipping[kIncX] *= 1.5;
-    slipping[kIncYaw] *= 1.5;
-    calibration.add(slipping, o.icp, kDt);
+    const WheelTravels t = wheelTravelsFromArc(pose2DFromIncrement(o.encoder), kB);
+    calibration.add(incrementFromPose2D(arcIncrement(1.5 * t.left_m, t.right_m, kB)), o.icp, kDt);
   }
   calibration.interrupt();
-  EXPECT_GT(calibration.outliers(), more.size() * 9 / 10);
-  EXPECT_LT(calibration.observations() - learned_before, more.size() / 10);
+  EXPECT_GT(calibration.outliers(), more.size());  // most windows of both fits
+  EXPECT_LT(calibration.observations() - turn_before, more.size() / 10);
+  EXPECT_LT(calibration.distanceObservations() - distance_before, more.size() / 10);
   // A stuck right counter while driving straight.
   const Vector6d stuck = incrementFromPose2D(arcIncrement(0.01, 0.0, kB));
   const SelfCalibrationVerdict verdict = calibration.add(stuck, incrementFromPose2D(arcIncrement(0.01, 0.01, kB)), kDt);
@@ -180,6 +179,36 @@ TEST(EncoderSelfCalibration, RefusesSlipAStuckCounterGapsAndGlitches) {
   const EncoderCalibration after = calibration.estimate();
   EXPECT_NEAR(after.wheelbase_scale, before.wheelbase_scale, 0.002);
   EXPECT_NEAR(after.radiusRatio(), before.radiusRatio(), 2e-4);
+}
+
+TEST(EncoderSelfCalibration, LearnsEachFigureOnlyWhereICPConstrainsIt) {
+  // A sparse room: in half the frames ICP sees only the floor (neither turn nor distance: it
+  // returns the encoders' prior there), in a quarter one wall (the turn, not the distance).
+  const EncoderCalibration truth = chair(1.1144, 1.0002, 0.9998);
+  SyntheticChair sim(truth, 2048, 6);
+  EncoderSelfCalibration calibration{EncoderSelfCalibrationConfig()};
+  EncoderSelfCalibration fooled{EncoderSelfCalibrationConfig()};  // told every figure is measured
+  size_t i = 0, refused = 0;
+  for (const Observation& o : sim.loops(3)) {
+    const size_t phase = (i++ / 45) % 4;  // 1.5 s spells
+    IcpObservability seen;
+    Vector6d icp = o.icp;
+    if (phase < 2) {
+      seen.yaw = seen.distance = false;
+      icp = o.encoder;  // a degenerate registration keeps the prior
+    } else if (phase == 2) {
+      seen.distance = false;
+      icp[kIncX] = o.encoder[kIncX];
+    }
+    if (!calibration.add(o.encoder, icp, kDt, seen).learned) ++refused;
+    fooled.add(o.encoder, icp, kDt);
+  }
+  EXPECT_GT(refused, i / 3);
+  ASSERT_TRUE(calibration.converged());
+  EXPECT_NEAR(calibration.estimate().wheelbase_scale / truth.wheelbase_scale, 1.0, 0.01);
+  EXPECT_NEAR(calibration.estimate().radiusRatio() / truth.radiusRatio(), 1.0, 5e-4);
+  // Learning from the prior drags the estimate towards the nominal chair.
+  EXPECT_GT(std::abs(fooled.estimate().wheelbase_scale - truth.wheelbase_scale), 0.03);
 }
 
 TEST(EncoderSelfCalibration, LearnsOnTopOfALoadedCalibration) {

@@ -17,6 +17,7 @@ std::string EncoderSelfCalibrationConfig::validate() const {
   if (!positive(min_yaw_sigma_rad)) return "min_yaw_sigma_rad: must be finite and > 0";
   if (!positive(min_distance_sigma_m)) return "min_distance_sigma_m: must be finite and > 0";
   if (window_observations < 1) return "window_observations: must be >= 1";
+  if (!(min_constrained_fraction > 0 && min_constrained_fraction <= 1)) return "min_constrained_fraction: must be in (0, 1]";
   return "";
 }
 
@@ -29,23 +30,27 @@ EncoderSelfCalibration::EncoderSelfCalibration(const EncoderSelfCalibrationConfi
 }
 
 void EncoderSelfCalibration::clear() {
-  n_ = outliers_ = windows_ = 0;
-  turning_rad_ = straight_m_ = 0;
-  rr_ = rl_ = ll_ = ry_ = ly_ = yy_ = rs_ = ls_ = ss_ = 0;
-  pending_ = 0;
-  pending_tl_ = pending_tr_ = pending_yaw_ = pending_ds_ = 0;
+  n_ = outliers_ = 0;
+  yaw_ = distance_ = Sums();
+  yaw_window_ = distance_window_ = Window();
+}
+
+void EncoderSelfCalibration::interrupt() {
+  commit(yaw_window_, yaw_, true);
+  commit(distance_window_, distance_, false);
 }
 
 SelfCalibrationVerdict EncoderSelfCalibration::add(const Vector6d& encoder_increment, const Vector6d& icp_increment,
-                                                   double interval_s) {
+                                                   double interval_s, const IcpObservability& observable) {
   SelfCalibrationVerdict verdict;
   auto refuse = [&](const std::string& why) {
-    commitWindow();  // the window so far is still one consistent sum of encoders and ICP
+    interrupt();  // the windows so far are still consistent sums of encoders and ICP
     verdict.refusal = why;
     return verdict;
   };
   if (!encoder_increment.allFinite() || !icp_increment.allFinite()) return refuse("non-finite increment");
   if (!(interval_s > 0.0) || interval_s > config_.max_interval_s) return refuse("interval out of range (a gap)");
+  if (!observable.yaw && !observable.distance) return refuse("ICP constrains neither the turn nor the distance");
   const double b = config_.nominal_wheelbase_m;
   // The counters' travels, in nominal-radius metres.
   const WheelTravels travels = wheelTravelsFromArc(pose2DFromIncrement(encoder_increment), assumed_.wheelbase_scale * b);
@@ -58,64 +63,70 @@ SelfCalibrationVerdict EncoderSelfCalibration::add(const Vector6d& encoder_incre
     return refuse("one counter still while the other wheel rolls (a stuck counter?)");
   const Pose2D icp_planar = pose2DFromIncrement(icp_increment);
   const WheelTravels icp_travels = wheelTravelsFromArc(icp_planar, b);
-  const double ds = 0.5 * (icp_travels.left_m + icp_travels.right_m);
-  const double dyaw = icp_planar.yaw;
 
-  pending_tl_ += tl;
-  pending_tr_ += tr;
-  pending_yaw_ += dyaw;
-  pending_ds_ += ds;
-  if (++pending_ >= config_.window_observations) commitWindow();
+  auto take = [&](Window& window, Sums& sums, bool is_yaw, double measured) {
+    window.tl += tl;
+    window.tr += tr;
+    window.measured += measured;
+    if (++window.count >= config_.window_observations) commit(window, sums, is_yaw);
+  };
+  if (observable.yaw) take(yaw_window_, yaw_, true, icp_planar.yaw);
+  else commit(yaw_window_, yaw_, true);
+  // The distance fit only from straight driving: a turn on the spot says little of the scale,
+  // and a wheel slipping there would say it wrong.
+  const bool straight = std::abs(tr - tl) < 0.1 * std::abs(tr + tl);
+  if (observable.distance && straight)
+    take(distance_window_, distance_, false, 0.5 * (icp_travels.left_m + icp_travels.right_m));
+  else commit(distance_window_, distance_, false);
+  ++n_;
   verdict.learned = true;
   return verdict;
 }
 
-void EncoderSelfCalibration::commitWindow() {
-  if (pending_ == 0) return;
-  const double tl = pending_tl_, tr = pending_tr_, y = pending_yaw_, s = pending_ds_;
-  const int count = pending_;
-  pending_ = 0;
-  pending_tl_ = pending_tr_ = pending_yaw_ = pending_ds_ = 0;
+void EncoderSelfCalibration::commit(Window& window, Sums& sums, bool is_yaw) {
+  if (window.count == 0) return;
+  const Window w = window;
+  window = Window();
   if (converged()) {
     // A slipping wheel or a stuck counter disagrees with the learned model far beyond its
     // noise over a window, though not always over a frame.
     const Fit fit = solve();
-    const double yaw_sigma = std::max(config_.min_yaw_sigma_rad, yawResidualRms());
-    const double ds_sigma = std::max(config_.min_distance_sigma_m, distanceResidualRms());
-    if (std::abs(y - (fit.p * tr - fit.q * tl)) > config_.outlier_sigmas * yaw_sigma ||
-        std::abs(s - 0.5 * (fit.s_r * tr + fit.s_l * tl)) > config_.outlier_sigmas * ds_sigma) {
-      outliers_ += static_cast<size_t>(count);
+    const double residual = is_yaw ? w.measured - (fit.p * w.tr - fit.q * w.tl)
+                                   : w.measured - 0.5 * (fit.s_r * w.tr + fit.s_l * w.tl);
+    const double sigma = is_yaw ? std::max(config_.min_yaw_sigma_rad, yawResidualRms())
+                                : std::max(config_.min_distance_sigma_m, distanceResidualRms());
+    if (std::abs(residual) > config_.outlier_sigmas * sigma) {
+      outliers_ += static_cast<size_t>(w.count);
       return;
     }
   }
-  n_ += static_cast<size_t>(count);
-  turning_rad_ += std::abs(tr - tl) / config_.nominal_wheelbase_m;
-  if (std::abs(tr - tl) < 0.1 * std::abs(tr + tl)) straight_m_ += 0.5 * std::abs(tr + tl);
-  rr_ += tr * tr;
-  rl_ += tr * tl;
-  ll_ += tl * tl;
-  ry_ += tr * y;
-  ly_ += tl * y;
-  yy_ += y * y;
-  rs_ += tr * s;
-  ls_ += tl * s;
-  ss_ += s * s;
-  ++windows_;
+  sums.rr += w.tr * w.tr;
+  sums.rl += w.tr * w.tl;
+  sums.ll += w.tl * w.tl;
+  sums.rm += w.tr * w.measured;
+  sums.lm += w.tl * w.measured;
+  sums.mm += w.measured * w.measured;
+  ++sums.windows;
+  sums.observations += static_cast<size_t>(w.count);
+  sums.turning_rad += std::abs(w.tr - w.tl) / config_.nominal_wheelbase_m;
+  if (std::abs(w.tr - w.tl) < 0.1 * std::abs(w.tr + w.tl)) sums.straight_m += 0.5 * std::abs(w.tr + w.tl);
 }
 
 EncoderSelfCalibration::Fit EncoderSelfCalibration::solve() const {
   Fit fit;
-  // Yaw: minimise sum (y - p t_r + q t_l)^2; normal equations [rr -rl; -rl ll] [p q]' = [ry -ly]'.
-  const double det = rr_ * ll_ - rl_ * rl_;
-  if (windows_ < 3 || !(det > 1e-12 * (rr_ * ll_)) || !(det > 0)) return fit;
-  fit.p = (ll_ * ry_ - rl_ * ly_) / det;
-  fit.q = (rl_ * ry_ - rr_ * ly_) / det;
+  // Yaw: minimise sum (y - p t_r + q t_l)^2; normal equations [rr -rl; -rl ll] [p q]' = [rm -lm]'.
+  const Sums& y = yaw_;
+  const double det = y.rr * y.ll - y.rl * y.rl;
+  if (y.windows < 3 || !(det > 1e-12 * (y.rr * y.ll)) || !(det > 0)) return fit;
+  fit.p = (y.ll * y.rm - y.rl * y.lm) / det;
+  fit.q = (y.rl * y.rm - y.rr * y.lm) / det;
   if (!(fit.p > 0 && fit.q > 0)) return fit;
   fit.rho = fit.p / fit.q;
   // Distance with the ratio fixed: ds = s_l z, z = (rho t_r + t_l) / 2.
-  const double zz = 0.25 * (fit.rho * fit.rho * rr_ + 2 * fit.rho * rl_ + ll_);
-  const double zs = 0.5 * (fit.rho * rs_ + ls_);
-  if (!(zz > 0)) return fit;
+  const Sums& d = distance_;
+  const double zz = 0.25 * (fit.rho * fit.rho * d.rr + 2 * fit.rho * d.rl + d.ll);
+  const double zs = 0.5 * (fit.rho * d.rm + d.lm);
+  if (d.windows < 2 || !(zz > 0)) return fit;
   fit.s_l = zs / zz;
   fit.s_r = fit.rho * fit.s_l;
   fit.valid = std::isfinite(fit.s_l) && fit.s_l > 0;
@@ -124,20 +135,22 @@ EncoderSelfCalibration::Fit EncoderSelfCalibration::solve() const {
 
 double EncoderSelfCalibration::yawResidualRms() const {
   const Fit fit = solve();
-  if (!fit.valid || windows_ < 3) return NAN;
-  // RSS = yy - 2 theta.b + theta' N theta with theta = (p, q), a = (t_r, -t_l).
+  const Sums& y = yaw_;
+  if (!fit.valid || y.windows < 3) return NAN;
+  // RSS = mm - 2 theta.b + theta' N theta with theta = (p, q), a = (t_r, -t_l).
   const double p = fit.p, q = fit.q;
-  const double rss = yy_ - 2 * (p * ry_ - q * ly_) + (p * p * rr_ - 2 * p * q * rl_ + q * q * ll_);
-  return std::sqrt(std::max(0.0, rss) / static_cast<double>(windows_ - 2));
+  const double rss = y.mm - 2 * (p * y.rm - q * y.lm) + (p * p * y.rr - 2 * p * q * y.rl + q * q * y.ll);
+  return std::sqrt(std::max(0.0, rss) / static_cast<double>(y.windows - 2));
 }
 
 double EncoderSelfCalibration::distanceResidualRms() const {
   const Fit fit = solve();
-  if (!fit.valid || windows_ < 3) return NAN;
-  const double zz = 0.25 * (fit.rho * fit.rho * rr_ + 2 * fit.rho * rl_ + ll_);
-  const double zs = 0.5 * (fit.rho * rs_ + ls_);
-  const double rss = ss_ - 2 * fit.s_l * zs + fit.s_l * fit.s_l * zz;
-  return std::sqrt(std::max(0.0, rss) / static_cast<double>(windows_ - 1));
+  const Sums& d = distance_;
+  if (!fit.valid || d.windows < 2) return NAN;
+  const double zz = 0.25 * (fit.rho * fit.rho * d.rr + 2 * fit.rho * d.rl + d.ll);
+  const double zs = 0.5 * (fit.rho * d.rm + d.lm);
+  const double rss = d.mm - 2 * fit.s_l * zs + fit.s_l * fit.s_l * zz;
+  return std::sqrt(std::max(0.0, rss) / static_cast<double>(d.windows - 1));
 }
 
 EncoderCalibration EncoderSelfCalibration::estimate() const {
@@ -149,11 +162,13 @@ EncoderCalibration EncoderSelfCalibration::estimate() const {
   c.right_radius_scale = fit.s_r;
   c.wheelbase_scale = (fit.s_l + fit.s_r) / ((fit.p + fit.q) * b);
   // Sigmas from the fits' residuals (windows taken as independent).
-  const double det = rr_ * ll_ - rl_ * rl_;
+  const Sums& y = yaw_;
+  const double det = y.rr * y.ll - y.rl * y.rl;
   const double var_y = std::pow(yawResidualRms(), 2);
-  const double c_pp = var_y * ll_ / det, c_qq = var_y * rr_ / det, c_pq = var_y * rl_ / det;  // inverse of [rr -rl; -rl ll]
+  const double c_pp = var_y * y.ll / det, c_qq = var_y * y.rr / det, c_pq = var_y * y.rl / det;  // of [rr -rl; -rl ll]^-1
   const double var_rho = (c_pp - 2 * fit.rho * c_pq + fit.rho * fit.rho * c_qq) / (fit.q * fit.q);
-  const double zz = 0.25 * (fit.rho * fit.rho * rr_ + 2 * fit.rho * rl_ + ll_);
+  const Sums& d = distance_;
+  const double zz = 0.25 * (fit.rho * fit.rho * d.rr + 2 * fit.rho * d.rl + d.ll);
   const double var_sl = std::pow(distanceResidualRms(), 2) / zz;
   const double m = 0.5 * (fit.s_l + fit.s_r);
   const double var_m = var_sl * std::pow(0.5 * (1 + fit.rho), 2);
@@ -166,7 +181,9 @@ EncoderCalibration EncoderSelfCalibration::estimate() const {
 }
 
 bool EncoderSelfCalibration::converged() const {
-  if (turning_rad_ < config_.min_turning_rad || straight_m_ < config_.min_straight_m) return false;
+  if (yaw_.turning_rad < config_.min_turning_rad || yaw_.straight_m < config_.min_straight_m ||
+      distance_.straight_m < config_.min_straight_m)
+    return false;
   const Fit fit = solve();
   if (!fit.valid) return false;
   const EncoderCalibration c = estimate();

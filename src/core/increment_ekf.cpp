@@ -269,6 +269,8 @@ void IncrementEkf::reset() {
   covariance_.setZero();
   has_prediction_ = false;
   disagreements_ = 0;
+  recent_d2_[0].clear();
+  recent_d2_[1].clear();
 }
 
 FusionResult IncrementEkf::predict(const Vector6d& encoder_increment, double intervals) {
@@ -384,6 +386,7 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
   }
   const int m = static_cast<int>(U.cols());
   r.constrained_directions = m;
+  r.constrained_fraction = (U * U.transpose()).diagonal();
   if (m == 0) return rejected("degenerate: no constrained direction");
 
   const Eigen::MatrixXd H = U.transpose();  // m x 6

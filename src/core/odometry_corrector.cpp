@@ -72,19 +72,23 @@ CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, c
 }
 
 void OdometryCorrector::learn(CorrectionStep& step, double interval, const IcpMeasurement& icp) {
-  // Only what the filter took whole and without doubt: a registration constraining every
-  // direction, inside the gate (an inflated prediction means the encoders are suspect).
+  // Only what the filter took without doubt (an inflated prediction means the encoders are
+  // suspect), and of ICP's figures only those its view constrained: a turn seeing one wall
+  // teaches the wheelbase, not the distance; the floor alone teaches nothing.
   const FusionResult& f = step.fused;
+  const double enough = model_.learning.min_constrained_fraction;
+  IcpObservability observable;
+  observable.yaw = f.constrained_fraction[kIncYaw] >= enough;
+  observable.distance = f.constrained_fraction[kIncX] >= enough && f.constrained_fraction[kIncY] >= enough;
   if (!f.icp_used) step.learning.refusal = "ICP increment not used";
-  else if (f.constrained_directions < 6) step.learning.refusal = "degenerate view";
   else if (f.encoders_suspect) step.learning.refusal = "encoders suspect";
   else if (step.bridged || step.restarted) step.learning.refusal = "after a gap";
   if (!step.learning.refusal.empty()) {
     calibration_->interrupt();
     return;
   }
-  step.learning = calibration_->add(step.encoder_increment, icp.increment, interval);
-  if (step.learning.learned && calibration_->observations() % kRefreshEvery == 0 && calibration_->converged())
+  step.learning = calibration_->add(step.encoder_increment, icp.increment, interval, observable);
+  if (step.learning.learned && calibration_->taken() % kRefreshEvery == 0 && calibration_->converged())
     model_in_use_ = calibration_->estimate();
 }
 
@@ -94,6 +98,10 @@ void OdometryCorrector::reset() {
   map_to_odom_ = Eigen::Isometry3d::Identity();
   initialised_ = false;
   fused_until_ = last_stamp_ = 0.0;
+  // Time went back (a looping bag replays what was learned already): the learning starts over
+  // from the loaded geometry too, so that a replay gives the same answer every pass.
+  model_in_use_ = model_.odometry;
+  if (calibration_) calibration_->clear();
 }
 
 }  // namespace wheelchair_nav

@@ -146,6 +146,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
       }
       saveChairCalibration(path, c, {{"source", "ekf_correction self-calibration"}, {"date", date},
                                      {"observations", std::to_string(learned->observations())},
+                                     {"distance_observations", std::to_string(learned->distanceObservations())},
                                      {"outliers", std::to_string(learned->outliers())}});
     } catch (const std::exception& e) {
       *message = std::string("saving the calibration failed: ") + e.what();
@@ -186,7 +187,8 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     s.add("estimate: radius ratio sigma", estimate.radius_ratio_sigma);
     s.add("estimate: distance scale", estimate.distanceScale());
     s.add("estimate: distance scale sigma", estimate.distance_scale_sigma);
-    s.add("observations learned", learned->observations());
+    s.add("observations learned (turn)", learned->observations());
+    s.add("observations learned (distance)", learned->distanceObservations());
     s.add("observations refused as outliers", learned->outliers());
     s.add("turning seen [rad]", learned->turningRad());
     s.add("straight driving seen [m]", learned->straightM());

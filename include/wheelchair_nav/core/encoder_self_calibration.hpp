@@ -40,15 +40,25 @@ struct EncoderSelfCalibrationConfig {
   /// Consecutive observations summed into one before the fits: ICP's per-frame errors against
   /// a keyframe telescope (they cancel over a keyframe's frames), the sums' do much less.
   int window_observations = 10;
+  /// An increment axis counts as measured by ICP (IcpObservability) when at least this part
+  /// of it lies in the subspace the registration constrained (FusionResult::constrained_fraction).
+  double min_constrained_fraction = 0.99;
   /// "" when valid, else "name: why".
   std::string validate() const;
 };
 
-/// Why an observation was not learned from ("" when it was taken into the window being
-/// summed; a window that turns out an outlier is dropped whole and counted in outliers()).
+/// Why an observation was not learned from ("" when it was taken into a window being summed;
+/// a window that turns out an outlier is dropped whole and counted in outliers()).
 struct SelfCalibrationVerdict {
   bool learned = false;
   std::string refusal;
+};
+
+/// Which of ICP's planar figures an increment may teach: a view of the floor alone fixes
+/// neither the turn nor the distance, one wall the turn but not the travel along it.
+struct IcpObservability {
+  bool yaw = true;
+  bool distance = true;
 };
 
 class EncoderSelfCalibration {
@@ -58,14 +68,14 @@ class EncoderSelfCalibration {
   explicit EncoderSelfCalibration(const EncoderSelfCalibrationConfig& config,
                                   const EncoderCalibration& assumed = EncoderCalibration());
 
-  /// One accepted, well-conditioned increment over `interval_s`: the encoder increment (as
-  /// integrated with `assumed`) and ICP's (base frame). The caller has already checked the
-  /// registration (icp_used, every direction constrained, no inflated prediction).
-  SelfCalibrationVerdict add(const Vector6d& encoder_increment, const Vector6d& icp_increment, double interval_s);
+  /// One accepted increment over `interval_s`: the encoder increment (as integrated with
+  /// `assumed`) and ICP's (base frame); `observable` says which of ICP's figures to learn from.
+  SelfCalibrationVerdict add(const Vector6d& encoder_increment, const Vector6d& icp_increment, double interval_s,
+                             const IcpObservability& observable = IcpObservability());
 
   /// The next observation does not follow the last one (one was not learned from): the
-  /// window summed so far is closed.
-  void interrupt() { commitWindow(); }
+  /// windows summed so far are closed.
+  void interrupt();
 
   /// Enough turning, straight driving and a tight enough wheelbase estimate.
   bool converged() const;
@@ -73,12 +83,18 @@ class EncoderSelfCalibration {
   EncoderCalibration estimate() const;
   const EncoderCalibration& assumed() const { return assumed_; }
 
-  /// Observations in the fits, and in windows dropped as outliers.
-  size_t observations() const { return n_; }
+  /// Observations taken (into a window), in the yaw and the distance fit, and in windows
+  /// dropped as outliers.
+  size_t taken() const { return n_; }
+  size_t observations() const { return yaw_.observations; }
+  size_t distanceObservations() const { return distance_.observations; }
   size_t outliers() const { return outliers_; }
-  double turningRad() const { return turning_rad_; }
-  double straightM() const { return straight_m_; }
-  size_t windows() const { return windows_; }
+  /// Turning [rad] and straight driving [m] in the yaw fit's windows, straight driving in the
+  /// distance fit's.
+  double turningRad() const { return yaw_.turning_rad; }
+  double straightM() const { return yaw_.straight_m; }
+  double distanceStraightM() const { return distance_.straight_m; }
+  size_t windows() const { return yaw_.windows; }
   /// RMS residuals of the two fits (yaw [rad], distance [m]) per summed window.
   double yawResidualRms() const;
   double distanceResidualRms() const;
@@ -87,24 +103,29 @@ class EncoderSelfCalibration {
   void clear();
 
  private:
+  /// Running sums of one fit: its regressors' (t_r, t_l) products and a measured quantity m
+  /// (ICP's turn or distance), over windows of consecutive observations.
+  struct Sums {
+    double rr = 0, rl = 0, ll = 0, rm = 0, lm = 0, mm = 0;
+    size_t windows = 0, observations = 0;
+    double turning_rad = 0, straight_m = 0;
+  };
+  struct Window {
+    int count = 0;
+    double tl = 0, tr = 0, measured = 0;
+  };
   struct Fit {
     double p = 0, q = 0, rho = 1, s_l = 1, s_r = 1;
     bool valid = false;
   };
   Fit solve() const;
-  void commitWindow();
+  void commit(Window& window, Sums& sums, bool is_yaw);
 
   EncoderSelfCalibrationConfig config_;
   EncoderCalibration assumed_;
-  size_t n_ = 0, outliers_ = 0, windows_ = 0;
-  // The window being summed: travels and ICP motion.
-  int pending_ = 0;
-  double pending_tl_ = 0, pending_tr_ = 0, pending_yaw_ = 0, pending_ds_ = 0;
-  double turning_rad_ = 0, straight_m_ = 0;
-  // Running sums: yaw fit on (t_r, -t_l), distance fit on (t_r, t_l).
-  double rr_ = 0, rl_ = 0, ll_ = 0;   // sum t_r^2, t_r t_l, t_l^2
-  double ry_ = 0, ly_ = 0, yy_ = 0;   // sum t_r dyaw, t_l dyaw, dyaw^2
-  double rs_ = 0, ls_ = 0, ss_ = 0;   // sum t_r ds, t_l ds, ds^2
+  size_t n_ = 0, outliers_ = 0;
+  Sums yaw_, distance_;
+  Window yaw_window_, distance_window_;
 };
 
 }  // namespace wheelchair_nav

@@ -148,6 +148,9 @@ struct FusionResult {
   std::string rejection;  ///< why the ICP increment was not used; "" when it was
   double mahalanobis2 = std::numeric_limits<double>::quiet_NaN();  ///< of the innovation; NaN if not reached
   int constrained_directions = 0;  ///< fused directions (6 = all); 0 if not reached
+  /// Per increment axis (x y z roll pitch yaw), the part of it inside the measured subspace:
+  /// 1 when ICP measured that axis, 0 when it did not (or the update was not reached).
+  Vector6d constrained_fraction = Vector6d::Zero();
   MotionType motion = MotionType::kTranslation;
   /// The encoders disagreed with ICP for encoder_suspect_after registrations in a row: the
   /// prediction's covariance was inflated by prediction_inflation for this update.
@@ -191,8 +194,8 @@ class IncrementEkf {
   /// The covariance-matching scale now in use for a motion type (1 without adaptive_noise).
   double noiseScaleFor(MotionType motion) const { return noiseScale(motion); }
 
-  /// Back to no estimate (zero state and covariance, no pending prediction, no disagreement;
-  /// the adaptive scale's samples are kept: they describe the sensors, not the pose).
+  /// Back to no estimate (zero state and covariance, no pending prediction, no disagreement,
+  /// no adaptive-scale samples): as constructed.
   void reset();
 
  private:

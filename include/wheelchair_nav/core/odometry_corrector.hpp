@@ -52,7 +52,7 @@ class OdometryCorrector {
   const Eigen::Isometry3d& pose() const { return accumulator_.pose(); }
   Matrix6d mapCovariance() const { return accumulator_.mapCovariance(); }
   bool initialised() const { return initialised_; }
-  /// Forgets the pose and the filter; what was learned of the chair is kept.
+  /// Back to the start: the pose, the filter, the learning (a looping bag would learn twice).
   void reset();
 
   /// The geometry the prediction uses now (the odometry's until the learning converged).
