@@ -28,8 +28,8 @@ fallback_after: 1.0         # s without a fused ICP increment: /diagnostics repo
 # std_srvs/Trigger) and save_calibration_on_shutdown write the estimate into calibration_output
 # ("" : the chair profile itself).
 self_calibrate: true
-self_calibration_min_turning: 3.0          # rad of turning seen before the estimate is used
-self_calibration_min_straight: 3.0         # m of straight driving seen before it is used
-self_calibration_max_wheelbase_sigma: 0.01 # ... and the wheelbase scale known this well (1 sigma)
+self_calibration_min_turning: 1.0          # rad of turning seen by ICP before the estimate is used ...
+self_calibration_max_wheelbase_sigma: 0.01 # ... with the wheelbase scale known this well (1 sigma)
+self_calibration_min_straight: 2.0         # m of straight driving seen by ICP before the distance scale is fitted
 save_calibration_on_shutdown: false
 calibration_output: ""

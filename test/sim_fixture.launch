@@ -14,6 +14,8 @@
   <arg name="fused" default="false" doc="run the ICP odometry and the EKF (needs cameras)"/>
   <arg name="pose_frame" default="odom"/>
   <arg name="obstacle_points" default="" doc="the controller's obstacle stop on this cloud (needs cameras)"/>
+  <arg name="lockstep" default="false" doc="with fused: the simulator waits for each frame's EKF verdict (every frame registered, however loaded the machine)"/>
+  <arg name="calibration_output" default="" doc="with fused: where the EKF's ~save_calibration writes the chair profile with its learned calibration"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
     <arg name="chair" value="$(arg chair)"/>
@@ -25,6 +27,9 @@
     <arg name="encoder_counter_bits" value="$(arg encoder_counter_bits)"/>
     <arg name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
     <arg name="glitch_time" value="$(arg glitch_time)"/>
+    <arg name="lockstep" value="$(eval lockstep and fused)"/>
+    <arg name="lockstep_topics" value="[ekf_correction/fusion]"/>
+    <arg name="lockstep_timeout" value="10.0"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
     <arg name="chair" value="$(arg chair)"/>
@@ -34,6 +39,7 @@
     <include file="$(find wheelchair_nav)/launch/icp_odometry.launch"/>
     <include file="$(find wheelchair_nav)/launch/ekf_correction.launch">
       <arg name="chair" value="$(arg chair)"/>
+      <arg name="calibration_output" value="$(arg calibration_output)"/>
     </include>
   </group>
   <group if="$(arg with_controller)">

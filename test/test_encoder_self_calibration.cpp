@@ -127,20 +127,30 @@ TEST(EncoderSelfCalibration, LearnsBothChairsWithinTwoLoops) {
   }
 }
 
-TEST(EncoderSelfCalibration, NominalUntilEnoughTurningAndStraightDriving) {
+TEST(EncoderSelfCalibration, TheFirstTurnsFixTheWheelbaseStraightDrivingTheRest) {
   const EncoderCalibration truth = chair(1.088, 0.9998, 1.0002);
   {
     SyntheticChair sim(truth, 4096, 1);
     EncoderSelfCalibration calibration{EncoderSelfCalibrationConfig()};
     feed(calibration, sim.straight(10.0));  // no turn: the wheelbase is not observable
     EXPECT_FALSE(calibration.converged());
-    EXPECT_TRUE(calibration.estimate().isNominal() || calibration.estimate().wheelbase_scale_sigma > 0.01);
   }
   {
     SyntheticChair sim(truth, 4096, 1);
     EncoderSelfCalibration calibration{EncoderSelfCalibrationConfig()};
-    feed(calibration, sim.pivots(20.0));  // no straight line: the radius ratio is not
+    feed(calibration, sim.pivots(0.5));  // less than the turning asked for
     EXPECT_FALSE(calibration.converged());
+    feed(calibration, sim.pivots(1.2));  // one turn of about 90 deg: the wheelbase is known
+    ASSERT_TRUE(calibration.converged());
+    const EncoderCalibration c = calibration.estimate();
+    EXPECT_NEAR(c.wheelbase_scale / truth.wheelbase_scale, 1.0, 0.01);
+    // The radius ratio is the prior's (1 +- 0.01) and the distance scale the assumed one.
+    EXPECT_NEAR(c.radiusRatio(), 1.0, 1e-3);
+    EXPECT_GT(c.radius_ratio_sigma, 0.005);
+    EXPECT_FALSE(calibration.distanceFitted());
+    feed(calibration, sim.straight(4.0));  // straight driving fixes the ratio and the scale
+    EXPECT_TRUE(calibration.distanceFitted());
+    EXPECT_LT(calibration.estimate().radius_ratio_sigma, c.radius_ratio_sigma / 3);
   }
 }
 

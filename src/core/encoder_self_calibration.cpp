@@ -13,6 +13,7 @@ std::string EncoderSelfCalibrationConfig::validate() const {
   if (!(std::isfinite(min_turning_rad) && min_turning_rad >= 0)) return "min_turning_rad: must be finite and >= 0";
   if (!(std::isfinite(min_straight_m) && min_straight_m >= 0)) return "min_straight_m: must be finite and >= 0";
   if (!positive(max_wheelbase_sigma)) return "max_wheelbase_sigma: must be finite and > 0";
+  if (!positive(radius_ratio_prior_sigma)) return "radius_ratio_prior_sigma: must be finite and > 0";
   if (!positive(outlier_sigmas)) return "outlier_sigmas: must be finite and > 0";
   if (!positive(min_yaw_sigma_rad)) return "min_yaw_sigma_rad: must be finite and > 0";
   if (!positive(min_distance_sigma_m)) return "min_distance_sigma_m: must be finite and > 0";
@@ -93,9 +94,11 @@ void EncoderSelfCalibration::commit(Window& window, Sums& sums, bool is_yaw) {
     const Fit fit = solve();
     const double residual = is_yaw ? w.measured - (fit.p * w.tr - fit.q * w.tl)
                                    : w.measured - 0.5 * (fit.s_r * w.tr + fit.s_l * w.tl);
-    const double sigma = is_yaw ? std::max(config_.min_yaw_sigma_rad, yawResidualRms())
-                                : std::max(config_.min_distance_sigma_m, distanceResidualRms());
-    if (std::abs(residual) > config_.outlier_sigmas * sigma) {
+    const double rms = is_yaw ? yawResidualRms() : distanceResidualRms();
+    const double sigma = std::max(is_yaw ? config_.min_yaw_sigma_rad : config_.min_distance_sigma_m,
+                                  std::isfinite(rms) ? rms : 0.0);
+    const bool testable = is_yaw || fit.distance_fitted;
+    if (testable && std::abs(residual) > config_.outlier_sigmas * sigma) {
       outliers_ += static_cast<size_t>(w.count);
       return;
     }
@@ -112,22 +115,33 @@ void EncoderSelfCalibration::commit(Window& window, Sums& sums, bool is_yaw) {
   if (std::abs(w.tr - w.tl) < 0.1 * std::abs(w.tr + w.tl)) sums.straight_m += 0.5 * std::abs(w.tr + w.tl);
 }
 
+double EncoderSelfCalibration::priorWeight() const {
+  // p - q = (rho - 1) q with q about 1 / b: the prior's sigma on p - q, weighed against a
+  // window's yaw noise floor.
+  const double sigma_difference = config_.radius_ratio_prior_sigma / config_.nominal_wheelbase_m;
+  return std::pow(config_.min_yaw_sigma_rad / sigma_difference, 2);
+}
+
 EncoderSelfCalibration::Fit EncoderSelfCalibration::solve() const {
   Fit fit;
   // Yaw: minimise sum (y - p t_r + q t_l)^2; normal equations [rr -rl; -rl ll] [p q]' = [rm -lm]'.
   const Sums& y = yaw_;
-  const double det = y.rr * y.ll - y.rl * y.rl;
-  if (y.windows < 3 || !(det > 1e-12 * (y.rr * y.ll)) || !(det > 0)) return fit;
-  fit.p = (y.ll * y.rm - y.rl * y.lm) / det;
-  fit.q = (y.rl * y.rm - y.rr * y.lm) / det;
+  const double lambda = priorWeight();
+  const double rr = y.rr + lambda, ll = y.ll + lambda, rl = y.rl + lambda;  // prior: p - q = 0
+  const double det = rr * ll - rl * rl;
+  if (y.windows < 3 || !(det > 1e-12 * (rr * ll)) || !(det > 0)) return fit;
+  fit.p = (ll * y.rm - rl * y.lm) / det;
+  fit.q = (rl * y.rm - rr * y.lm) / det;
   if (!(fit.p > 0 && fit.q > 0)) return fit;
   fit.rho = fit.p / fit.q;
   // Distance with the ratio fixed: ds = s_l z, z = (rho t_r + t_l) / 2.
   const Sums& d = distance_;
   const double zz = 0.25 * (fit.rho * fit.rho * d.rr + 2 * fit.rho * d.rl + d.ll);
   const double zs = 0.5 * (fit.rho * d.rm + d.lm);
-  if (d.windows < 2 || !(zz > 0)) return fit;
-  fit.s_l = zs / zz;
+  fit.distance_fitted = d.windows >= 2 && d.straight_m >= config_.min_straight_m && zz > 0;
+  // Without enough straight driving seen by ICP the scale stays the assumed one; the turn model
+  // (p, q) does not depend on it.
+  fit.s_l = fit.distance_fitted ? zs / zz : 2.0 * assumed_.distanceScale() / (1.0 + fit.rho);
   fit.s_r = fit.rho * fit.s_l;
   fit.valid = std::isfinite(fit.s_l) && fit.s_l > 0;
   return fit;
@@ -146,7 +160,7 @@ double EncoderSelfCalibration::yawResidualRms() const {
 double EncoderSelfCalibration::distanceResidualRms() const {
   const Fit fit = solve();
   const Sums& d = distance_;
-  if (!fit.valid || d.windows < 2) return NAN;
+  if (!fit.valid || !fit.distance_fitted) return NAN;
   const double zz = 0.25 * (fit.rho * fit.rho * d.rr + 2 * fit.rho * d.rl + d.ll);
   const double zs = 0.5 * (fit.rho * d.rm + d.lm);
   const double rss = d.mm - 2 * fit.s_l * zs + fit.s_l * fit.s_l * zz;
@@ -163,13 +177,15 @@ EncoderCalibration EncoderSelfCalibration::estimate() const {
   c.wheelbase_scale = (fit.s_l + fit.s_r) / ((fit.p + fit.q) * b);
   // Sigmas from the fits' residuals (windows taken as independent).
   const Sums& y = yaw_;
-  const double det = y.rr * y.ll - y.rl * y.rl;
-  const double var_y = std::pow(yawResidualRms(), 2);
-  const double c_pp = var_y * y.ll / det, c_qq = var_y * y.rr / det, c_pq = var_y * y.rl / det;  // of [rr -rl; -rl ll]^-1
+  const double lambda = priorWeight();
+  const double rr = y.rr + lambda, ll = y.ll + lambda, rl = y.rl + lambda;
+  const double det = rr * ll - rl * rl;
+  const double var_y = std::max(std::pow(yawResidualRms(), 2), std::pow(config_.min_yaw_sigma_rad, 2));
+  const double c_pp = var_y * ll / det, c_qq = var_y * rr / det, c_pq = var_y * rl / det;  // of [rr -rl; -rl ll]^-1
   const double var_rho = (c_pp - 2 * fit.rho * c_pq + fit.rho * fit.rho * c_qq) / (fit.q * fit.q);
   const Sums& d = distance_;
   const double zz = 0.25 * (fit.rho * fit.rho * d.rr + 2 * fit.rho * d.rl + d.ll);
-  const double var_sl = std::pow(distanceResidualRms(), 2) / zz;
+  const double var_sl = fit.distance_fitted ? std::pow(distanceResidualRms(), 2) / zz : 0.0;
   const double m = 0.5 * (fit.s_l + fit.s_r);
   const double var_m = var_sl * std::pow(0.5 * (1 + fit.rho), 2);
   const double sum = fit.p + fit.q, var_sum = c_pp + c_qq + 2 * c_pq;
@@ -181,9 +197,8 @@ EncoderCalibration EncoderSelfCalibration::estimate() const {
 }
 
 bool EncoderSelfCalibration::converged() const {
-  if (yaw_.turning_rad < config_.min_turning_rad || yaw_.straight_m < config_.min_straight_m ||
-      distance_.straight_m < config_.min_straight_m)
-    return false;
+  // The turn model is what the blind turns need; the distance scale joins when it is fitted.
+  if (yaw_.turning_rad < config_.min_turning_rad) return false;
   const Fit fit = solve();
   if (!fit.valid) return false;
   const EncoderCalibration c = estimate();

@@ -79,7 +79,7 @@ void OdometryCorrector::learn(CorrectionStep& step, double interval, const IcpMe
   const double enough = model_.learning.min_constrained_fraction;
   IcpObservability observable;
   observable.yaw = f.constrained_fraction[kIncYaw] >= enough;
-  observable.distance = f.constrained_fraction[kIncX] >= enough && f.constrained_fraction[kIncY] >= enough;
+  observable.distance = f.constrained_fraction[kIncX] >= enough;  // straight driving: the distance is x
   if (!f.icp_used) step.learning.refusal = "ICP increment not used";
   else if (f.encoders_suspect) step.learning.refusal = "encoders suspect";
   else if (step.bridged || step.restarted) step.learning.refusal = "after a gap";

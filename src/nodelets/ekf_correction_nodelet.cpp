@@ -192,6 +192,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     s.add("observations refused as outliers", learned->outliers());
     s.add("turning seen [rad]", learned->turningRad());
     s.add("straight driving seen [m]", learned->straightM());
+    s.add("distance scale fitted", learned->distanceFitted());
     s.add("last refusal", stats_.last_learning_refusal);
   }
 

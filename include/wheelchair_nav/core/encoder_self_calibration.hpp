@@ -23,13 +23,17 @@ struct EncoderSelfCalibrationConfig {
   double max_interval_s = 0.1;
   /// Wheel speeds above this [m/s] are a glitch, not a motion.
   double max_wheel_speed = 3.0;
-  /// The estimate is used (converged()) once the data hold this much turning (sum of the
-  /// nominal turn angles [rad]) ...
-  double min_turning_rad = 3.0;
-  /// ... and this much straight driving [m] ...
-  double min_straight_m = 3.0;
+  /// The estimate is used (converged()) once ICP saw this much turning (sum of the nominal
+  /// turn angles [rad]: the first turn it sees fixes the wheelbase well enough) ...
+  double min_turning_rad = 1.0;
   /// ... and the wheelbase scale's one-sigma uncertainty is below this.
   double max_wheelbase_sigma = 0.01;
+  /// The distance scale is fitted once ICP saw this much straight driving [m] (the assumed
+  /// scale until then).
+  double min_straight_m = 2.0;
+  /// Prior on the radius ratio (1 +- this, one sigma) until straight driving fixes it: without
+  /// it the first turns alone could not be used (they fix p + q, not p - q).
+  double radius_ratio_prior_sigma = 0.01;
   /// After convergence, a summed window whose yaw or distance residual exceeds this many
   /// residual sigmas is an outlier (a slipping wheel, a stuck counter) and is not learned.
   double outlier_sigmas = 5.0;
@@ -77,8 +81,10 @@ class EncoderSelfCalibration {
   /// windows summed so far are closed.
   void interrupt();
 
-  /// Enough turning, straight driving and a tight enough wheelbase estimate.
+  /// Enough turning and straight driving in the turn fit and a tight enough wheelbase estimate
+  /// (the distance scale is the assumed one until straight driving seen by ICP fits it).
   bool converged() const;
+  bool distanceFitted() const { return solve().distance_fitted; }
   /// The current estimate with its sigmas: `assumed` until the fits are solvable.
   EncoderCalibration estimate() const;
   const EncoderCalibration& assumed() const { return assumed_; }
@@ -117,8 +123,10 @@ class EncoderSelfCalibration {
   struct Fit {
     double p = 0, q = 0, rho = 1, s_l = 1, s_r = 1;
     bool valid = false;
+    bool distance_fitted = false;  ///< false: the assumed distance scale
   };
   Fit solve() const;
+  double priorWeight() const;
   void commit(Window& window, Sums& sums, bool is_yaw);
 
   EncoderSelfCalibrationConfig config_;
