@@ -4,7 +4,10 @@
      scheme: encoder (control on odom, paper IV-A) | fused (control on map, IV-B)
      fused: also run ICP + EKF and evaluate the ICP-updated estimate (default: with scheme fused
             or mode offline/online given explicitly by the bench script)
-     mode: online (real time, frames dropped when late) | offline (lockstep: every frame registered) -->
+     mode: online (real time, frames dropped when late) | offline (lockstep: every frame registered)
+     save_calibration: the EKF's learned encoder calibration saved into calibration_output
+            (default: the chair profile) by the square driver at the end, before the evaluator
+            finishes (bench selfcal) -->
 <launch>
   <arg name="loops" default="1"/>
   <arg name="side" default="2.0"/>
@@ -32,6 +35,8 @@
   <arg name="diagnostics_bag" default="" doc="also record /diagnostics, /rosout_agg and the fusion verdicts into this bag (bench faults)"/>
   <arg name="encoder_counter_bits" default="32"/>
   <arg name="encoder_initial_ticks" default="0"/>
+  <arg name="save_calibration" default="false" doc="with fused: at the end the square driver asks the EKF to save its learned encoder calibration (ekf_correction/save_calibration, before evaluator/finish; the run fails when it has not converged)"/>
+  <arg name="calibration_output" default="" doc="where the EKF saves it; empty: into the chair profile itself"/>
   <arg name="pose_frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
@@ -66,6 +71,7 @@
       <arg name="chair" value="$(arg chair)"/>
       <arg name="manager" value="$(arg manager)"/>
       <arg name="calibration" value="$(arg calibration)"/>
+      <arg name="calibration_output" value="$(arg calibration_output)"/>
     </include>
   </group>
   <include file="$(find wheelchair_nav)/launch/base_controller.launch">
@@ -96,7 +102,7 @@
         args="-O $(arg diagnostics_bag) /diagnostics /rosout_agg ekf_correction/fusion" output="log"/>
 
   <node pkg="wheelchair_nav" type="square_driver" name="square_driver" required="true" output="screen">
-    <rosparam param="finish_services" subst_value="true">$(eval '[evaluator/finish, covariance_calibrator/finish]' if calibrate_to != '' else '[evaluator/finish]')</rosparam>
+    <rosparam param="finish_services" subst_value="true">$(eval '[' + ('ekf_correction/save_calibration, ' if save_calibration and fused else '') + 'evaluator/finish' + (', covariance_calibrator/finish' if calibrate_to != '' else '') + ']')</rosparam>
     <param name="loops" value="$(arg loops)"/>
     <param name="side" value="$(arg side)"/>
     <param name="direction" value="$(arg direction)"/>
