@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -64,7 +65,22 @@ OfflineOdometryResult runOfflineOdometry(const RecordedRun& run, const EncoderOd
   IcpConfig icp_with_intrinsics = icp_config;
   icp_with_intrinsics.preprocess.intrinsics = run.intrinsics;
   BaseFrameIcpOdometry icp(icp_with_intrinsics);
-  OdometryCorrector corrector(ekf_config);
+  const EncoderModelConfig& model = options.encoder_model;
+  if (model.self_calibrate) {
+    // The learning re-reads the odometry's increments as wheel travels: it must know the
+    // geometry they were integrated with.
+    const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
+    const EncoderCalibration& a = model.odometry;
+    const EncoderCalibration& b = encoder_config.calibration;
+    if (!same(model.learning.nominal_wheelbase_m, encoder_config.wheelbase_m))
+      throw std::invalid_argument("runOfflineOdometry: encoder_model.learning.nominal_wheelbase_m differs from the "
+                                  "encoder odometry's wheelbase");
+    if (!same(a.wheelbase_scale, b.wheelbase_scale) || !same(a.left_radius_scale, b.left_radius_scale) ||
+        !same(a.right_radius_scale, b.right_radius_scale))
+      throw std::invalid_argument("runOfflineOdometry: encoder_model.odometry differs from the calibration the "
+                                  "encoder odometry integrates with");
+  }
+  OdometryCorrector corrector(ekf_config, model);
   const OdometryTimeline timeline(run.encoders, encoder_config);
   const OdometryLookup odom = [&timeline](double t) -> std::optional<Eigen::Isometry3d> {
     const std::optional<Pose2D> p = timeline.at(t);
@@ -73,6 +89,7 @@ OfflineOdometryResult runOfflineOdometry(const RecordedRun& run, const EncoderOd
   };
 
   OfflineOdometryResult out;
+  std::map<std::string, size_t> refusals;
   Eigen::Isometry3d icp_pose = Eigen::Isometry3d::Identity();
   const size_t end = options.max_frames == 0 ? run.frames.size()
                                              : std::min(run.frames.size(), options.first_frame + options.max_frames);
@@ -99,6 +116,7 @@ OfflineOdometryResult runOfflineOdometry(const RecordedRun& run, const EncoderOd
     const CorrectionStep step = corrector.correct(inc.previous_stamp, inc.stamp, measurementOf(inc), odom);
     if (!step.placed) continue;
     if (step.fused.icp_used) ++out.fused_icp;
+    if (!step.learning.refusal.empty()) ++refusals[step.learning.refusal];
     icp_pose = icp_pose * inc.increment;
     out.encoder.push_back({frame.t, planarProjection(*odom(frame.t))});
     out.icp_only.push_back({frame.t, planarProjection(icp_pose)});
@@ -115,7 +133,40 @@ OfflineOdometryResult runOfflineOdometry(const RecordedRun& run, const EncoderOd
       out.samples.push_back(sample);
     }
   }
+  if (const EncoderSelfCalibration* learned = corrector.selfCalibration()) {
+    out.self_calibration_stats = selfCalibrationStats(*learned);
+    out.self_calibration_stats.refusals = refusals;
+    if (out.self_calibration_stats.converged) out.self_calibration = out.self_calibration_stats.estimate;
+  }
   return out;
+}
+
+OfflineSelfCalibrationStats selfCalibrationStats(const EncoderSelfCalibration& calibration) {
+  OfflineSelfCalibrationStats st;
+  st.taken = calibration.taken();
+  st.observations = calibration.observations();
+  st.distance_observations = calibration.distanceObservations();
+  st.outliers = calibration.outliers();
+  st.turning_rad = calibration.turningRad();
+  st.straight_m = calibration.distanceStraightM();
+  st.distance_fitted = calibration.distanceFitted();
+  st.converged = calibration.converged();
+  st.estimate = calibration.estimate();
+  return st;
+}
+
+EncoderSelfCalibration fitCalibrationToTruth(const std::vector<CalibrationSample>& samples,
+                                             const EncoderSelfCalibrationConfig& config,
+                                             const EncoderCalibration& assumed) {
+  EncoderSelfCalibration fit(config, assumed);
+  const IcpObservability everything;  // the truth constrains every figure
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const CalibrationSample& s = samples[k];
+    if (k > 0 && s.t0 != samples[k - 1].t1) fit.interrupt();  // a stretch without truth in between
+    fit.add(s.encoder, s.truth, s.t1 - s.t0, everything);
+  }
+  fit.interrupt();  // the last windows count too
+  return fit;
 }
 
 OfflineEvaluation evaluateOffline(const RecordedRun& run, const OfflineOdometryResult& result) {

@@ -5,6 +5,15 @@
 //   calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F] [--ekf-params F]
 //                      [--encoder-params F] [--calibration F] [--search] [--search-frames N] [--budget-ms MS]
 //                      [--window N] [--min-samples N] [--output-covariances F] [--output-icp F] [--json F]
+//   calibrate_from_bag BAG --self-calibrate [--chair F] [--output-chair F] [--json F] [--truth-topic T] [...]
+//
+// --self-calibrate needs no ground truth: the bag goes through the offline ICP + EKF with the
+// encoder self-calibration learning (as ekf_correction does online, its self_calibration_*
+// keys from --ekf-params), starting from --chair's nominal wheelbase and loaded calibration;
+// it prints the learned wheelbase scale, radius ratio and distance scale, and --output-chair
+// writes a copy of --chair's profile with that calibration block. When the bag has ground
+// truth, the same estimator fitted to the true increments (motion capture) is printed beside it
+// (--truth-topic: its topic, default ground_truth; a topic the bag lacks: none).
 //
 // Every frame is registered, none dropped (offline). The search is a coordinate descent over
 // stride, correspondence distance, iterations, convergence thresholds and keyframe policy on
@@ -23,6 +32,7 @@
 #include <vector>
 
 #include "wheelchair_nav/core/percentile.hpp"
+#include "wheelchair_nav/core/chair_profile.hpp"
 #include "wheelchair_nav/core/covariance_calibration.hpp"
 #include "wheelchair_nav/core/ekf_config_reader.hpp"
 #include "wheelchair_nav/core/encoder_odometry_config_reader.hpp"
@@ -44,6 +54,9 @@ struct Options {
   std::string icp_calibrated = WHEELCHAIR_NAV_SOURCE_DIR "/config/icp_calibrated.yaml";
   std::string calibration = WHEELCHAIR_NAV_SOURCE_DIR "/config/covariances_calibrated.yaml";
   bool search = false;
+  bool self_calibrate = false;
+  std::string output_chair;
+  std::string truth_topic = BagRunTopics().truth;
   size_t search_frames = 900;
   double budget_ms = 15.0;
   int window = 15;
@@ -55,7 +68,9 @@ struct Options {
   if (message) std::cerr << "calibrate_from_bag: " << message << "\n";
   std::cerr << "usage: calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F|\"\"] [--ekf-params F] [--encoder-params F]\n"
                "         [--calibration F] [--search] [--search-frames N] [--budget-ms MS] [--window N] [--min-samples N]\n"
-               "         [--output-covariances F] [--output-icp F] [--json F]\n";
+               "         [--output-covariances F] [--output-icp F] [--json F]\n"
+               "       calibrate_from_bag BAG --self-calibrate [--chair F] [--output-chair F] [--json F] [--truth-topic T]\n"
+               "         (the encoder calibration learned without ground truth; compared with motion capture when the bag has it)\n";
   std::exit(message ? 2 : 0);
 }
 
@@ -66,6 +81,10 @@ Options parseOptions(int argc, char** argv) {
     if (arg == "--help" || arg == "-h") usage(nullptr);
     if (arg == "--search") {
       o.search = true;
+      continue;
+    }
+    if (arg == "--self-calibrate") {
+      o.self_calibrate = true;
       continue;
     }
     if (arg.rfind("--", 0) != 0) {
@@ -88,11 +107,17 @@ Options parseOptions(int argc, char** argv) {
     else if (arg == "--output-covariances") o.output_covariances = value;
     else if (arg == "--output-icp") o.output_icp = value;
     else if (arg == "--json") o.json_path = value;
+    else if (arg == "--output-chair") o.output_chair = value;
+    else if (arg == "--truth-topic") o.truth_topic = value;
     else usage(("unknown option " + arg).c_str());
   }
   if (o.bag.empty()) usage("no bag given");
   if (o.window < 1) usage("--window must be >= 1");
   if (!(o.budget_ms > 0.0)) usage("--budget-ms must be > 0");
+  if (o.self_calibrate && (o.search || !o.output_covariances.empty() || !o.output_icp.empty()))
+    usage("--self-calibrate does not search ICP or estimate covariances (those need ground truth): "
+          "drop --search, --output-covariances and --output-icp");
+  if (!o.output_chair.empty() && !o.self_calibrate) usage("--output-chair needs --self-calibrate");
   return o;
 }
 
@@ -197,22 +222,141 @@ std::string describe(const char* name, const TrajectoryErrors& e) {
   return line;
 }
 
+/// "1.1144 +- 0.0012" with `digits` decimals.
+std::string withSigma(double value, double sigma, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f +- %.*f", digits, value, digits, sigma);
+  return text;
+}
+
+std::string calibrationJson(const OfflineSelfCalibrationStats& st) {
+  const EncoderCalibration& c = st.estimate;
+  std::ostringstream j;
+  j.precision(8);
+  j << "{\"converged\": " << (st.converged ? "true" : "false") << ", \"wheelbase_scale\": " << c.wheelbase_scale
+    << ", \"wheelbase_scale_sigma\": " << c.wheelbase_scale_sigma << ", \"radius_ratio\": " << c.radiusRatio()
+    << ", \"radius_ratio_sigma\": " << c.radius_ratio_sigma << ", \"distance_scale\": " << c.distanceScale()
+    << ", \"distance_scale_sigma\": " << c.distance_scale_sigma << ", \"distance_fitted\": "
+    << (st.distance_fitted ? "true" : "false") << ", \"left_radius_scale\": " << c.left_radius_scale
+    << ", \"right_radius_scale\": " << c.right_radius_scale << ", \"observations\": " << st.observations
+    << ", \"distance_observations\": " << st.distance_observations << ", \"outliers\": " << st.outliers
+    << ", \"turning_rad\": " << st.turning_rad << ", \"straight_m\": " << st.straight_m << "}";
+  return j.str();
+}
+
+/// --self-calibrate: the learning over the bag, without ground truth; the motion-capture fit
+/// beside it when the bag has truth. 0 when the learning converged (and --output-chair written).
+int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& chair, const EncoderOdometryConfig& enc,
+                  const IcpConfig& icp, const IncrementEkfConfig& ekf) {
+  OfflineOdometryOptions options;
+  EncoderModelConfig& m = options.encoder_model;
+  m.self_calibrate = true;
+  m.odometry = chair.has_calibration ? chair.calibration : EncoderCalibration{};
+  m.learning.nominal_wheelbase_m = chair.wheelbase_m;
+  // The keys ekf_correction reads from the same file.
+  const YamlParamReader p(o.ekf_params);
+  m.learning.min_turning_rad = p.get("self_calibration_min_turning", m.learning.min_turning_rad);
+  m.learning.min_straight_m = p.get("self_calibration_min_straight", m.learning.min_straight_m);
+  m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
+  std::cout << "self-calibration from " << chair.name << " (" << chair.calibrationSummary() << "), nominal wheelbase "
+            << chair.wheelbase_m << " m; ground truth " << (run.truth.size() >= 2 ? "only for the comparison" : "none")
+            << "\n";
+
+  const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, options);
+  std::cout << "all " << r.frames << " frames, " << r.registered << " registered, " << r.fused_icp << " fused\n";
+  const OfflineSelfCalibrationStats& learned = r.self_calibration_stats;
+  size_t refused = 0;
+  for (const auto& [why, count] : learned.refusals) refused += count;
+  std::cout << "learned from " << learned.taken << " increments; not from " << refused << ":";
+  for (const auto& [why, count] : learned.refusals) std::cout << " " << why << " x" << count << ";";
+  std::cout << "\n";
+
+  const bool have_truth = run.truth.size() >= 2 && !r.samples.empty();
+  OfflineSelfCalibrationStats mocap;
+  if (have_truth) {
+    // The same estimator on the true increments: every figure observable.
+    mocap = selfCalibrationStats(fitCalibrationToTruth(r.samples, m.learning, m.odometry));
+    const OfflineEvaluation e = evaluateOffline(run, r);
+    std::cout << describe("encoder", e.encoder) << describe("ICP+learning", e.fused);
+  }
+  const auto column = [](const OfflineSelfCalibrationStats& st, int row) -> std::string {
+    const EncoderCalibration& c = st.estimate;
+    switch (row) {
+      case 0: return withSigma(c.wheelbase_scale, c.wheelbase_scale_sigma, 4);
+      case 1: return withSigma(c.radiusRatio(), c.radius_ratio_sigma, 5);
+      case 2: return withSigma(c.distanceScale(), c.distance_scale_sigma, 4) + (st.distance_fitted ? "" : " (assumed)");
+      case 3: return std::to_string(st.observations) + " / " + std::to_string(st.distance_observations) + " / " +
+                     std::to_string(st.outliers);
+      case 4: {
+        char text[64];
+        std::snprintf(text, sizeof text, "%.1f rad / %.1f m", st.turning_rad, st.straight_m);
+        return text;
+      }
+      default: return st.converged ? "yes" : "no";
+    }
+  };
+  const char* rows[] = {"wheelbase scale", "radius ratio (R/L)", "distance scale", "obs turn/dist/outl",
+                        "turning / straight", "converged"};
+  std::printf("  %-20s %-28s %s\n", "", "self-calibration (ICP)", have_truth ? "motion capture (truth)" : "");
+  for (int row = 0; row < 6; ++row)
+    std::printf("  %-20s %-28s %s\n", rows[row], column(learned, row).c_str(), have_truth ? column(mocap, row).c_str() : "");
+  std::fflush(stdout);
+
+  if (!o.json_path.empty()) {
+    std::ofstream j(o.json_path);
+    j << "{\"mode\": \"self_calibrate\", \"frames\": " << r.frames << ", \"registered\": " << r.registered
+      << ", \"fused\": " << r.fused_icp << ", \"self_calibration\": " << calibrationJson(learned)
+      << ", \"motion_capture\": " << (have_truth ? calibrationJson(mocap) : std::string("null")) << "}\n";
+    if (!j) throw std::runtime_error("cannot write " + o.json_path);
+  }
+  if (!r.self_calibration) {
+    std::cerr << "calibrate_from_bag: the self-calibration did not converge on this bag (too little turning or "
+                 "straight driving seen by ICP)"
+              << (o.output_chair.empty() ? "" : "; nothing written") << "\n";
+    return 1;
+  }
+  if (!o.output_chair.empty()) {
+    if (o.output_chair != o.chair) {
+      // A new profile: --chair's lines, then the calibration block.
+      std::ifstream in(o.chair, std::ios::binary);
+      std::ofstream out(o.output_chair, std::ios::binary);
+      out << in.rdbuf();
+      if (!in || !out) throw std::runtime_error("cannot copy " + o.chair + " to " + o.output_chair);
+    }
+    char date[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S", std::gmtime(&now));
+    saveChairCalibration(o.output_chair, *r.self_calibration,
+                         {{"source", "calibrate_from_bag --self-calibrate"}, {"bag", o.bag}, {"date", date},
+                          {"observations", std::to_string(learned.observations)},
+                          {"distance_observations", std::to_string(learned.distance_observations)},
+                          {"outliers", std::to_string(learned.outliers)}});
+    std::cout << "wrote " << o.output_chair << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const Options o = parseOptions(argc, argv);
   try {
     // As the nodelet: the chair facts from the chair profile, the rest from the parameters.
+    const ChairProfile chair = loadChairProfile(o.chair);
     const EncoderOdometryConfig enc =
-        readEncoderOdometryConfig(YamlParamReader(o.encoder_params), encoderOdometryConfigFromChair(loadChairProfile(o.chair)));
+        readEncoderOdometryConfig(YamlParamReader(o.encoder_params), encoderOdometryConfigFromChair(chair));
     // As icp_odometry.launch loads them: the defaults, then the calibrated registration keys.
     IcpConfig icp = readIcpConfig(YamlParamReader(std::vector<std::string>{o.icp_params, o.icp_calibrated}));
     const IncrementEkfConfig ekf = readIncrementEkfConfig(YamlParamReader(o.ekf_params), nullptr, o.calibration);
     std::cout << "reading " << o.bag << " ...\n";
-    const RecordedRun run = readBagRun(o.bag);
-    if (run.truth.size() < 2) throw std::runtime_error(o.bag + ": no ground truth: nothing to calibrate against");
+    BagRunTopics topics;
+    topics.truth = o.truth_topic;
+    const RecordedRun run = readBagRun(o.bag, topics);
     std::cout << "  " << run.encoders.size() << " encoder readings, " << run.frames.size() << " depth frames "
               << run.intrinsics.width << "x" << run.intrinsics.height << ", " << run.truth.size() << " truth poses\n";
+    if (o.self_calibrate) return selfCalibrate(o, run, chair, enc, icp, ekf);
+    if (run.truth.size() < 2)
+      throw std::runtime_error(o.bag + ": no ground truth: nothing to calibrate against (--self-calibrate needs none)");
 
     if (o.search) icp = searchIcp(run, enc, icp, ekf, o, std::cout);
 
