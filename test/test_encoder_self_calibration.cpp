@@ -9,6 +9,7 @@
 
 #include "wheelchair_nav/core/diff_drive_kinematics.hpp"
 #include "wheelchair_nav/core/encoder_self_calibration.hpp"
+#include "wheelchair_nav/core/turn_onset.hpp"
 
 using namespace wheelchair_nav;
 
@@ -19,6 +20,7 @@ constexpr double kB = 0.56, kR = 0.17, kDt = 1.0 / 30.0;
 
 struct Observation {
   Vector6d encoder, icp;
+  double t0 = 0, t1 = 0;
 };
 
 /// CCW square loops at 0.3 m/s and 0.5 rad/s: the counters (ticks per revolution), the nominal
@@ -26,7 +28,9 @@ struct Observation {
 /// so its per-frame errors telescope within a keyframe.
 class SyntheticChair {
  public:
-  SyntheticChair(EncoderCalibration truth, int ticks, uint64_t seed) : truth_(truth), ticks_(ticks), rng_(seed) {}
+  /// `caster_twist_rad`: the extra turn at each turn on the spot, over its first 0.5 s.
+  SyntheticChair(EncoderCalibration truth, int ticks, uint64_t seed, double caster_twist_rad = 0.0)
+      : truth_(truth), ticks_(ticks), rng_(seed), caster_twist_rad_(caster_twist_rad) {}
 
   std::vector<Observation> loops(int n, double side = 2.0) {
     std::vector<Observation> out;
@@ -53,7 +57,7 @@ class SyntheticChair {
  private:
   void drive(double seconds, double v, double w, std::vector<Observation>& out) {
     std::normal_distribution<double> n01(0.0, 1.0);
-    for (double t = 0; t < seconds; t += kDt) {
+    for (double t = 0; t < seconds; t += kDt, now_ += kDt) {
       // The true wheel travels of the motion (v, w) on the true geometry.
       const double b_true = truth_.wheelbase_scale * kB;
       const double left_true = (v - 0.5 * w * b_true) * kDt, right_true = (v + 0.5 * w * b_true) * kDt;
@@ -68,7 +72,8 @@ class SyntheticChair {
       Observation o;
       o.encoder = incrementFromPose2D(arcIncrement(tl, tr, kB));
       // ICP: the true motion, with an error against the keyframe that is redrawn at each one.
-      const Pose2D true_motion = arcIncrement(left_true, right_true, b_true);
+      Pose2D true_motion = arcIncrement(left_true, right_true, b_true);
+      if (v == 0.0 && t < 0.5 - 1e-9) true_motion.yaw += std::copysign(caster_twist_rad_, w) * kDt / 0.5;
       since_key_m_ += std::abs(true_motion.x);
       since_key_rad_ += std::abs(true_motion.yaw);
       Pose2D icp = true_motion;
@@ -82,6 +87,8 @@ class SyntheticChair {
         since_key_m_ = since_key_rad_ = 0;
       }
       o.icp = incrementFromPose2D(icp);
+      o.t0 = now_;
+      o.t1 = now_ + kDt;
       out.push_back(o);
     }
   }
@@ -92,6 +99,7 @@ class SyntheticChair {
   double left_angle_ = 0, right_angle_ = 0;
   long last_left_ = 0, last_right_ = 0;
   double since_key_m_ = 0, since_key_rad_ = 0, last_yaw_error_ = 0, last_x_error_ = 0;
+  double caster_twist_rad_ = 0, now_ = 0;
 };
 
 EncoderCalibration chair(double wheelbase, double left, double right) {
@@ -219,6 +227,44 @@ TEST(EncoderSelfCalibration, LearnsEachFigureOnlyWhereICPConstrainsIt) {
   EXPECT_NEAR(calibration.estimate().radiusRatio() / truth.radiusRatio(), 1.0, 5e-4);
   // Learning from the prior drags the estimate towards the nominal chair.
   EXPECT_GT(std::abs(fooled.estimate().wheelbase_scale - truth.wheelbase_scale), 0.03);
+}
+
+TEST(EncoderSelfCalibration, LearnsTheCastersTwistAtEachTurn) {
+  // Casters that twist the chair 0.5 deg more at each turn on the spot: without the onset term
+  // the twist would go into the wheelbase (0.55 % of a 90 deg turn).
+  const double twist = 0.5 * kPi / 180;
+  const EncoderCalibration truth = chair(1.1144, 1.0002, 0.9998);
+  for (uint64_t seed : {1, 2}) {
+    SyntheticChair sim(truth, 2048, seed, twist);
+    EncoderSelfCalibration calibration{EncoderSelfCalibrationConfig()};
+    TurnOnsetTracker onsets;
+    for (const Observation& o : sim.loops(2)) {
+      const double share = onsets.share(o.encoder[kIncX], o.encoder[kIncYaw], o.t0, o.t1);
+      calibration.add(o.encoder, o.icp, kDt, IcpObservability(), share);
+    }
+    ASSERT_TRUE(calibration.converged());
+    const EncoderCalibration c = calibration.estimate();
+    EXPECT_NEAR(c.turn_onset_yaw_rad, twist, 0.25 * twist) << "seed " << seed;
+    EXPECT_GT(c.turn_onset_yaw_sigma, 0.0);
+    EXPECT_NEAR(c.wheelbase_scale / truth.wheelbase_scale, 1.0, 0.002) << "seed " << seed;
+    // And the prediction with it: one turn of the chair's encoders re-read gives the true turn.
+    const Vector6d pivot = incrementFromPose2D(arcIncrement(-0.05, 0.05, kB));
+    const Vector6d corrected = recalibrateIncrement(pivot, kB, EncoderCalibration(), c, 1.0);
+    const double true_turn = 0.1 / (truth.wheelbase_scale * kB) + twist;  // radii 1 +- 0.0002 ignored
+    EXPECT_NEAR(corrected[kIncYaw], true_turn, 2e-3 * true_turn);
+  }
+}
+
+TEST(TurnOnsetTracker, SharesOfOneOnsetAddUpToOne) {
+  TurnOnsetTracker tracker;
+  double sum = 0, t = 0;
+  for (int i = 0; i < 30; ++i, t += kDt) sum += tracker.share(0.01, 0.0, t, t + kDt);  // driving straight
+  EXPECT_DOUBLE_EQ(sum, 0.0);
+  for (int i = 0; i < 60; ++i, t += kDt) sum += tracker.share(0.0, -0.5 * kDt, t, t + kDt);  // a right turn
+  EXPECT_NEAR(sum, -1.0, 1e-9);
+  for (int i = 0; i < 30; ++i, t += kDt) sum += tracker.share(0.0, 0.0, t, t + kDt);  // standing
+  for (int i = 0; i < 60; ++i, t += kDt) sum += tracker.share(0.0, 0.5 * kDt, t, t + kDt);  // a left turn
+  EXPECT_NEAR(sum, 0.0, 1e-9);
 }
 
 TEST(EncoderSelfCalibration, LearnsOnTopOfALoadedCalibration) {

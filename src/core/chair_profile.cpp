@@ -151,6 +151,8 @@ class ChairProfileReader {
     optional("wheelbase_scale_sigma", k.wheelbase_scale_sigma);
     optional("radius_ratio_sigma", k.radius_ratio_sigma);
     optional("distance_scale_sigma", k.distance_scale_sigma);
+    optional("turn_onset_yaw", k.turn_onset_yaw_rad);
+    optional("turn_onset_yaw_sigma", k.turn_onset_yaw_sigma);
     const YAML::Node meta = node["metadata"];
     if (meta.IsDefined() && !meta.IsNull()) {
       if (!meta.IsMap()) fail(prefix + "metadata", "expected a map of strings");
@@ -162,7 +164,7 @@ class ChairProfileReader {
     }
     noOtherKeys(node, prefix,
                 {"wheelbase_scale", "left_radius_scale", "right_radius_scale", "wheelbase_scale_sigma",
-                 "radius_ratio_sigma", "distance_scale_sigma", "metadata"});
+                 "radius_ratio_sigma", "distance_scale_sigma", "turn_onset_yaw", "turn_onset_yaw_sigma", "metadata"});
     c.has_calibration = true;
   }
 
@@ -328,6 +330,8 @@ void saveChairCalibration(const std::string& path, const EncoderCalibration& cal
         << "  wheelbase_scale_sigma: " << formatNumber(calibration.wheelbase_scale_sigma) << "\n"
         << "  radius_ratio_sigma: " << formatNumber(calibration.radius_ratio_sigma) << "\n"
         << "  distance_scale_sigma: " << formatNumber(calibration.distance_scale_sigma) << "\n"
+        << "  turn_onset_yaw: " << formatNumber(calibration.turn_onset_yaw_rad) << "   # rad, at each turn on the spot\n"
+        << "  turn_onset_yaw_sigma: " << formatNumber(calibration.turn_onset_yaw_sigma) << "\n"
         << "  metadata: {";
   bool first = true;
   for (const auto& [key, value] : metadata) {

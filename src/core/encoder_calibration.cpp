@@ -17,6 +17,9 @@ std::string EncoderCalibration::validate() const {
   if (!factor(wheelbase_scale)) return "wheelbase_scale: must be finite and within [0.5, 2]";
   if (!factor(left_radius_scale)) return "left_radius_scale: must be finite and within [0.5, 2]";
   if (!factor(right_radius_scale)) return "right_radius_scale: must be finite and within [0.5, 2]";
+  if (!(std::isfinite(turn_onset_yaw_rad) && std::abs(turn_onset_yaw_rad) <= 0.2))
+    return "turn_onset_yaw: must be finite and within +-0.2 rad";
+  if (!sigma(turn_onset_yaw_sigma)) return "turn_onset_yaw_sigma: must be finite and >= 0";
   if (!sigma(wheelbase_scale_sigma)) return "wheelbase_scale_sigma: must be finite and >= 0";
   if (!sigma(radius_ratio_sigma)) return "radius_ratio_sigma: must be finite and >= 0";
   if (!sigma(distance_scale_sigma)) return "distance_scale_sigma: must be finite and >= 0";
@@ -33,7 +36,7 @@ WheelTravels wheelTravelsFromArc(const Pose2D& planar, double wheelbase_m) {
 }
 
 Vector6d recalibrateIncrement(const Vector6d& nominal, double nominal_wheelbase_m, const EncoderCalibration& assumed,
-                              const EncoderCalibration& actual) {
+                              const EncoderCalibration& actual, double onset_share) {
   // The travels the counters measured, in nominal-radius metres, under the assumed geometry.
   const WheelTravels assumed_travels =
       wheelTravelsFromArc(pose2DFromIncrement(nominal), assumed.wheelbase_scale * nominal_wheelbase_m);
@@ -45,7 +48,7 @@ Vector6d recalibrateIncrement(const Vector6d& nominal, double nominal_wheelbase_
   Vector6d out = nominal;
   out[kIncX] = corrected.x;
   out[kIncY] = corrected.y;
-  out[kIncYaw] = corrected.yaw;
+  out[kIncYaw] = normalizeAngle(corrected.yaw + (actual.turn_onset_yaw_rad - assumed.turn_onset_yaw_rad) * onset_share);
   return out;
 }
 

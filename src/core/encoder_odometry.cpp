@@ -48,6 +48,7 @@ void EncoderOdometry::reset() {
   last_dt_ = 0.0;
   linear_velocity_ = angular_velocity_ = 0.0;
   covariance_.setZero();
+  turn_onset_.reset();
 }
 
 EncoderUpdate EncoderOdometry::update(double t, int64_t left_ticks, int64_t right_ticks,
@@ -98,8 +99,11 @@ EncoderUpdate EncoderOdometry::update(double t, int64_t left_ticks, int64_t righ
   propagateCovariance(left_m, right_m);
   const double wheelbase = config_.effectiveWheelbase();
   last_increment_ = arcIncrement(left_m, right_m, wheelbase);
-  pose_ = pose_ * last_increment_;
   const BaseDisplacement disp = wheelToBase(left_m, right_m, wheelbase);
+  // The casters' twist at a turn on the spot, when the calibration learned one.
+  const double onset = turn_onset_.share(disp.distance_m, disp.rotation_rad, last_t_, t);
+  last_increment_.yaw = normalizeAngle(last_increment_.yaw + config_.calibration.turn_onset_yaw_rad * onset);
+  pose_ = pose_ * last_increment_;
   linear_velocity_ = disp.distance_m / dt;
   angular_velocity_ = disp.rotation_rad / dt;
   last_dt_ = dt;

@@ -1,5 +1,6 @@
 #include "wheelchair_nav/core/encoder_self_calibration.hpp"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
 
@@ -14,6 +15,7 @@ std::string EncoderSelfCalibrationConfig::validate() const {
   if (!(std::isfinite(min_straight_m) && min_straight_m >= 0)) return "min_straight_m: must be finite and >= 0";
   if (!positive(max_wheelbase_sigma)) return "max_wheelbase_sigma: must be finite and > 0";
   if (!positive(radius_ratio_prior_sigma)) return "radius_ratio_prior_sigma: must be finite and > 0";
+  if (!positive(turn_onset_prior_sigma_rad)) return "turn_onset_prior_sigma_rad: must be finite and > 0";
   if (!positive(outlier_sigmas)) return "outlier_sigmas: must be finite and > 0";
   if (!positive(min_yaw_sigma_rad)) return "min_yaw_sigma_rad: must be finite and > 0";
   if (!positive(min_distance_sigma_m)) return "min_distance_sigma_m: must be finite and > 0";
@@ -42,7 +44,8 @@ void EncoderSelfCalibration::interrupt() {
 }
 
 SelfCalibrationVerdict EncoderSelfCalibration::add(const Vector6d& encoder_increment, const Vector6d& icp_increment,
-                                                   double interval_s, const IcpObservability& observable) {
+                                                   double interval_s, const IcpObservability& observable,
+                                                   double onset_share) {
   SelfCalibrationVerdict verdict;
   auto refuse = [&](const std::string& why) {
     interrupt();  // the windows so far are still consistent sums of encoders and ICP
@@ -68,6 +71,7 @@ SelfCalibrationVerdict EncoderSelfCalibration::add(const Vector6d& encoder_incre
   auto take = [&](Window& window, Sums& sums, bool is_yaw, double measured) {
     window.tl += tl;
     window.tr += tr;
+    window.u += std::isfinite(onset_share) ? onset_share : 0.0;
     window.measured += measured;
     if (++window.count >= config_.window_observations) commit(window, sums, is_yaw);
   };
@@ -88,26 +92,24 @@ void EncoderSelfCalibration::commit(Window& window, Sums& sums, bool is_yaw) {
   if (window.count == 0) return;
   const Window w = window;
   window = Window();
+  const Eigen::Vector3d a = is_yaw ? Eigen::Vector3d(w.tr, -w.tl, w.u) : Eigen::Vector3d(w.tr, w.tl, 0.0);
   if (converged()) {
     // A slipping wheel or a stuck counter disagrees with the learned model far beyond its
     // noise over a window, though not always over a frame.
     const Fit fit = solve();
-    const double residual = is_yaw ? w.measured - (fit.p * w.tr - fit.q * w.tl)
-                                   : w.measured - 0.5 * (fit.s_r * w.tr + fit.s_l * w.tl);
+    const double predicted = is_yaw ? a.dot(Eigen::Vector3d(fit.p, fit.q, fit.c))
+                                    : 0.5 * (fit.s_r * w.tr + fit.s_l * w.tl);
     const double rms = is_yaw ? yawResidualRms() : distanceResidualRms();
     const double sigma = std::max(is_yaw ? config_.min_yaw_sigma_rad : config_.min_distance_sigma_m,
                                   std::isfinite(rms) ? rms : 0.0);
     const bool testable = is_yaw || fit.distance_fitted;
-    if (testable && std::abs(residual) > config_.outlier_sigmas * sigma) {
+    if (testable && std::abs(w.measured - predicted) > config_.outlier_sigmas * sigma) {
       outliers_ += static_cast<size_t>(w.count);
       return;
     }
   }
-  sums.rr += w.tr * w.tr;
-  sums.rl += w.tr * w.tl;
-  sums.ll += w.tl * w.tl;
-  sums.rm += w.tr * w.measured;
-  sums.lm += w.tl * w.measured;
+  sums.aa += a * a.transpose();
+  sums.am += a * w.measured;
   sums.mm += w.measured * w.measured;
   ++sums.windows;
   sums.observations += static_cast<size_t>(w.count);
@@ -115,32 +117,41 @@ void EncoderSelfCalibration::commit(Window& window, Sums& sums, bool is_yaw) {
   if (std::abs(w.tr - w.tl) < 0.1 * std::abs(w.tr + w.tl)) sums.straight_m += 0.5 * std::abs(w.tr + w.tl);
 }
 
-double EncoderSelfCalibration::priorWeight() const {
-  // p - q = (rho - 1) q with q about 1 / b: the prior's sigma on p - q, weighed against a
-  // window's yaw noise floor.
+Eigen::Matrix3d EncoderSelfCalibration::turnPrior() const {
+  // p - q = (rho - 1) q with q about 1 / b, and c about 0: the priors' information, weighed
+  // against a window's yaw noise floor.
   const double sigma_difference = config_.radius_ratio_prior_sigma / config_.nominal_wheelbase_m;
-  return std::pow(config_.min_yaw_sigma_rad / sigma_difference, 2);
+  const Eigen::Vector3d difference(1.0, -1.0, 0.0);
+  Eigen::Matrix3d prior = std::pow(config_.min_yaw_sigma_rad / sigma_difference, 2) * difference * difference.transpose();
+  prior(2, 2) += std::pow(config_.min_yaw_sigma_rad / config_.turn_onset_prior_sigma_rad, 2);
+  return prior;
 }
 
 EncoderSelfCalibration::Fit EncoderSelfCalibration::solve() const {
   Fit fit;
-  // Yaw: minimise sum (y - p t_r + q t_l)^2; normal equations [rr -rl; -rl ll] [p q]' = [rm -lm]'.
+  // Turn: minimise sum (y - a.theta)^2 + the priors, theta = (p, q, c).
   const Sums& y = yaw_;
-  const double lambda = priorWeight();
-  const double rr = y.rr + lambda, ll = y.ll + lambda, rl = y.rl + lambda;  // prior: p - q = 0
-  const double det = rr * ll - rl * rl;
-  if (y.windows < 3 || !(det > 1e-12 * (rr * ll)) || !(det > 0)) return fit;
-  fit.p = (ll * y.rm - rl * y.lm) / det;
-  fit.q = (rl * y.rm - rr * y.lm) / det;
-  if (!(fit.p > 0 && fit.q > 0)) return fit;
+  if (y.windows < 3) return fit;
+  const Eigen::Matrix3d N = y.aa + turnPrior();
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(N);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * ldlt.vectorD().maxCoeff())) return fit;
+  const Eigen::Vector3d theta = ldlt.solve(y.am);
+  fit.p = theta[0];
+  fit.q = theta[1];
+  fit.c = theta[2];
+  if (!(fit.p > 0 && fit.q > 0) || !theta.allFinite()) return fit;
   fit.rho = fit.p / fit.q;
+  const double rss = y.mm - 2 * theta.dot(y.am) + theta.dot(y.aa * theta);
+  const double var_y = std::max(rss / std::max<double>(1.0, static_cast<double>(y.windows) - 3.0),
+                                std::pow(config_.min_yaw_sigma_rad, 2));
+  fit.turn_covariance = var_y * ldlt.solve(Eigen::Matrix3d::Identity());
   // Distance with the ratio fixed: ds = s_l z, z = (rho t_r + t_l) / 2.
   const Sums& d = distance_;
-  const double zz = 0.25 * (fit.rho * fit.rho * d.rr + 2 * fit.rho * d.rl + d.ll);
-  const double zs = 0.5 * (fit.rho * d.rm + d.lm);
+  const Eigen::Vector3d zr(0.5 * fit.rho, 0.5, 0.0);
+  const double zz = zr.dot(d.aa * zr), zs = zr.dot(d.am);
   fit.distance_fitted = d.windows >= 2 && d.straight_m >= config_.min_straight_m && zz > 0;
   // Without enough straight driving seen by ICP the scale stays the assumed one; the turn model
-  // (p, q) does not depend on it.
+  // (p, q, c) does not depend on it.
   fit.s_l = fit.distance_fitted ? zs / zz : 2.0 * assumed_.distanceScale() / (1.0 + fit.rho);
   fit.s_r = fit.rho * fit.s_l;
   fit.valid = std::isfinite(fit.s_l) && fit.s_l > 0;
@@ -150,19 +161,18 @@ EncoderSelfCalibration::Fit EncoderSelfCalibration::solve() const {
 double EncoderSelfCalibration::yawResidualRms() const {
   const Fit fit = solve();
   const Sums& y = yaw_;
-  if (!fit.valid || y.windows < 3) return NAN;
-  // RSS = mm - 2 theta.b + theta' N theta with theta = (p, q), a = (t_r, -t_l).
-  const double p = fit.p, q = fit.q;
-  const double rss = y.mm - 2 * (p * y.rm - q * y.lm) + (p * p * y.rr - 2 * p * q * y.rl + q * q * y.ll);
-  return std::sqrt(std::max(0.0, rss) / static_cast<double>(y.windows - 2));
+  if (!fit.valid) return NAN;
+  const Eigen::Vector3d theta(fit.p, fit.q, fit.c);
+  const double rss = y.mm - 2 * theta.dot(y.am) + theta.dot(y.aa * theta);
+  return std::sqrt(std::max(0.0, rss) / std::max<double>(1.0, static_cast<double>(y.windows) - 3.0));
 }
 
 double EncoderSelfCalibration::distanceResidualRms() const {
   const Fit fit = solve();
   const Sums& d = distance_;
   if (!fit.valid || !fit.distance_fitted) return NAN;
-  const double zz = 0.25 * (fit.rho * fit.rho * d.rr + 2 * fit.rho * d.rl + d.ll);
-  const double zs = 0.5 * (fit.rho * d.rm + d.lm);
+  const Eigen::Vector3d zr(0.5 * fit.rho, 0.5, 0.0);
+  const double zz = zr.dot(d.aa * zr), zs = zr.dot(d.am);
   const double rss = d.mm - 2 * fit.s_l * zs + fit.s_l * fit.s_l * zz;
   return std::sqrt(std::max(0.0, rss) / static_cast<double>(d.windows - 1));
 }
@@ -175,23 +185,21 @@ EncoderCalibration EncoderSelfCalibration::estimate() const {
   c.left_radius_scale = fit.s_l;
   c.right_radius_scale = fit.s_r;
   c.wheelbase_scale = (fit.s_l + fit.s_r) / ((fit.p + fit.q) * b);
+  c.turn_onset_yaw_rad = fit.c;
   // Sigmas from the fits' residuals (windows taken as independent).
-  const Sums& y = yaw_;
-  const double lambda = priorWeight();
-  const double rr = y.rr + lambda, ll = y.ll + lambda, rl = y.rl + lambda;
-  const double det = rr * ll - rl * rl;
-  const double var_y = std::max(std::pow(yawResidualRms(), 2), std::pow(config_.min_yaw_sigma_rad, 2));
-  const double c_pp = var_y * ll / det, c_qq = var_y * rr / det, c_pq = var_y * rl / det;  // of [rr -rl; -rl ll]^-1
-  const double var_rho = (c_pp - 2 * fit.rho * c_pq + fit.rho * fit.rho * c_qq) / (fit.q * fit.q);
+  const Eigen::Matrix3d& C = fit.turn_covariance;
+  const double var_rho = (C(0, 0) - 2 * fit.rho * C(0, 1) + fit.rho * fit.rho * C(1, 1)) / (fit.q * fit.q);
   const Sums& d = distance_;
-  const double zz = 0.25 * (fit.rho * fit.rho * d.rr + 2 * fit.rho * d.rl + d.ll);
+  const Eigen::Vector3d zr(0.5 * fit.rho, 0.5, 0.0);
+  const double zz = zr.dot(d.aa * zr);
   const double var_sl = fit.distance_fitted ? std::pow(distanceResidualRms(), 2) / zz : 0.0;
   const double m = 0.5 * (fit.s_l + fit.s_r);
   const double var_m = var_sl * std::pow(0.5 * (1 + fit.rho), 2);
-  const double sum = fit.p + fit.q, var_sum = c_pp + c_qq + 2 * c_pq;
+  const double sum = fit.p + fit.q, var_sum = C(0, 0) + C(1, 1) + 2 * C(0, 1);
   c.radius_ratio_sigma = std::sqrt(std::max(0.0, var_rho));
   c.distance_scale_sigma = std::sqrt(std::max(0.0, var_m));
   c.wheelbase_scale_sigma = c.wheelbase_scale * std::sqrt(std::max(0.0, var_m / (m * m) + var_sum / (sum * sum)));
+  c.turn_onset_yaw_sigma = std::sqrt(std::max(0.0, C(2, 2)));
   if (!c.validate().empty()) return assumed_;
   return c;
 }

@@ -30,9 +30,12 @@ OdometryCorrector::OdometryCorrector(const IncrementEkfConfig& config, const Enc
   if (model_.self_calibrate) calibration_.emplace(model_.learning, model_.odometry);
 }
 
-Vector6d OdometryCorrector::predicted(const Vector6d& encoder_increment) const {
+Vector6d OdometryCorrector::predicted(const Vector6d& encoder_increment, double t0, double t1) {
+  onset_share_ = turn_onset_.share(std::copysign(encoder_increment.head<2>().norm(), encoder_increment[kIncX]),
+                                   encoder_increment[kIncYaw], t0, t1);
   if (!calibration_) return encoder_increment;
-  return recalibrateIncrement(encoder_increment, model_.learning.nominal_wheelbase_m, model_.odometry, model_in_use_);
+  return recalibrateIncrement(encoder_increment, model_.learning.nominal_wheelbase_m, model_.odometry, model_in_use_,
+                              onset_share_);
 }
 
 CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, const IcpMeasurement& icp,
@@ -54,13 +57,14 @@ CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, c
   if (previous_stamp != fused_until_) {
     const std::optional<Eigen::Isometry3d> odom_gap = odom(fused_until_);
     if (odom_gap) {
-      accumulator_.add(ekf_.predict(predicted(incrementFromIsometry(odom_gap->inverse() * *odom_prev)),
+      accumulator_.add(ekf_.predict(predicted(incrementFromIsometry(odom_gap->inverse() * *odom_prev), fused_until_,
+                                              previous_stamp),
                                     intervalsOf(fused_until_, previous_stamp, ekf_.config())));
       step.bridged = true;
     }
   }
   step.encoder_increment = incrementFromIsometry(odom_prev->inverse() * *odom_curr);
-  step.predicted_increment = predicted(step.encoder_increment);
+  step.predicted_increment = predicted(step.encoder_increment, previous_stamp, stamp);
   step.fused = ekf_.fuse(step.predicted_increment, icp, intervalsOf(previous_stamp, stamp, ekf_.config()));
   accumulator_.add(step.fused);
   if (calibration_) learn(step, stamp - previous_stamp, icp);
@@ -87,7 +91,7 @@ void OdometryCorrector::learn(CorrectionStep& step, double interval, const IcpMe
     calibration_->interrupt();
     return;
   }
-  step.learning = calibration_->add(step.encoder_increment, icp.increment, interval, observable);
+  step.learning = calibration_->add(step.encoder_increment, icp.increment, interval, observable, onset_share_);
   if (step.learning.learned && calibration_->taken() % kRefreshEvery == 0 && calibration_->converged())
     model_in_use_ = calibration_->estimate();
 }
@@ -102,6 +106,7 @@ void OdometryCorrector::reset() {
   // from the loaded geometry too, so that a replay gives the same answer every pass.
   model_in_use_ = model_.odometry;
   if (calibration_) calibration_->clear();
+  turn_onset_.reset();
 }
 
 }  // namespace wheelchair_nav

@@ -157,10 +157,12 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   }
 
   static std::string describe(const EncoderCalibration& c) {
-    char text[256];
-    std::snprintf(text, sizeof(text), "wheelbase scale %.4f +- %.4f, radius ratio %.5f +- %.5f, distance scale %.4f +- %.4f",
+    char text[320];
+    std::snprintf(text, sizeof(text),
+                  "wheelbase scale %.4f +- %.4f, radius ratio %.5f +- %.5f, distance scale %.4f +- %.4f, "
+                  "turn-onset twist %.2f +- %.2f deg",
                   c.wheelbase_scale, c.wheelbase_scale_sigma, c.radiusRatio(), c.radius_ratio_sigma, c.distanceScale(),
-                  c.distance_scale_sigma);
+                  c.distance_scale_sigma, c.turn_onset_yaw_rad * 180 / M_PI, c.turn_onset_yaw_sigma * 180 / M_PI);
     return text;
   }
 
@@ -187,6 +189,8 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     s.add("estimate: radius ratio sigma", estimate.radius_ratio_sigma);
     s.add("estimate: distance scale", estimate.distanceScale());
     s.add("estimate: distance scale sigma", estimate.distance_scale_sigma);
+    s.add("estimate: turn-onset twist [deg]", estimate.turn_onset_yaw_rad * 180 / M_PI);
+    s.add("estimate: turn-onset twist sigma [deg]", estimate.turn_onset_yaw_sigma * 180 / M_PI);
     s.add("observations learned (turn)", learned->observations());
     s.add("observations learned (distance)", learned->distanceObservations());
     s.add("observations refused as outliers", learned->outliers());

@@ -16,18 +16,24 @@ struct EncoderCalibration {
   double wheelbase_scale = 1.0;     ///< effective wheelbase / nominal (type A)
   double left_radius_scale = 1.0;   ///< effective left radius / nominal
   double right_radius_scale = 1.0;  ///< effective right radius / nominal
+  /// Extra turn [rad] the casters give at each turn on the spot, signed as the turn (positive:
+  /// the chair turns more than its wheels say), spread over TurnOnsetTracker's onset.
+  double turn_onset_yaw_rad = 0.0;
   // One-sigma uncertainties of the estimate (0: not estimated, e.g. the nominal chair).
   double wheelbase_scale_sigma = 0.0;
   double radius_ratio_sigma = 0.0;
   double distance_scale_sigma = 0.0;
+  double turn_onset_yaw_sigma = 0.0;
 
   /// Right over left effective radius (type B; 1: equal wheels).
   double radiusRatio() const { return right_radius_scale / left_radius_scale; }
   /// Mean radius scale: effective distance / nominal distance on a straight line.
   double distanceScale() const { return 0.5 * (left_radius_scale + right_radius_scale); }
-  bool isNominal() const { return wheelbase_scale == 1.0 && left_radius_scale == 1.0 && right_radius_scale == 1.0; }
-  /// "" when every factor is finite and within [0.5, 2] and every sigma finite and >= 0,
-  /// else "name: why".
+  bool isNominal() const {
+    return wheelbase_scale == 1.0 && left_radius_scale == 1.0 && right_radius_scale == 1.0 && turn_onset_yaw_rad == 0.0;
+  }
+  /// "" when every factor is finite and within [0.5, 2], the onset turn within +-0.2 rad and
+  /// every sigma finite and >= 0, else "name: why".
   std::string validate() const;
 };
 
@@ -40,8 +46,9 @@ struct WheelTravels {
 WheelTravels wheelTravelsFromArc(const Pose2D& planar, double wheelbase_m);
 
 /// The increment `nominal` (integrated with `assumed`, usually the nominal chair) re-integrated
-/// with `actual`: the same wheel travels on the corrected geometry. z, roll and pitch are kept.
+/// with `actual`: the same wheel travels on the corrected geometry, and the onset turns'
+/// difference times the increment's turn-onset share (TurnOnsetTracker). z, roll and pitch are kept.
 Vector6d recalibrateIncrement(const Vector6d& nominal, double nominal_wheelbase_m, const EncoderCalibration& assumed,
-                              const EncoderCalibration& actual);
+                              const EncoderCalibration& actual, double onset_share = 0.0);
 
 }  // namespace wheelchair_nav

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "wheelchair_nav/core/encoder_calibration.hpp"
+#include "wheelchair_nav/core/turn_onset.hpp"
 #include "wheelchair_nav/core/pose2d.hpp"
 
 namespace wheelchair_nav {
@@ -76,6 +77,7 @@ class EncoderOdometry {
   const EncoderOdometryConfig& config() const { return config_; }
 
  private:
+  TurnOnsetTracker turn_onset_;  // the casters' twist at each turn on the spot (calibration)
   void propagateCovariance(double left_m, double right_m);
 
   EncoderOdometryConfig config_;

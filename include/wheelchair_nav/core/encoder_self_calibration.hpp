@@ -3,12 +3,14 @@
 // online, without ground truth, from the ICP increments the EKF accepted as well conditioned.
 // Each increment gives the wheel travels the counters measured (t_l, t_r, in nominal-radius
 // metres) and what the chair really did, from ICP (arc length ds, turn dyaw). The arc model
-// with effective radii s_l, s_r and wheelbase s_b * b is
-//   dyaw = p t_r - q t_l,  p = s_r / (s_b b), q = s_l / (s_b b)      (linear in p, q)
+// with effective radii s_l, s_r and wheelbase s_b * b, and casters that twist the chair by c at
+// each turn on the spot (u: the increment's share of a turn onset, TurnOnsetTracker), is
+//   dyaw = p t_r - q t_l + c u,  p = s_r / (s_b b), q = s_l / (s_b b)      (linear in p, q, c)
 //   ds   = (s_r t_r + s_l t_l) / 2 = s_l (rho t_r + t_l) / 2,  rho = s_r / s_l = p / q
 // so two least-squares fits on running sums learn them: the turns fix p + q (the wheelbase),
 // straight driving p - q (the radius ratio), and the distances the scale. ICP's yaw is the
 // precise part: the radius ratio comes from it, not from the distances.
+#include <Eigen/Core>
 #include <cstddef>
 #include <string>
 
@@ -34,6 +36,8 @@ struct EncoderSelfCalibrationConfig {
   /// Prior on the radius ratio (1 +- this, one sigma) until straight driving fixes it: without
   /// it the first turns alone could not be used (they fix p + q, not p - q).
   double radius_ratio_prior_sigma = 0.01;
+  /// Prior on the casters' onset turn (0 +- this [rad], one sigma) until turns fix it.
+  double turn_onset_prior_sigma_rad = 0.035;
   /// After convergence, a summed window whose yaw or distance residual exceeds this many
   /// residual sigmas is an outlier (a slipping wheel, a stuck counter) and is not learned.
   double outlier_sigmas = 5.0;
@@ -74,8 +78,9 @@ class EncoderSelfCalibration {
 
   /// One accepted increment over `interval_s`: the encoder increment (as integrated with
   /// `assumed`) and ICP's (base frame); `observable` says which of ICP's figures to learn from.
+  /// `onset_share`: the increment's share of a turn onset (TurnOnsetTracker::share).
   SelfCalibrationVerdict add(const Vector6d& encoder_increment, const Vector6d& icp_increment, double interval_s,
-                             const IcpObservability& observable = IcpObservability());
+                             const IcpObservability& observable = IcpObservability(), double onset_share = 0.0);
 
   /// The next observation does not follow the last one (one was not learned from): the
   /// windows summed so far are closed.
@@ -109,24 +114,27 @@ class EncoderSelfCalibration {
   void clear();
 
  private:
-  /// Running sums of one fit: its regressors' (t_r, t_l) products and a measured quantity m
-  /// (ICP's turn or distance), over windows of consecutive observations.
+  /// Running sums of one fit over windows of consecutive observations: the regressors
+  /// a = (t_r, -t_l, u) for the turn, (t_r, t_l, -) for the distance, and the measured m.
   struct Sums {
-    double rr = 0, rl = 0, ll = 0, rm = 0, lm = 0, mm = 0;
+    Eigen::Matrix3d aa = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d am = Eigen::Vector3d::Zero();
+    double mm = 0;
     size_t windows = 0, observations = 0;
     double turning_rad = 0, straight_m = 0;
   };
   struct Window {
     int count = 0;
-    double tl = 0, tr = 0, measured = 0;
+    double tl = 0, tr = 0, u = 0, measured = 0;
   };
   struct Fit {
-    double p = 0, q = 0, rho = 1, s_l = 1, s_r = 1;
+    double p = 0, q = 0, c = 0, rho = 1, s_l = 1, s_r = 1;
+    Eigen::Matrix3d turn_covariance = Eigen::Matrix3d::Zero();  ///< of (p, q, c)
     bool valid = false;
     bool distance_fitted = false;  ///< false: the assumed distance scale
   };
   Fit solve() const;
-  double priorWeight() const;
+  Eigen::Matrix3d turnPrior() const;
   void commit(Window& window, Sums& sums, bool is_yaw);
 
   EncoderSelfCalibrationConfig config_;

@@ -11,6 +11,7 @@
 #include "wheelchair_nav/core/encoder_self_calibration.hpp"
 #include "wheelchair_nav/core/increment_ekf.hpp"
 #include "wheelchair_nav/core/pose_accumulator.hpp"
+#include "wheelchair_nav/core/turn_onset.hpp"
 
 namespace wheelchair_nav {
 
@@ -61,13 +62,17 @@ class OdometryCorrector {
   const EncoderSelfCalibration* selfCalibration() const { return calibration_ ? &*calibration_ : nullptr; }
 
  private:
-  Vector6d predicted(const Vector6d& encoder_increment) const;
+  /// The prediction for the encoder increment over [t0, t1] (feeds the turn-onset tracker:
+  /// call once per interval, in time order).
+  Vector6d predicted(const Vector6d& encoder_increment, double t0, double t1);
   void learn(CorrectionStep& step, double interval, const IcpMeasurement& icp);
 
   IncrementEkf ekf_;
   EncoderModelConfig model_;
   EncoderCalibration model_in_use_;
   std::optional<EncoderSelfCalibration> calibration_;
+  TurnOnsetTracker turn_onset_;
+  double onset_share_ = 0.0;  ///< of the last predicted interval
   PoseAccumulator accumulator_;
   Eigen::Isometry3d map_to_odom_ = Eigen::Isometry3d::Identity();
   bool initialised_ = false;
