@@ -9,6 +9,7 @@
 #include "wheelchair_nav/core/base_frame_icp_odometry.hpp"
 #include "wheelchair_nav/core/odometry_corrector.hpp"
 #include "wheelchair_nav/core/tum_rgbd_sequence.hpp"
+#include "wheelchair_nav/core/turn_onset.hpp"
 
 namespace wheelchair_nav {
 namespace {
@@ -160,10 +161,13 @@ EncoderSelfCalibration fitCalibrationToTruth(const std::vector<CalibrationSample
                                              const EncoderCalibration& assumed) {
   EncoderSelfCalibration fit(config, assumed);
   const IcpObservability everything;  // the truth constrains every figure
+  TurnOnsetTracker onsets;            // the same turn-onset model as the online learning
   for (size_t k = 0; k < samples.size(); ++k) {
     const CalibrationSample& s = samples[k];
     if (k > 0 && s.t0 != samples[k - 1].t1) fit.interrupt();  // a stretch without truth in between
-    fit.add(s.encoder, s.truth, s.t1 - s.t0, everything);
+    const double share = onsets.share(std::copysign(s.encoder.head<2>().norm(), s.encoder[kIncX]),
+                                      s.encoder[kIncYaw], s.t0, s.t1);
+    fit.add(s.encoder, s.truth, s.t1 - s.t0, everything, share);
   }
   fit.interrupt();  // the last windows count too
   return fit;
