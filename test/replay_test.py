@@ -24,7 +24,7 @@ import rospy
 import rostest
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path
-from rostest_helpers import ControllerWatchingTest
+from rostest_helpers import ControllerWatchingTest, compose, inverse, wrap
 
 # Same encoder messages, same arithmetic: the replayed encoder odometry is the live one.
 ENCODER_TOLERANCE_M = 1e-3
@@ -48,20 +48,6 @@ def read_tum(path):
         rows.append((t, x, y, 2.0 * math.atan2(qz, qw)))
     return rows
 
-
-def compose(a, b):
-    """2D pose a * b, poses as (x, y, yaw)."""
-    c, s = math.cos(a[2]), math.sin(a[2])
-    return (a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2])
-
-
-def inverse(a):
-    c, s = math.cos(a[2]), math.sin(a[2])
-    return (-c * a[0] - s * a[1], s * a[0] - c * a[1], -a[2])
-
-
-def wrap(angle):
-    return math.atan2(math.sin(angle), math.cos(angle))
 
 
 def difference(replayed, live, max_dt=0.002):

@@ -1,4 +1,5 @@
-"""Shared by the Python rostest nodes (replay_test.py, rviz_screenshot_test.py)."""
+"""Shared by the Python rostest nodes (replay_test.py, rviz_screenshot_test.py, self_calibration_test.py)."""
+import math
 import os
 import signal
 import subprocess
@@ -40,3 +41,19 @@ def stop_group(proc, first_signal, timeout_s=10.0):
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
+
+
+def compose(a, b):
+    """2D pose a * b, poses as (x, y, yaw)."""
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2])
+
+
+def inverse(a):
+    """The inverse of a 2D pose (x, y, yaw)."""
+    c, s = math.cos(a[2]), math.sin(a[2])
+    return (-c * a[0] - s * a[1], s * a[0] - c * a[1], -a[2])
+
+
+def wrap(angle):
+    return math.atan2(math.sin(angle), math.cos(angle))
