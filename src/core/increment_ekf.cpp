@@ -262,7 +262,6 @@ double chiSquareQuantile(double probability, int dof) {
 IncrementEkf::IncrementEkf(const IncrementEkfConfig& config) : config_(config) {
   const std::string problem = config_.validate();
   if (!problem.empty()) throw std::invalid_argument("IncrementEkfConfig: " + problem);
-  for (int dof = 1; dof <= 6; ++dof) chi_square_median_[dof - 1] = chiSquareQuantile(0.5, dof);
 }
 
 void IncrementEkf::reset() {
@@ -336,7 +335,8 @@ double IncrementEkf::noiseScale(MotionType motion) const {
   std::vector<double> sorted(d2.begin(), d2.end());
   const size_t mid = sorted.size() / 2;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(mid), sorted.end());
-  const double scale = sorted[mid];
+  // The median of chi-square(6) is 5.348: a consistent filter has scale 1.
+  const double scale = sorted[mid] / 5.348120627;
   return std::clamp(scale, 1.0 / config_.adaptive_max_scale, config_.adaptive_max_scale);
 }
 
@@ -407,11 +407,9 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
   // Covariance matching: the level of W and V from the recent innovations (this one included
   // only after it is used, so that it is judged against the past).
   const double scale = noiseScale(predicted_motion_);
-  if (config_.adaptive_noise) {
-    // Each sample over its own dof's chi-square median: a consistent filter gives ratios with
-    // median 1 whatever the views constrained.
+  if (config_.adaptive_noise && m == 6) {
     std::deque<double>& d2 = recent_d2_[predicted_motion_ == MotionType::kRotation ? 1 : 0];
-    d2.push_back(raw_d2 / chi_square_median_[m - 1]);
+    d2.push_back(raw_d2);
     if (d2.size() > static_cast<size_t>(config_.adaptive_window)) d2.pop_front();
   }
   r.noise_scale = scale;

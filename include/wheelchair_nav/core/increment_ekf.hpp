@@ -114,10 +114,10 @@ struct IncrementEkfConfig {
   /// gate again. 0: never (every such registration is rejected, the paper's behaviour).
   int encoder_suspect_after = 4;
   /// Covariance matching (Mehra): the calibrated W and V set the shape of the innovation
-  /// covariance S, the innovations its level. Per motion type, the median over the last
-  /// adaptive_window registrations that passed the quality gates (whatever the Mahalanobis gate
-  /// said) of d^2 over its dof's chi-square median scales W and V alike: the gain is
-  /// unchanged, the gate and the reported covariances become consistent.
+  /// covariance S, the innovations its level. Per motion type, the median squared Mahalanobis
+  /// distance of the last adaptive_window full-rank registrations that passed the quality gates
+  /// (whatever the Mahalanobis gate said), over the chi-square(6) median, scales W and V alike:
+  /// the gain is unchanged, the gate and the reported covariances become consistent.
   bool adaptive_noise = false;
   int adaptive_window = 300;
   int adaptive_min_samples = 30;  ///< fewer samples: scale 1
@@ -210,10 +210,8 @@ class IncrementEkf {
   Matrix6d predicted_covariance_ = Matrix6d::Zero();
   MotionType predicted_motion_ = MotionType::kTranslation;
   int disagreements_ = 0;
-  /// Raw squared Mahalanobis distances of recent registrations over their dof's chi-square
-  /// median, per motion type.
+  /// Raw squared Mahalanobis distances of recent full-rank registrations, per motion type.
   std::deque<double> recent_d2_[2];
-  double chi_square_median_[6] = {};
   double noiseScale(MotionType motion) const;
 };
 
