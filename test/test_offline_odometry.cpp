@@ -163,8 +163,8 @@ TEST_F(OfflineOdometryTest, SelfCalibrationLearnsTheWrongWheelbaseWithoutGroundT
   EXPECT_TRUE(st.converged);
   EXPECT_GT(st.observations, 50u);
   EXPECT_GT(st.turning_rad, 1.0);
-  // The turn seen (with the casters' bias) fixes the wheelbase to about a percent.
-  EXPECT_NEAR(r.self_calibration->wheelbase_scale, truth.wheelbase_scale, 0.015 * truth.wheelbase_scale);
+  // The turn seen fixes the wheelbase to a percent.
+  EXPECT_NEAR(r.self_calibration->wheelbase_scale, truth.wheelbase_scale, 0.01 * truth.wheelbase_scale);
   EXPECT_GT(r.self_calibration->wheelbase_scale_sigma, 0.0);
   EXPECT_NEAR(r.self_calibration->radiusRatio(), truth.radiusRatio(), 0.01);
 }
@@ -184,7 +184,7 @@ TEST_F(OfflineOdometryTest, TruthFitRecoversThePlatformGeometry) {
   EXPECT_TRUE(st.distance_fitted);
   EXPECT_EQ(st.outliers, 0u);
   // Not exactly the platform's: the casters' bias at every turn onset is in the true turns.
-  EXPECT_NEAR(st.estimate.wheelbase_scale, truth.wheelbase_scale, 0.015 * truth.wheelbase_scale);
+  EXPECT_NEAR(st.estimate.wheelbase_scale, truth.wheelbase_scale, 0.01 * truth.wheelbase_scale);
   EXPECT_NEAR(st.estimate.distanceScale(), truth.distanceScale(), 0.01);
   EXPECT_NEAR(st.estimate.radiusRatio(), truth.radiusRatio(), 0.005);
 }
