@@ -6,7 +6,7 @@
 # Load after config/icp_odometry.yaml (icp_odometry.launch arg calibrated), overriding its keys.
 method: organized_point_to_plane
 min_range: 0.4
-max_range: 4
+max_range: 5   # not searched; 4 m (icp_odometry.yaml's old value) cut the walls a low camera sees (issue 12)
 downsample: stride
 stride: 4
 voxel_size: 0.02

@@ -3,7 +3,7 @@
 # `point_to_point` is the paper's pcl::IterativeClosestPoint, `gicp` PCL's GICP.
 method: organized_point_to_plane
 min_range: 0.4              # m
-max_range: 4.0              # m
+max_range: 5.0              # m: the Kinect v1's working range; far points weigh little (noise ~ z^2) but keep walls in view
 downsample: stride          # stride (keeps the grid organised) | voxel | none
 stride: 4                   # pixels
 voxel_size: 0.02            # m, for downsample: voxel

@@ -313,10 +313,12 @@ TEST(IcpOdometry, BlankWallLeavesTheInPlaneTranslationsUnconstrained) {
     d.head<3>() = R_camera_world * world_direction;
     return d.dot(r.information * d);
   };
-  // Known at least ten times worse (in standard deviation) than along the normal.
+  // Not measured: the solver kept the prior there, so no information is reported that a filter
+  // could mistake for a measurement of it (zero but for the noisy normals' leakage).
   const double normal = information_along(Eigen::Vector3d::UnitX());
-  EXPECT_LT(information_along(Eigen::Vector3d::UnitY()), 1e-2 * normal);
-  EXPECT_LT(information_along(Eigen::Vector3d::UnitZ()), 1e-2 * normal);
+  EXPECT_GT(normal, 0.0);
+  EXPECT_LT(information_along(Eigen::Vector3d::UnitY()), 1e-4 * normal);
+  EXPECT_LT(information_along(Eigen::Vector3d::UnitZ()), 1e-4 * normal);
   // Along the normal the registration still measures the motion.
   const Eigen::Isometry3d error = truth.inverse() * r.T_prev_curr;
   EXPECT_LT(std::abs((R_camera_world * Eigen::Vector3d::UnitX()).dot(error.translation())), 0.002);

@@ -82,27 +82,34 @@ RegistrationUncertainty computeUncertainty(const RegistrationHessian& normal_equ
   if (n <= 6 || normal_equations.correspondences() == 0 || !H.allFinite()) return out;
 
   const double s2 = std::max(kMinResidualVariance, normal_equations.weightedSquaredResiduals() / static_cast<double>(n - 6));
-  Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(H);
+  // In scaled unknowns (rotations as displacements at the lever arm L), H' = S H S, where the
+  // eigenvalues compare (the solver's degeneracy test); back with H = S^-1 H' S^-1.
+  const double lever = normal_equations.leverArm();
+  Vector6d scale, unscale;
+  scale << 1.0, 1.0, 1.0, 1.0 / lever, 1.0 / lever, 1.0 / lever;
+  unscale = scale.cwiseInverse();
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(scale.asDiagonal() * H * scale.asDiagonal());
   if (eigen.info() != Eigen::Success) return out;
-  const Vector6d lambda = eigen.eigenvalues();  // ascending
-  const double largest = lambda(5);
+  const Vector6d mu = eigen.eigenvalues();  // ascending
+  const double largest = mu(5);
   if (!(largest > 0.0)) return out;
   const double floor = std::max(1e-12 * largest, 1e-15);
-  Vector6d inverse;
-  for (int i = 0; i < 6; ++i) inverse(i) = 1.0 / std::max(lambda(i), floor);
-  out.covariance = s2 * eigen.eigenvectors() * inverse.asDiagonal() * eigen.eigenvectors().transpose();
-  out.covariance = 0.5 * (out.covariance + out.covariance.transpose());
-  out.information = H / s2;
-  Vector6d scale;
-  const double lever = normal_equations.leverArm();
-  scale << 1.0, 1.0, 1.0, 1.0 / lever, 1.0 / lever, 1.0 / lever;
-  const Eigen::SelfAdjointEigenSolver<Matrix6d> scaled(scale.asDiagonal() * H * scale.asDiagonal(),
-                                                       Eigen::EigenvaluesOnly);
-  if (scaled.info() != Eigen::Success) return out;
-  const Vector6d mu = scaled.eigenvalues();
-  out.hessian_eigenvalues = mu / static_cast<double>(normal_equations.correspondences());
+  Vector6d inverse, determined;
   out.degenerate_directions = 0;
-  for (int i = 0; i < 6; ++i) out.degenerate_directions += mu(i) < degeneracy_ratio * mu(5);
+  for (int i = 0; i < 6; ++i) {
+    inverse(i) = 1.0 / std::max(mu(i), floor);
+    const bool solved = mu(i) >= degeneracy_ratio * largest && mu(i) > 0.0;
+    determined(i) = solved ? mu(i) : 0.0;
+    out.degenerate_directions += !solved;
+  }
+  const Matrix6d& V = eigen.eigenvectors();
+  out.covariance = s2 * scale.asDiagonal() * (V * inverse.asDiagonal() * V.transpose()) * scale.asDiagonal();
+  out.covariance = 0.5 * (out.covariance + out.covariance.transpose());
+  // Only the determined directions carry information: the solver kept the prior along the
+  // others, so a filter must not take them for a measurement.
+  out.information = unscale.asDiagonal() * (V * determined.asDiagonal() * V.transpose()) * unscale.asDiagonal() / s2;
+  out.information = 0.5 * (out.information + out.information.transpose());
+  out.hessian_eigenvalues = mu / static_cast<double>(normal_equations.correspondences());
   return out;
 }
 

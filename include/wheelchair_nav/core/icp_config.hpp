@@ -43,7 +43,7 @@ struct PreprocessConfig {
   CameraIntrinsics intrinsics;
   /// Points kept have min_range_m <= |p| <= max_range_m (distance from the optical centre).
   double min_range_m = 0.4;
-  double max_range_m = 4.0;
+  double max_range_m = 5.0;  ///< Kinect v1: 0.5-5 m (at 4 m a low camera lost its walls)
   DownsampleMode downsample = DownsampleMode::kOrganizedStride;
   int stride = 4;               ///< kOrganizedStride: pixel step; the grid's intrinsics are divided by it
   double voxel_size_m = 0.02;   ///< kVoxel: leaf size

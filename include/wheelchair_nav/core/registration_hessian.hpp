@@ -52,12 +52,14 @@ class RegistrationHessian {
 /// What the normal equations say about the solution.
 struct RegistrationUncertainty {
   Matrix6d covariance;   ///< s^2 (J^T W J)^-1, s^2 = sum w r^2 / (residuals - 6)
-  Matrix6d information;  ///< (J^T W J) / s^2, the inverse of `covariance` where that is finite
+  /// (J^T W J) / s^2 along the determined directions, zero along the others (where the
+  /// solver kept the prior): the inverse of `covariance` when all six are determined.
+  Matrix6d information;
   /// Of S J^T W J S / correspondences, ascending, S = diag(1, 1, 1, 1/L, 1/L, 1/L) with L
   /// the lever arm: rotations measured as displacements at distance L, so that the six
   /// eigenvalues compare (translations and rotations alike in units of the weights per m^2).
   Vector6d hessian_eigenvalues;
-  int degenerate_directions = 0; ///< of those, below ratio * the largest
+  int degenerate_directions = 0; ///< of those, below ratio * the largest (the solver's test)
 };
 
 /// Eigenvalues are floored at 1e-12 of the largest (and at an absolute 1e-15) before
