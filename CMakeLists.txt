@@ -18,7 +18,8 @@ endif()
 set(ROS_COMPONENTS
   roscpp nodelet pluginlib tf2 tf2_ros tf2_eigen tf2_geometry_msgs
   geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs rosgraph_msgs topic_tools
-  rosbag tf2_msgs visualization_msgs message_filters diagnostic_updater diagnostic_msgs dynamic_reconfigure)
+  rosbag tf2_msgs visualization_msgs message_filters diagnostic_updater diagnostic_msgs dynamic_reconfigure
+  actionlib actionlib_msgs move_base_msgs)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)

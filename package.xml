@@ -35,6 +35,9 @@
   <depend>diagnostic_updater</depend>
   <depend>diagnostic_msgs</depend>
   <depend>dynamic_reconfigure</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
+  <depend>move_base_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libpcl-all-dev</depend>

@@ -12,6 +12,7 @@ PKGS=(
   libpcl-dev libpcl-conversions-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
   libompl-dev liboctomap-dev
   libdiagnostic-updater-dev libdiagnostic-msgs-dev libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
+  libactionlib-dev libactionlib-msgs-dev libmove-base-msgs-dev python3-actionlib python3-move-base-msgs
   ros-robot-state-publisher rviz xvfb xauth libgl1-mesa-dri python3-pil python3-rospy python3-geometry-msgs
   googletest libgtest-dev
   python3-numpy python3-matplotlib python3-yaml

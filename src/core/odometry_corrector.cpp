@@ -1,6 +1,7 @@
 #include "wheelchair_nav/core/odometry_corrector.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace wheelchair_nav {
@@ -44,6 +45,10 @@ CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, c
   if (initialised_ && stamp < last_stamp_) {
     reset();
     step.restarted = true;
+  }
+  if (pose_set_at_ && previous_stamp < *pose_set_at_) {
+    step.superseded = true;
+    return step;
   }
   const std::optional<Eigen::Isometry3d> odom_prev = odom(previous_stamp);
   const std::optional<Eigen::Isometry3d> odom_curr = odom(stamp);
@@ -96,12 +101,34 @@ void OdometryCorrector::learn(CorrectionStep& step, double interval, const IcpMe
     model_in_use_ = calibration_->estimate();
 }
 
+bool OdometryCorrector::setPose(double stamp, const Eigen::Isometry3d& T_map_base, const Matrix6d& map_covariance,
+                                const OdometryLookup& odom) {
+  if (!std::isfinite(stamp) || !T_map_base.matrix().allFinite() || !map_covariance.allFinite()) return false;
+  const std::optional<Eigen::Isometry3d> T_odom_base = odom(stamp);
+  if (!T_odom_base) return false;
+  Eigen::Isometry3d pose = T_map_base;
+  pose.linear() = Eigen::Quaterniond(T_map_base.linear()).normalized().toRotationMatrix();
+  // Map axes -> the accumulator's body perturbation: the inverse of mapCovariance()'s rotation.
+  Matrix6d G = Matrix6d::Zero();
+  G.topLeftCorner<3, 3>() = pose.linear();
+  G.bottomRightCorner<3, 3>() = pose.linear();
+  const Matrix6d symmetric = 0.5 * (map_covariance + map_covariance.transpose());
+  accumulator_.reset(pose, G.transpose() * symmetric * G);
+  // The next increment is bridged from here with the encoders, as after any gap.
+  initialised_ = true;
+  fused_until_ = stamp;
+  pose_set_at_ = stamp;
+  map_to_odom_ = accumulator_.mapToOdom(*T_odom_base);
+  return true;
+}
+
 void OdometryCorrector::reset() {
   ekf_.reset();
   accumulator_.reset();
   map_to_odom_ = Eigen::Isometry3d::Identity();
   initialised_ = false;
   fused_until_ = last_stamp_ = 0.0;
+  pose_set_at_.reset();
   // Time went back (a looping bag replays what was learned already): the learning starts over
   // from the loaded geometry too, so that a replay gives the same answer every pass.
   model_in_use_ = model_.odometry;

@@ -33,6 +33,7 @@ struct CorrectionStep {
   bool placed = false;     ///< false: the odometry did not cover both stamps; nothing changed
   bool restarted = false;  ///< the stamp went back (a looping bag): started over
   bool bridged = false;    ///< a gap before previous_stamp was filled with the encoders
+  bool superseded = false; ///< it began before the pose given to setPose(): ignored (placed false)
   Vector6d encoder_increment = Vector6d::Zero();    ///< as the odometry integrated it
   Vector6d predicted_increment = Vector6d::Zero();  ///< on the learned geometry: the EKF's prediction
   FusionResult fused;
@@ -46,6 +47,16 @@ class OdometryCorrector {
 
   /// One ICP increment from previous_stamp to stamp (base frame, in `icp`).
   CorrectionStep correct(double previous_stamp, double stamp, const IcpMeasurement& icp, const OdometryLookup& odom);
+
+  /// The chair is at T_map_base at `stamp` (a pose given from outside: rviz's 2D Pose Estimate,
+  /// a known start), with `map_covariance` in geometry_msgs/PoseWithCovariance's convention
+  /// (position along the map axes, then rotations about them). From there
+  /// map -> odom = T_map_base * T_odom_base(stamp)^-1 and the next increments add to that pose;
+  /// an increment that began before `stamp` is ignored, as it would move the pose given. The
+  /// filter and the learning go on. False, nothing changed, when the odometry does not cover
+  /// `stamp` or the pose or covariance is not finite.
+  bool setPose(double stamp, const Eigen::Isometry3d& T_map_base, const Matrix6d& map_covariance,
+               const OdometryLookup& odom);
 
   /// T_map_odom after the last correction (identity before the first).
   const Eigen::Isometry3d& mapToOdom() const { return map_to_odom_; }
@@ -78,6 +89,7 @@ class OdometryCorrector {
   bool initialised_ = false;
   double fused_until_ = 0.0;
   double last_stamp_ = 0.0;
+  std::optional<double> pose_set_at_;  ///< the stamp of the pose setPose() gave
 };
 
 }  // namespace wheelchair_nav
