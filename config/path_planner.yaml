@@ -7,3 +7,10 @@ waypoint_spacing: 0.5     # m between the controller's waypoints at most
 map_frame: map
 base_frame: base_link
 tf_timeout: 0.2
+# The move_base action (move_base_msgs/MoveBaseAction) beside move_base_simple/goal.
+action_name: move_base    # its namespace: move_base/goal, move_base/feedback, move_base/result, ...
+goal_tolerance: 0.25      # m: SUCCEEDED only with the controller done this near the goal (by the pose in map_frame)
+controller_timeout: 2.0   # s: a path the base controller has not taken by then (controller_state): ABORTED
+stopped_timeout: 20.0     # s: the controller stopped this long (obstacle held, stale pose) without a replan: ABORTED
+pose_timeout: 2.0         # s without the chair's pose (map_frame -> base_frame): ABORTED
+feedback_rate: 5.0        # Hz: feedback (the chair's pose) and the checks of the timeouts above

@@ -14,6 +14,7 @@ struct DriveResult {
   bool done = false;
   bool translated_while_rotating = false;
   double max_v = 0, max_w = 0, max_dv = 0;
+  VelocityCommand last;  ///< the command of the last step (the one that ended the goal, if done)
 };
 
 DriveResult drive(RotateTranslateController& c, Pose2D pose, double seconds = 120.0) {
@@ -26,7 +27,7 @@ DriveResult drive(RotateTranslateController& c, Pose2D pose, double seconds = 12
     run.max_v = std::max(run.max_v, std::abs(cmd.linear));
     run.max_w = std::max(run.max_w, std::abs(cmd.angular));
     run.max_dv = std::max(run.max_dv, std::abs(cmd.linear - prev.linear) / dt);
-    prev = cmd;
+    prev = run.last = cmd;
     pose.x += cmd.linear * std::cos(pose.yaw) * dt;
     pose.y += cmd.linear * std::sin(pose.yaw) * dt;
     pose.yaw = normalizeAngle(pose.yaw + cmd.angular * dt);
@@ -52,6 +53,20 @@ TEST(RotateTranslateController, ReachesWaypointsAndFinalHeading) {
   EXPECT_LE(run.max_v, cfg.max_linear_velocity + 1e-9);
   EXPECT_LE(run.max_w, cfg.max_angular_velocity + 1e-9);
   EXPECT_LE(run.max_dv, cfg.max_linear_acceleration + 1e-6);
+}
+
+TEST(RotateTranslateController, TheStepThatEndsTheGoalCommandsAStandstill) {
+  // No command follows "done" (the nodelet stops calling), so that step's must be a stop, not
+  // the acceleration ramp's last slice of the final turn.
+  for (const std::optional<double> heading : {std::optional<double>(1.0), std::optional<double>()}) {
+    RotateTranslateController c{RotateTranslateConfig{}};
+    c.setWaypoints({{1.0, 0.5, heading}});
+    const DriveResult run = drive(c, Pose2D{});
+    ASSERT_TRUE(run.done);
+    EXPECT_EQ(run.last.linear, 0.0);
+    EXPECT_EQ(run.last.angular, 0.0);
+    EXPECT_EQ(c.update(run.pose, 0.05).angular, 0.0);
+  }
 }
 
 TEST(RotateTranslateController, RotatesFirstWhenGoalIsBehind) {

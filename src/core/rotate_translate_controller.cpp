@@ -164,6 +164,12 @@ VelocityCommand RotateTranslateController::update(const Pose2D& pose, double dt)
       break;
     }
   }
+  if (phase_ == ControllerPhase::kDone) {
+    // Done means standing, and no command follows it: a ramp's last slice of the final turn
+    // (at most the deadband's speed, 0.01 rad/s at 20 Hz) would be left standing on cmd_vel.
+    last_ = VelocityCommand{};
+    return last_;
+  }
   return limit(wanted, dt);
 }
 

@@ -3,7 +3,10 @@
 // increments accumulate into the ICP-updated pose, published as tf map -> odom (REP-105), so
 // that map -> base_link follows the encoders between corrections, and as `odom_corrected`.
 // A correction applies at its cloud's stamp, however late it arrives; without ICP the
-// encoder increments stand and map -> odom keeps being published.
+// encoder increments stand and map -> odom keeps being published. `initialpose` (rviz's 2D
+// Pose Estimate) puts the chair at a given pose: map -> odom is reset so that map -> base_link
+// is that pose at the message's stamp, and the corrections go on from there.
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
@@ -17,10 +20,14 @@
 
 #include <std_srvs/Trigger.h>
 
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "wheelchair_nav/IcpIncrement.h"
 #include "wheelchair_nav/IncrementFusion.h"
@@ -42,6 +49,7 @@ struct EkfCorrectionNodeConfig {
   double transform_tolerance = 0.1;   // s map -> odom is post-dated by, as amcl does
   double republish_period = 0.1;      // s: map -> odom is re-sent this often without ICP
   double fallback_after = 1.0;        // s without a fused ICP increment: "encoders only" in /diagnostics
+  double initial_pose_timeout = 1.0;  // s an initialpose waits for tf (odometry) at its stamp
   // The chair profile: its nominal wheelbase and the calibration the encoder odometry loaded
   // from it; the self-calibration learns from there and saves into calibration_output.
   std::string chair_file;
@@ -68,6 +76,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
                                                                              config_.odom_frame, 10, nh);
     increment_filter_->registerCallback(&EkfCorrectionNodelet::onIncrement, this);
     odom_sub_ = nh.subscribe("odom", 50, &EkfCorrectionNodelet::onOdom, this);
+    initial_pose_sub_ = nh.subscribe("initialpose", 1, &EkfCorrectionNodelet::onInitialPose, this);
     republish_timer_ = nh.createTimer(ros::Duration(config_.republish_period), &EkfCorrectionNodelet::onRepublish, this);
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("EKF correction", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
@@ -91,6 +100,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     c.transform_tolerance = p.nonNegative("transform_tolerance", c.transform_tolerance);
     c.republish_period = p.positive("republish_period", c.republish_period);
     c.fallback_after = p.positive("fallback_after", c.fallback_after);
+    c.initial_pose_timeout = p.positive("initial_pose_timeout", c.initial_pose_timeout);
     c.chair_file = p.get<std::string>("chair_file", "");
     EncoderModelConfig& m = c.encoder_model;
     if (!c.chair_file.empty()) {
@@ -211,6 +221,88 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     }
   }
 
+  /// rviz's 2D Pose Estimate (or any initial pose): applied at once when tf covers its stamp,
+  /// else retried by the republish timer for initial_pose_timeout (the odometry's tf can lag
+  /// a pose stamped "now"); blocking here for tf would stall the manager's thread.
+  void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto& p = msg->pose.pose;
+    const Eigen::Quaterniond q(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z);
+    const Eigen::Vector3d position(p.position.x, p.position.y, p.position.z);
+    const Matrix6d covariance = toMatrix6(msg->pose.covariance);
+    std::string problem;
+    if (msg->header.frame_id.empty()) problem = "no frame_id";
+    else if (!position.allFinite() || !q.coeffs().allFinite()) problem = "pose not finite";
+    else if (q.norm() < 1e-6) problem = "all-zero orientation (a pose needs a heading)";
+    else if (!covariance.allFinite()) problem = "covariance not finite";
+    if (!problem.empty()) {
+      NODELET_ERROR_THROTTLE(1.0, "ekf_correction: initialpose ignored: %s", problem.c_str());
+      return;
+    }
+    pending_initial_pose_ = *msg;
+    if (pending_initial_pose_->header.stamp.isZero()) {
+      // No stamp: "now", i.e. at the odometry's latest pose.
+      try {
+        pending_initial_pose_->header.stamp =
+            tf_buffer_->lookupTransform(config_.odom_frame, config_.base_frame, ros::Time(0)).header.stamp;
+      } catch (const tf2::TransformException&) {
+        pending_initial_pose_->header.stamp = ros::Time::now();
+      }
+    }
+    pending_since_ = ros::Time::now();
+    applyPendingInitialPose();
+  }
+
+  /// T_map_base and its covariance (map axes) of the pending initial pose, or nothing while
+  /// tf cannot place its frame in the map frame at its stamp.
+  std::optional<std::pair<Eigen::Isometry3d, Matrix6d>> initialPoseInMap(std::string* why) {
+    const geometry_msgs::PoseWithCovarianceStamped& m = *pending_initial_pose_;
+    Eigen::Isometry3d T_frame_base = Eigen::Isometry3d::Identity();
+    T_frame_base.translation() = Eigen::Vector3d(m.pose.pose.position.x, m.pose.pose.position.y, m.pose.pose.position.z);
+    const auto& o = m.pose.pose.orientation;
+    T_frame_base.linear() = Eigen::Quaterniond(o.w, o.x, o.y, o.z).normalized().toRotationMatrix();
+    Eigen::Isometry3d T_map_frame = Eigen::Isometry3d::Identity();
+    if (m.header.frame_id != config_.map_frame) {
+      try {
+        T_map_frame = toIsometry(tf_buffer_->lookupTransform(config_.map_frame, m.header.frame_id, m.header.stamp,
+                                                             ros::Duration(0)).transform);
+      } catch (const tf2::TransformException& e) {
+        *why = e.what();
+        return std::nullopt;
+      }
+    }
+    // The covariance's axes turn with the frame: positions and rotations alike.
+    Matrix6d G = Matrix6d::Zero();
+    G.topLeftCorner<3, 3>() = G.bottomRightCorner<3, 3>() = T_map_frame.linear();
+    const Matrix6d covariance = G * toMatrix6(m.pose.covariance) * G.transpose();
+    return std::make_pair(T_map_frame * T_frame_base, covariance);
+  }
+
+  void applyPendingInitialPose() {
+    if (!pending_initial_pose_) return;
+    const ros::Time stamp = pending_initial_pose_->header.stamp;
+    std::string why = "no " + config_.odom_frame + " -> " + config_.base_frame + " at its stamp";
+    const auto in_map = initialPoseInMap(&why);
+    if (in_map && corrector_->setPose(stamp.toSec(), in_map->first, in_map->second,
+                                      [this](double t) { return odomPose(ros::Time(t)); })) {
+      const Eigen::Vector3d xyz = in_map->first.translation();
+      NODELET_INFO("ekf_correction: initial pose (%.3f, %.3f, %.3f m, yaw %.1f deg) in %s at %.3f: map -> odom reset",
+                   xyz.x(), xyz.y(), xyz.z(),
+                   std::atan2(in_map->first.linear()(1, 0), in_map->first.linear()(0, 0)) * 180 / M_PI,
+                   config_.map_frame.c_str(), stamp.toSec());
+      ++stats_.initial_poses;
+      pending_initial_pose_.reset();
+      publishMapToOdom(stamp);
+      return;
+    }
+    if ((ros::Time::now() - pending_since_).toSec() > config_.initial_pose_timeout) {
+      NODELET_ERROR_THROTTLE(1.0, "ekf_correction: initialpose in '%s' at %.3f dropped after %.1f s: %s",
+                             pending_initial_pose_->header.frame_id.c_str(), stamp.toSec(),
+                             config_.initial_pose_timeout, why.c_str());
+      pending_initial_pose_.reset();
+    }
+  }
+
   void onIncrement(const IcpIncrement::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     IcpMeasurement icp;
@@ -230,6 +322,9 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
                    msg->header.stamp.toSec());
       last_sent_stamp_ = ros::Time();
     }
+    if (step.superseded)
+      NODELET_INFO("ekf_correction: ICP increment from %.3f ignored: it began before the initial pose",
+                   msg->previous_stamp.toSec());
     if (!step.placed) return;  // no odometry at its stamps (warned by odomPose); the next one will
     if (!step.learning.refusal.empty()) stats_.last_learning_refusal = step.learning.refusal;
     if (corrector_->selfCalibration() && corrector_->encoderModel().wheelbase_scale != model_logged_.wheelbase_scale) {
@@ -303,6 +398,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     s.add("increments rejected", stats_.rejected);
     s.add("increments with the encoders suspect", stats_.encoders_suspect);
     s.add("restarts (time went back)", stats_.restarts);
+    s.add("initial poses applied", stats_.initial_poses);
     s.add("last fused increment age [s]", since_fused);
     s.add("last rejection", stats_.last_rejection);
     s.add("last Mahalanobis distance^2", stats_.last_mahalanobis2);
@@ -326,6 +422,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   // then carry the pose alone, the paper's worst case.
   void onRepublish(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
+    applyPendingInitialPose();
     const ros::Time now = ros::Time::now();
     if (!last_publish_.isZero() && (now - last_publish_).toSec() < config_.republish_period) return;
     if (last_publish_.isZero() || (now - last_publish_).toSec() > 1.0)
@@ -374,7 +471,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   std::unique_ptr<OdometryCorrector> corrector_;
   ros::Time last_publish_, last_sent_stamp_, last_odom_stamp_;
   struct Stats {
-    size_t fused = 0, rejected = 0, restarts = 0;
+    size_t fused = 0, rejected = 0, restarts = 0, initial_poses = 0;
     ros::Time last_fused, last_increment;
     std::string last_rejection, last_learning_refusal;
     size_t encoders_suspect = 0;
@@ -388,7 +485,9 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   ros::Publisher fusion_pub_, corrected_pub_;
-  ros::Subscriber odom_sub_;
+  ros::Subscriber odom_sub_, initial_pose_sub_;
+  std::optional<geometry_msgs::PoseWithCovarianceStamped> pending_initial_pose_;
+  ros::Time pending_since_;  // when it arrived
   ros::ServiceServer save_service_;
   message_filters::Subscriber<IcpIncrement> increment_filter_sub_;
   std::unique_ptr<tf2_ros::MessageFilter<IcpIncrement>> increment_filter_;
