@@ -315,8 +315,9 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     const std::optional<Eigen::Vector3d> in_map = goalInMap(target, &why);
     if (!in_map) {
       report("failed: goal not usable (frame or values)");
-      tracker_->start(Eigen::Vector2d::Zero(), ros::Time::now().toSec());
-      endActionGoal(tracker_->planFailed(why));
+      if (goal_) stopChair(target.header.stamp);  // the goal it preempted was being driven
+      NODELET_ERROR("path_planner: move_base goal aborted: %s", why.c_str());
+      action_->setAborted(move_base_msgs::MoveBaseResult(), why);
       return;
     }
     if (tracker_->start(in_map->head<2>(), ros::Time::now().toSec()) != GoalVerdict::kActive) {
