@@ -14,6 +14,9 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <!-- The ROS packages here are CMakeLists.txt's ROS_COMPONENTS, which catkin_package() exports
+       as CATKIN_DEPENDS: each must stay a run dependency here (catkin refuses one that is not).
+       The rest: what src/, include/ and the launch files include or start. -->
   <depend>roscpp</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
@@ -49,14 +52,26 @@
   <build_depend>message_generation</build_depend>
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
-  <exec_depend>depth_image_proc</exec_depend>
+  <!-- Launch files: rviz.launch (robot_state_publisher, rviz); the benchmark scripts start
+       experiments with `roslaunch` (scripts/wheelchair_bench.py, scripts/bench_soak.py). -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <!-- Python scripts: rospy (bench_soak.py), numpy and matplotlib (plot_trajectories.py,
+       plot_avoid.py), yaml (chair_urdf.py, run by rviz.launch; bench_selfcal.py). -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <!-- roslaunch_add_file_check in CMakeLists.txt; `rosrun` in the Python rostests (rosbash);
+       genpy.dynamic in self_calibration_test.py; PIL's ImageGrab and Xvfb in rviz_screenshot_test.py. -->
+  <test_depend>roslaunch</test_depend>
+  <test_depend>rosbash</test_depend>
+  <test_depend>genpy</test_depend>
+  <test_depend>python3-pil</test_depend>
   <test_depend>xvfb</test_depend>
-  <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
 
   <export>
