@@ -2,21 +2,38 @@
 # Installs the Debian 12 packages wheelchair_nav needs (ROS 1 from Debian's own archive).
 # Idempotent: does nothing when everything is present. Uses sudo when not root.
 set -euo pipefail
+# Grouped by package.xml key (rosdep key -> the Debian 12 packages that provide it); keep the two
+# files in step: a key added to package.xml gets its Debian package(s) here and vice versa.
 PKGS=(
+  # toolchain and catkin (buildtool_depend catkin; message_generation, message_runtime)
   build-essential cmake pkg-config
   ros-base-dev catkin python3-catkin-pkg python3-rospkg python3-empy
-  python3-roslaunch python3-rostest python3-rosbag python3-rosnode python3-rostopic python3-rosparam
-  python3-rosmaster python3-rosgraph rosout rosbash
-  librosbag-dev libvisualization-msgs-dev libmessage-filters-dev libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev libtf2-sensor-msgs-dev tf2-tools
-  libdepth-image-proc-dev libimage-transport-dev libcv-bridge-dev
-  libpcl-dev libpcl-conversions-dev libopencv-dev libeigen3-dev libyaml-cpp-dev
-  libompl-dev liboctomap-dev
-  libdiagnostic-updater-dev libdiagnostic-msgs-dev libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
+  ros-message-generation ros-message-runtime
+  # <depend>: ROS C++ packages (Debian splits most into lib*-dev and python3-*)
+  libroscpp-dev libnodelet-dev libnodeletlib-tools pluginlib-dev
+  libtf2-dev libtf2-ros-dev python3-tf2-ros libtf2-eigen-dev libtf2-geometry-msgs-dev
+  libgeometry-msgs-dev python3-geometry-msgs libnav-msgs-dev python3-nav-msgs
+  libsensor-msgs-dev python3-sensor-msgs libstd-msgs-dev libstd-srvs-dev python3-std-srvs
+  libros-rosgraph-msgs-dev libtopic-tools-dev librosbag-dev python3-rosbag
+  libtf2-msgs-dev python3-tf2-msgs libvisualization-msgs-dev python3-visualization-msgs
+  libmessage-filters-dev
+  libdiagnostic-updater-dev libdiagnostic-msgs-dev python3-diagnostic-msgs
+  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libactionlib-dev libactionlib-msgs-dev libmove-base-msgs-dev python3-actionlib python3-move-base-msgs
-  ros-robot-state-publisher rviz xvfb xauth libgl1-mesa-dri python3-pil python3-rospy python3-geometry-msgs
-  googletest libgtest-dev
-  python3-numpy python3-matplotlib python3-yaml
-  python3-nav-msgs python3-sensor-msgs python3-std-srvs python3-tf2-msgs python3-visualization-msgs
+  libpcl-conversions-dev liboctomap-dev libompl-dev
+  # <depend>: system libraries (eigen, yaml-cpp, libpcl-all-dev, libopencv-dev)
+  libeigen3-dev libyaml-cpp-dev libpcl-dev libopencv-dev
+  # <exec_depend>: launch files and scripts (robot_state_publisher, rviz, roslaunch, rospy,
+  # python3-numpy, python3-matplotlib, python3-yaml)
+  ros-robot-state-publisher rviz python3-roslaunch python3-rosmaster python3-rosgraph rosout
+  python3-rospy python3-numpy python3-matplotlib python3-yaml
+  # <test_depend> (rostest, roslaunch, rosbash, genpy, python3-pil, xvfb, gtest); xauth and
+  # libgl1-mesa-dri have no package.xml key: the display and GL driver rviz needs under Xvfb
+  python3-rostest rosbash python3-genpy python3-pil xvfb xauth libgl1-mesa-dri googletest libgtest-dev
+  # no package.xml key: command-line tools of the README's workflow (rostopic, rosservice, rosnode,
+  # rosparam, tf2_tools' view_frames, rosdiagnostic; python3-diagnostic-msgs above is the module
+  # Debian's rosdiagnostic needs without depending on it)
+  python3-rostopic python3-rosservice python3-rosnode python3-rosparam tf2-tools rosdiagnostic
 )
 missing=()
 for p in "${PKGS[@]}"; do
