@@ -17,7 +17,7 @@ PKGS=(
   libros-rosgraph-msgs-dev libtopic-tools-dev librosbag-dev python3-rosbag
   libtf2-msgs-dev python3-tf2-msgs libvisualization-msgs-dev python3-visualization-msgs
   libmessage-filters-dev
-  libdiagnostic-updater-dev libdiagnostic-msgs-dev python3-diagnostic-msgs
+  libdiagnostic-updater-dev libdiagnostic-msgs-dev
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libactionlib-dev libactionlib-msgs-dev libmove-base-msgs-dev python3-actionlib python3-move-base-msgs
   libpcl-conversions-dev liboctomap-dev libompl-dev
@@ -31,9 +31,9 @@ PKGS=(
   # libgl1-mesa-dri have no package.xml key: the display and GL driver rviz needs under Xvfb
   python3-rostest rosbash python3-genpy python3-pil xvfb xauth libgl1-mesa-dri googletest libgtest-dev
   # no package.xml key: command-line tools of the README's workflow (rostopic, rosservice, rosnode,
-  # rosparam, tf2_tools' view_frames, rosdiagnostic; python3-diagnostic-msgs above is the module
-  # Debian's rosdiagnostic needs without depending on it)
-  python3-rostopic python3-rosservice python3-rosnode python3-rosparam tf2-tools rosdiagnostic
+  # rosparam, tf2_tools' view_frames). The README's optional rosdiagnostic (with
+  # python3-diagnostic-msgs, which Debian's rosdiagnostic needs but does not depend on) is not here.
+  python3-rostopic python3-rosservice python3-rosnode python3-rosparam tf2-tools
 )
 missing=()
 for p in "${PKGS[@]}"; do
