@@ -1,0 +1,82 @@
+# DRAFT install rules for wheelchair_nav. NOT INCLUDED FROM CMakeLists.txt YET: written while the
+# package could not be built (a benchmark held the machine), so none of this has been configured,
+# built or installed even once. To enable it, add at the very end of CMakeLists.txt (after the
+# executables' foreach, whose NODE_SOURCES it reuses, and outside if(CATKIN_ENABLE_TESTING)):
+#
+#   include(cmake/install_rules.cmake)
+#
+# and check it with an install space, e.g. in a throw-away workspace:
+#   catkin_make install -DCMAKE_INSTALL_PREFIX=/tmp/wn_install
+#   source /tmp/wn_install/setup.bash && roslaunch wheelchair_nav wheelchair_nav.launch
+#
+# Before that works from an install space, the compile-time source paths must go:
+# WHEELCHAIR_NAV_SOURCE_DIR (CMakeLists.txt, target_compile_definitions on wheelchair_nav_core) is
+# the default of chair_file / world_file / platform_file in three nodelets and of the config and
+# world paths in the tools; in an install space (or a binary package) that source tree is absent.
+#
+# Handled by catkin itself, nothing to add here: package.xml (catkin_package), the generated
+# message headers and Python modules (add_message_files / generate_messages), and the
+# dynamic_reconfigure headers and Python modules (generate_dynamic_reconfigure_options).
+
+# Libraries: the core and the nodelet library (nodelet_plugins.xml names lib/libwheelchair_nav_nodelets,
+# relative to the package's prefix, which CATKIN_PACKAGE_LIB_DESTINATION is).
+install(TARGETS wheelchair_nav_core wheelchair_nav_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+
+# Plain nodes (src/nodes: square_driver, avoid_driver) and command-line tools (src/tools:
+# calibrate_from_bag, bench_icp, bench_map, bench_plan, bench_render), where `rosrun` and the
+# launch files' pkg="wheelchair_nav" type="..." find them: lib/wheelchair_nav/.
+set(_wheelchair_nav_programs)
+foreach(_src ${NODE_SOURCES})
+  get_filename_component(_name ${_src} NAME_WE)
+  list(APPEND _wheelchair_nav_programs ${_name})
+endforeach()
+install(TARGETS ${_wheelchair_nav_programs}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# Headers (include/wheelchair_nav/core, include/wheelchair_nav/ros): catkin_package exports
+# INCLUDE_DIRS include, so dependants compile against them.
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
+
+# The nodelet plugin description (package.xml's <export><nodelet plugin="${prefix}/nodelet_plugins.xml"/>).
+install(FILES nodelet_plugins.xml
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# What the launch files reach through $(find wheelchair_nav): launch/, config/ (with chairs/),
+# worlds/, urdf/, rviz/; cfg/ for reference (the generated code is installed by catkin).
+install(DIRECTORY launch config worlds urdf rviz cfg
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# Python scripts with a shebang, to lib/wheelchair_nav/ (rosrun wheelchair_nav <script>.py).
+# The bench and demo scripts import wheelchair_bench (a module, no shebang) and bench_square from
+# their own directory, so the module goes beside them. They locate the package as the parent of
+# their directory (wheelchair_bench.ROOT: config/, launch/, worlds/, scripts/plot_*.py) and demo.py
+# looks for .ws/devel/lib/wheelchair_nav/bench_render: from lib/wheelchair_nav/ that is wrong, so
+# as installed they serve only once they find the package by `rospack find` / rospkg instead.
+catkin_install_python(PROGRAMS
+  scripts/bench_avoid.py
+  scripts/bench_faults.py
+  scripts/bench_matrix.py
+  scripts/bench_selfcal.py
+  scripts/bench_soak.py
+  scripts/bench_square.py
+  scripts/chair_urdf.py
+  scripts/demo.py
+  scripts/plot_avoid.py
+  scripts/plot_trajectories.py
+  scripts/test_summary.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/wheelchair_bench.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# launch/rviz.launch runs "/usr/bin/python3 $(find wheelchair_nav)/scripts/chair_urdf.py": in an
+# install space $(find) is share/wheelchair_nav, so the script is needed there too (until the
+# launch file runs it through rosrun or the robot_description comes from an installed path).
+install(PROGRAMS scripts/chair_urdf.py
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+
+# Not installed: test/ (the rostests and gtests run from the devel space), doc/, results/.
