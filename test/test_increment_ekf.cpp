@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "good_registration.hpp"
 #include "wheelchair_nav/core/diff_drive_kinematics.hpp"
 #include "wheelchair_nav/core/increment.hpp"
 #include "wheelchair_nav/core/increment_ekf.hpp"
@@ -30,16 +31,6 @@ Vector6d vec6(double x, double y, double z, double roll, double pitch, double ya
 
 Matrix6d diag6(double x, double y, double z, double roll, double pitch, double yaw) {
   return vec6(x, y, z, roll, pitch, yaw).asDiagonal();
-}
-
-/// A registration that passes every quality gate.
-IcpMeasurement goodIcp(const Vector6d& increment) {
-  IcpMeasurement icp;
-  icp.increment = increment;
-  icp.converged = true;
-  icp.inlier_ratio = 0.9;
-  icp.fitness = 1e-4;
-  return icp;
 }
 
 /// The same W and V for both motion types.
@@ -151,7 +142,7 @@ TEST(IncrementEkf, ScalarFusionIsTheCovarianceWeightedMean) {
   IncrementEkf ekf(configWith(diag6(w, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6), diag6(v, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6)));
   const Vector6d encoder = vec6(0.010, 0, 0, 0, 0, 0);
   const Vector6d icp = vec6(0.015, 0, 0, 0, 0, 0);
-  const FusionResult r = ekf.fuse(encoder, goodIcp(icp));
+  const FusionResult r = ekf.fuse(encoder, test::goodRegistration(icp));
   ASSERT_TRUE(r.icp_used) << r.rejection;
   EXPECT_EQ(r.rejection, "");
   EXPECT_EQ(r.motion, MotionType::kTranslation);
@@ -173,7 +164,7 @@ TEST(IncrementEkf, EqualCovariancesGiveTheMidpoint) {
   IncrementEkf ekf(configWith(C, C));
   const Vector6d encoder = vec6(0.016, 0.001, 0.0, 0.0, 0.0, 0.002);
   const Vector6d icp = vec6(0.018, -0.001, 0.001, 0.003, -0.002, -0.004);
-  const FusionResult r = ekf.fuse(encoder, goodIcp(icp));
+  const FusionResult r = ekf.fuse(encoder, test::goodRegistration(icp));
   ASSERT_TRUE(r.icp_used) << r.rejection;
   EXPECT_TRUE(r.increment.isApprox(0.5 * (encoder + icp), 1e-12)) << r.increment.transpose();
   EXPECT_TRUE(r.covariance.isApprox(0.5 * C, 1e-12));
@@ -182,7 +173,7 @@ TEST(IncrementEkf, EqualCovariancesGiveTheMidpoint) {
 TEST(IncrementEkf, MidpointAcrossThePiSeam) {
   const Matrix6d C = diag6(1e-6, 1e-6, 1e-6, 1e-5, 1e-5, 1e-4);
   IncrementEkf ekf(configWith(C, C));
-  const FusionResult r = ekf.fuse(vec6(0, 0, 0, 0, 0, kPi - 0.005), goodIcp(vec6(0, 0, 0, 0, 0, -kPi + 0.005)));
+  const FusionResult r = ekf.fuse(vec6(0, 0, 0, 0, 0, kPi - 0.005), test::goodRegistration(vec6(0, 0, 0, 0, 0, -kPi + 0.005)));
   ASSERT_TRUE(r.icp_used) << r.rejection;
   EXPECT_NEAR(std::abs(r.increment[kIncYaw]), kPi, 1e-12);
 }
@@ -190,7 +181,7 @@ TEST(IncrementEkf, MidpointAcrossThePiSeam) {
 TEST(IncrementEkf, HugeMeasurementNoiseKeepsThePrediction) {
   IncrementEkf ekf(configWith(diag6(1e-6, 1e-6, 1e-6, 1e-5, 1e-5, 1e-5), Matrix6d::Identity() * 1e6));
   const Vector6d encoder = vec6(0.016, 0.001, 0.0, 0.0, 0.0, 0.002);
-  const FusionResult r = ekf.fuse(encoder, goodIcp(vec6(0.03, 0.01, 0.01, 0.01, 0.01, 0.02)));
+  const FusionResult r = ekf.fuse(encoder, test::goodRegistration(vec6(0.03, 0.01, 0.01, 0.01, 0.01, 0.02)));
   ASSERT_TRUE(r.icp_used) << r.rejection;
   EXPECT_TRUE((r.increment - encoder).cwiseAbs().maxCoeff() < 1e-12) << r.increment.transpose();
 }
@@ -198,7 +189,7 @@ TEST(IncrementEkf, HugeMeasurementNoiseKeepsThePrediction) {
 TEST(IncrementEkf, TinyMeasurementNoiseReturnsTheMeasurement) {
   IncrementEkf ekf(configWith(diag6(1e-6, 1e-6, 1e-6, 1e-5, 1e-5, 1e-5), Matrix6d::Identity() * 1e-16));
   const Vector6d icp = vec6(0.017, 0.0005, 0.0005, 0.001, -0.001, 0.004);
-  const FusionResult r = ekf.fuse(vec6(0.016, 0.0, 0.0, 0.0, 0.0, 0.002), goodIcp(icp));
+  const FusionResult r = ekf.fuse(vec6(0.016, 0.0, 0.0, 0.0, 0.0, 0.002), test::goodRegistration(icp));
   ASSERT_TRUE(r.icp_used) << r.rejection;
   EXPECT_TRUE((r.increment - icp).cwiseAbs().maxCoeff() < 1e-9) << r.increment.transpose();
   EXPECT_LT(r.covariance.cwiseAbs().maxCoeff(), 1e-15);
@@ -211,7 +202,7 @@ TEST(IncrementEkf, FullCovarianceUpdateMatchesTheInformationForm) {
   IncrementEkf ekf(configWith(W, V));
   const Vector6d e = vec6(0.016, 0.0, 0.0, 0.0, 0.0, 0.002);
   const Vector6d m = vec6(0.018, 0.001, -0.001, 0.001, 0.0, 0.0);
-  const FusionResult r = ekf.fuse(e, goodIcp(m));
+  const FusionResult r = ekf.fuse(e, test::goodRegistration(m));
   ASSERT_TRUE(r.icp_used) << r.rejection;
   // With H = I: P = (W^-1 + V^-1)^-1 and S = P (W^-1 e + V^-1 m).
   const Matrix6d P = (W.inverse() + V.inverse()).inverse();
@@ -251,7 +242,7 @@ TEST(IncrementEkf, MotionTypeSelectsWAndV) {
   EXPECT_EQ(p.motion, MotionType::kTranslation);
   EXPECT_FALSE(p.icp_used);
   EXPECT_TRUE(p.covariance.isApprox(m.encoder_translation));
-  FusionResult r = ekf.update(goodIcp(straight));
+  FusionResult r = ekf.update(test::goodRegistration(straight));
   ASSERT_TRUE(r.icp_used) << r.rejection;
   EXPECT_TRUE(r.covariance.isApprox((m.encoder_translation.inverse() + m.icp_translation.inverse()).inverse(), 1e-12));
 
@@ -260,7 +251,7 @@ TEST(IncrementEkf, MotionTypeSelectsWAndV) {
   p = ekf.predict(turn);
   EXPECT_EQ(p.motion, MotionType::kRotation);
   EXPECT_TRUE(p.covariance.isApprox(m.encoder_rotation));
-  r = ekf.update(goodIcp(turn));
+  r = ekf.update(test::goodRegistration(turn));
   ASSERT_TRUE(r.icp_used) << r.rejection;
   EXPECT_EQ(r.motion, MotionType::kRotation);
   EXPECT_TRUE(r.covariance.isApprox((m.encoder_rotation.inverse() + m.icp_rotation.inverse()).inverse(), 1e-12));
@@ -269,16 +260,16 @@ TEST(IncrementEkf, MotionTypeSelectsWAndV) {
 TEST(IncrementEkf, PreviousStateDoesNotEnterThePrediction) {
   const Matrix6d W = diag6(1e-6, 1e-6, 1e-6, 1e-5, 1e-5, 1e-5);
   IncrementEkf ekf(configWith(W, W));
-  ekf.fuse(vec6(0.02, 0, 0, 0, 0, 0), goodIcp(vec6(0.021, 0, 0, 0, 0, 0)));
+  ekf.fuse(vec6(0.02, 0, 0, 0, 0, 0), test::goodRegistration(vec6(0.021, 0, 0, 0, 0, 0)));
   const FusionResult p = ekf.predict(vec6(0.01, 0, 0, 0, 0, 0));
   // F = 0 (eq. 7 has no previous-state term): P^ = W, S^ = the encoder increment.
   EXPECT_TRUE(p.covariance.isApprox(W));
   EXPECT_TRUE(p.increment.isApprox(vec6(0.01, 0, 0, 0, 0, 0)));
   EXPECT_EQ(p.rejection, "prediction only");
   EXPECT_TRUE(ekf.hasPrediction());
-  ekf.update(goodIcp(vec6(0.01, 0, 0, 0, 0, 0)));
+  ekf.update(test::goodRegistration(vec6(0.01, 0, 0, 0, 0, 0)));
   EXPECT_FALSE(ekf.hasPrediction());
-  EXPECT_THROW(ekf.update(goodIcp(Vector6d::Zero())), std::logic_error);
+  EXPECT_THROW(ekf.update(test::goodRegistration(Vector6d::Zero())), std::logic_error);
   EXPECT_THROW(ekf.predict(vec6(kNaN, 0, 0, 0, 0, 0)), std::invalid_argument);
   ekf.reset();
   EXPECT_TRUE(ekf.state().isZero());
@@ -293,7 +284,7 @@ TEST(IncrementEkf, GatesRejectBadRegistrations) {
   const Vector6d encoder = vec6(0.016, 0, 0, 0, 0, 0);
   const Vector6d close = vec6(0.017, 0.001, 0, 0, 0, 0.001);
 
-  const FusionResult good = ekf.fuse(encoder, goodIcp(close));
+  const FusionResult good = ekf.fuse(encoder, test::goodRegistration(close));
   EXPECT_TRUE(good.icp_used) << good.rejection;
   EXPECT_LT(good.mahalanobis2, chiSquareQuantile(0.999, 6));
 
@@ -308,41 +299,41 @@ TEST(IncrementEkf, GatesRejectBadRegistrations) {
     return r;
   };
 
-  IcpMeasurement icp = goodIcp(close);
+  IcpMeasurement icp = test::goodRegistration(close);
   icp.converged = false;
   expectRejected(icp, "not converged");
 
-  icp = goodIcp(close);
+  icp = test::goodRegistration(close);
   icp.inlier_ratio = 0.1;
   expectRejected(icp, "inlier ratio");
 
-  icp = goodIcp(close);
+  icp = test::goodRegistration(close);
   icp.fitness = 0.01;
   expectRejected(icp, "fitness");
 
-  icp = goodIcp(close);
+  icp = test::goodRegistration(close);
   icp.increment[kIncPitch] = kNaN;
   expectRejected(icp, "non-finite");
 
-  icp = goodIcp(close);
+  icp = test::goodRegistration(close);
   icp.fitness = kNaN;
   expectRejected(icp, "non-finite");
 
-  icp = goodIcp(close);
+  icp = test::goodRegistration(close);
   icp.has_information = true;
   icp.information = Matrix6d::Identity();
   icp.information(2, 2) = std::numeric_limits<double>::infinity();
   expectRejected(icp, "non-finite");
 
   // A registration that slipped by 20 cm in one frame.
-  const FusionResult outlier = expectRejected(goodIcp(vec6(0.216, 0, 0, 0, 0, 0)), "Mahalanobis");
+  const FusionResult outlier = expectRejected(test::goodRegistration(vec6(0.216, 0, 0, 0, 0, 0)), "Mahalanobis");
   EXPECT_GT(outlier.mahalanobis2, chiSquareQuantile(0.999, 6));
   EXPECT_EQ(outlier.constrained_directions, 6);
 
   IncrementEkfConfig ungated;
   ungated.mahalanobis_gate = false;
   IncrementEkf accepting(ungated);
-  EXPECT_TRUE(accepting.fuse(encoder, goodIcp(vec6(0.216, 0, 0, 0, 0, 0))).icp_used);
+  EXPECT_TRUE(accepting.fuse(encoder, test::goodRegistration(vec6(0.216, 0, 0, 0, 0, 0))).icp_used);
 }
 
 TEST(IncrementEkf, MahalanobisGateFollowsTheChiSquareQuantile) {
@@ -353,8 +344,8 @@ TEST(IncrementEkf, MahalanobisGateFollowsTheChiSquareQuantile) {
   const double gate = chiSquareQuantile(0.99, 6);
   // d^2 = dx^2 / (w + v): just inside and just outside the gate.
   const double edge = std::sqrt(gate * (w + v));
-  EXPECT_TRUE(ekf.fuse(Vector6d::Zero(), goodIcp(0.99 * edge * Vector6d::Unit(kIncX))).icp_used);
-  EXPECT_FALSE(ekf.fuse(Vector6d::Zero(), goodIcp(1.01 * edge * Vector6d::Unit(kIncX))).icp_used);
+  EXPECT_TRUE(ekf.fuse(Vector6d::Zero(), test::goodRegistration(0.99 * edge * Vector6d::Unit(kIncX))).icp_used);
+  EXPECT_FALSE(ekf.fuse(Vector6d::Zero(), test::goodRegistration(1.01 * edge * Vector6d::Unit(kIncX))).icp_used);
 }
 
 // A stuck left counter while the chair drives straight: the encoders report a turn that ICP,
@@ -367,14 +358,14 @@ TEST(IncrementEkf, PersistentDisagreementMakesTheEncodersSuspect) {
   const Vector6d encoder = vec6(0.016, 0, 0, 0, 0, 0.02);  // 0.6 rad/s of turning that is not there
   const Vector6d truth = vec6(0.016, 0, 0, 0, 0, 0);
   for (int k = 1; k < 4; ++k) {
-    const FusionResult r = ekf.fuse(encoder, goodIcp(truth));
+    const FusionResult r = ekf.fuse(encoder, test::goodRegistration(truth));
     EXPECT_FALSE(r.icp_used) << k;
     EXPECT_FALSE(r.encoders_suspect) << k;
     EXPECT_EQ(r.disagreements, k);
     EXPECT_TRUE(r.increment.isApprox(encoder));
   }
   for (int k = 4; k < 10; ++k) {
-    const FusionResult r = ekf.fuse(encoder, goodIcp(truth));
+    const FusionResult r = ekf.fuse(encoder, test::goodRegistration(truth));
     ASSERT_TRUE(r.icp_used) << k << ": " << r.rejection;
     EXPECT_TRUE(r.encoders_suspect);
     EXPECT_EQ(r.disagreements, k);
@@ -386,11 +377,11 @@ TEST(IncrementEkf, PersistentDisagreementMakesTheEncodersSuspect) {
     EXPECT_TRUE(isPositiveSemiDefinite(r.covariance, 1e-18));
   }
   // The counter works again: the first innovation inside the gate ends the suspicion.
-  const FusionResult agreed = ekf.fuse(truth, goodIcp(truth));
+  const FusionResult agreed = ekf.fuse(truth, test::goodRegistration(truth));
   EXPECT_TRUE(agreed.icp_used);
   EXPECT_FALSE(agreed.encoders_suspect);
   EXPECT_EQ(agreed.prediction_inflation, 1.0);
-  EXPECT_FALSE(ekf.fuse(encoder, goodIcp(truth)).icp_used) << "counting starts again";
+  EXPECT_FALSE(ekf.fuse(encoder, test::goodRegistration(truth)).icp_used) << "counting starts again";
 }
 
 // Outliers of ICP itself come one or two at a time; registrations the quality gates reject
@@ -400,14 +391,14 @@ TEST(IncrementEkf, IsolatedOutliersNeverMakeTheEncodersSuspect) {
   c.encoder_suspect_after = 3;
   IncrementEkf ekf(c);
   const Vector6d encoder = vec6(0.016, 0, 0, 0, 0, 0);
-  const IcpMeasurement outlier = goodIcp(vec6(0.216, 0, 0, 0, 0, 0));
-  IcpMeasurement unconverged = goodIcp(encoder);
+  const IcpMeasurement outlier = test::goodRegistration(vec6(0.216, 0, 0, 0, 0, 0));
+  IcpMeasurement unconverged = test::goodRegistration(encoder);
   unconverged.converged = false;
   for (int round = 0; round < 5; ++round) {
     EXPECT_FALSE(ekf.fuse(encoder, outlier).icp_used);
     EXPECT_FALSE(ekf.fuse(encoder, unconverged).icp_used);
     EXPECT_FALSE(ekf.fuse(encoder, outlier).icp_used);
-    EXPECT_TRUE(ekf.fuse(encoder, goodIcp(encoder)).icp_used);
+    EXPECT_TRUE(ekf.fuse(encoder, test::goodRegistration(encoder)).icp_used);
   }
   EXPECT_FALSE(ekf.fuse(encoder, outlier).icp_used);
   EXPECT_FALSE(ekf.fuse(encoder, outlier).icp_used);
@@ -430,7 +421,7 @@ TEST(IncrementEkf, LongerIntervalsScaleTheEncoderCovariance) {
   IncrementEkf ekf(c);
   EXPECT_NEAR(ekf.predict(Vector6d::Zero(), 10.0).covariance(0, 0), 10.0 * w, 1e-15);
   const double edge = std::sqrt(chiSquareQuantile(c.gate_probability, 6) * (w + v));
-  const IcpMeasurement far = goodIcp(1.5 * edge * Vector6d::Unit(kIncX));
+  const IcpMeasurement far = test::goodRegistration(1.5 * edge * Vector6d::Unit(kIncX));
   EXPECT_FALSE(ekf.fuse(Vector6d::Zero(), far).icp_used);
   const FusionResult long_gap = ekf.fuse(Vector6d::Zero(), far, 10.0);
   EXPECT_TRUE(long_gap.icp_used) << long_gap.rejection;
@@ -460,7 +451,7 @@ TEST(IncrementEkf, DegenerateXYKeepsTheEncoderAndFusesYaw) {
   const double w_yaw = 1e-4, v_yaw = 9e-6;
   IncrementEkf ekf(configWith(diag6(1e-6, 1e-6, 1e-6, 1e-5, 1e-5, w_yaw), diag6(1e-6, 1e-6, 1e-6, 1e-5, 1e-5, v_yaw)));
   const Vector6d encoder = vec6(0.016, 0.0, 0.0, 0.0, 0.0, 0.02);
-  IcpMeasurement icp = goodIcp(vec6(0.060, 0.030, 0.0, 0.0, 0.0, 0.03));
+  IcpMeasurement icp = test::goodRegistration(vec6(0.060, 0.030, 0.0, 0.0, 0.0, 0.03));
   icp.has_information = true;
   icp.information = diag6(1e-3, 2e-3, 800.0, 1500.0, 1200.0, 1000.0);
   const FusionResult r = ekf.fuse(encoder, icp);
@@ -490,7 +481,7 @@ TEST(IncrementEkf, DegenerateDirectionNeedNotBeAnAxis) {
   Vector6d across = Vector6d::Zero();
   across[0] = std::sqrt(0.5);
   across[1] = -std::sqrt(0.5);
-  IcpMeasurement icp = goodIcp(vec6(0.003, -0.001, 0, 0, 0, 0));
+  IcpMeasurement icp = test::goodRegistration(vec6(0.003, -0.001, 0, 0, 0, 0));
   icp.has_information = true;
   icp.information = Matrix6d::Identity() * 100.0 - 100.0 * along * along.transpose() + 1e-4 * along * along.transpose();
   const Vector6d encoder = Vector6d::Zero();
@@ -504,7 +495,7 @@ TEST(IncrementEkf, DegenerateDirectionNeedNotBeAnAxis) {
 
 TEST(IncrementEkf, NoConstrainedDirectionRejects) {
   IncrementEkf ekf;
-  IcpMeasurement icp = goodIcp(vec6(0.016, 0, 0, 0, 0, 0));
+  IcpMeasurement icp = test::goodRegistration(vec6(0.016, 0, 0, 0, 0, 0));
   icp.has_information = true;
   icp.information = Matrix6d::Zero();
   const FusionResult r = ekf.fuse(vec6(0.016, 0, 0, 0, 0, 0), icp);
@@ -521,7 +512,7 @@ TEST(IncrementEkf, RegistrationCovarianceReplacesTheCalibratedOne) {
   c.measurement_covariance = MeasurementCovarianceSource::kRegistration;
   c.registration_covariance_scale = 2.0;
   IncrementEkf ekf(c);
-  IcpMeasurement icp = goodIcp(vec6(0.002, 0, 0, 0, 0, 0));
+  IcpMeasurement icp = test::goodRegistration(vec6(0.002, 0, 0, 0, 0, 0));
   FusionResult r = ekf.fuse(Vector6d::Zero(), icp);
   EXPECT_FALSE(r.icp_used);
   EXPECT_EQ(r.rejection, "no registration covariance");
@@ -539,7 +530,7 @@ TEST(IncrementEkf, MaxCovarianceBoundsCalibratedAndRegistration) {
   IncrementEkfConfig c = configWith(Matrix6d::Identity() * w, diag6(1e-6, 4e-6, 1e-6, 1e-6, 1e-6, 1e-6));
   c.measurement_covariance = MeasurementCovarianceSource::kMax;
   IncrementEkf ekf(c);
-  IcpMeasurement icp = goodIcp(Vector6d::Zero());
+  IcpMeasurement icp = test::goodRegistration(Vector6d::Zero());
   icp.has_covariance = true;
   icp.covariance = diag6(4e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6);
   FusionResult r = ekf.fuse(Vector6d::Zero(), icp);
@@ -589,7 +580,7 @@ TEST(IncrementEkf, MonteCarloFusedErrorIsBelowBothInputs) {
       Vector6d a, b;
       for (int i = 0; i < 6; ++i) a[i] = n(rng), b[i] = n(rng);
       const Vector6d enc = truth + Lw * a, icp = truth + Lv * b;
-      const FusionResult r = ekf.fuse(enc, goodIcp(icp));
+      const FusionResult r = ekf.fuse(enc, test::goodRegistration(icp));
       ASSERT_EQ(r.motion, motion);
       used += r.icp_used;
       sq_enc += (enc - truth).cwiseAbs2();

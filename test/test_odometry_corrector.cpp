@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "good_registration.hpp"
 #include "wheelchair_nav/core/odometry_corrector.hpp"
 
 namespace wheelchair_nav {
@@ -13,15 +14,6 @@ namespace {
 std::optional<Eigen::Isometry3d> arcOdometry(double t) {
   if (t < 0.0 || t > 10.0) return std::nullopt;
   return isometryFromPose2D(Pose2D{2.0 * std::sin(0.1 * t), 2.0 * (1.0 - std::cos(0.1 * t)), 0.1 * t});
-}
-
-IcpMeasurement goodRegistration(const Vector6d& increment) {
-  IcpMeasurement icp;
-  icp.increment = increment;
-  icp.converged = true;
-  icp.inlier_ratio = 0.9;
-  icp.fitness = 1e-4;
-  return icp;
 }
 
 Vector6d encoderIncrement(double t0, double t1) { return incrementFromIsometry(arcOdometry(t0)->inverse() * *arcOdometry(t1)); }
@@ -55,18 +47,18 @@ TEST_F(SetPose, MapToOdomPutsTheChairAtTheGivenPoseAtItsStamp) {
 TEST_F(SetPose, TheNextIncrementsAddToTheGivenPose) {
   // Corrections before the pose is given move map -> odom away from identity...
   const Vector6d slip = (Vector6d() << 0.0, 0.0, 0.0, 0.0, 0.0, 0.002).finished();
-  ASSERT_TRUE(corrector.correct(1.0, 1.1, goodRegistration(encoderIncrement(1.0, 1.1) + slip), &arcOdometry).placed);
+  ASSERT_TRUE(corrector.correct(1.0, 1.1, test::goodRegistration(encoderIncrement(1.0, 1.1) + slip), &arcOdometry).placed);
   ASSERT_TRUE(corrector.setPose(4.0, given, givenCovariance(), &arcOdometry));
   const Eigen::Isometry3d set_map_to_odom = corrector.mapToOdom();
 
   // ... an increment that began before the given pose's stamp would move it: ignored.
-  const CorrectionStep straddling = corrector.correct(3.95, 4.05, goodRegistration(encoderIncrement(3.95, 4.05) + slip), &arcOdometry);
+  const CorrectionStep straddling = corrector.correct(3.95, 4.05, test::goodRegistration(encoderIncrement(3.95, 4.05) + slip), &arcOdometry);
   EXPECT_TRUE(straddling.superseded);
   EXPECT_FALSE(straddling.placed);
   expectIsometryNear(corrector.mapToOdom(), set_map_to_odom, 1e-12);
 
   // The next one is bridged from the given pose with the encoders, then fused.
-  const CorrectionStep next = corrector.correct(4.5, 4.6, goodRegistration(encoderIncrement(4.5, 4.6) + slip), &arcOdometry);
+  const CorrectionStep next = corrector.correct(4.5, 4.6, test::goodRegistration(encoderIncrement(4.5, 4.6) + slip), &arcOdometry);
   ASSERT_TRUE(next.placed);
   EXPECT_TRUE(next.bridged);
   EXPECT_TRUE(next.fused.icp_used) << next.fused.rejection;
@@ -81,7 +73,7 @@ TEST_F(SetPose, TheNextIncrementsAddToTheGivenPose) {
 }
 
 TEST_F(SetPose, RefusedWithoutOdometryAtTheStampOrWithNonFiniteInput) {
-  ASSERT_TRUE(corrector.correct(1.0, 1.1, goodRegistration(encoderIncrement(1.0, 1.1)), &arcOdometry).placed);
+  ASSERT_TRUE(corrector.correct(1.0, 1.1, test::goodRegistration(encoderIncrement(1.0, 1.1)), &arcOdometry).placed);
   const Eigen::Isometry3d before = corrector.mapToOdom();
   EXPECT_FALSE(corrector.setPose(12.0, given, givenCovariance(), &arcOdometry));  // odometry ends at 10 s
   Eigen::Isometry3d broken = given;
@@ -93,14 +85,14 @@ TEST_F(SetPose, RefusedWithoutOdometryAtTheStampOrWithNonFiniteInput) {
   EXPECT_FALSE(corrector.setPose(NAN, given, givenCovariance(), &arcOdometry));
   expectIsometryNear(corrector.mapToOdom(), before, 0.0);
   // Nothing was set: an increment from before 4 s is still used.
-  EXPECT_TRUE(corrector.correct(1.1, 1.2, goodRegistration(encoderIncrement(1.1, 1.2)), &arcOdometry).placed);
+  EXPECT_TRUE(corrector.correct(1.1, 1.2, test::goodRegistration(encoderIncrement(1.1, 1.2)), &arcOdometry).placed);
 }
 
 TEST_F(SetPose, AResetForgetsTheGivenPose) {
   ASSERT_TRUE(corrector.setPose(4.0, given, givenCovariance(), &arcOdometry));
   corrector.reset();
   expectIsometryNear(corrector.mapToOdom(), Eigen::Isometry3d::Identity(), 0.0);
-  const CorrectionStep early = corrector.correct(1.0, 1.1, goodRegistration(encoderIncrement(1.0, 1.1)), &arcOdometry);
+  const CorrectionStep early = corrector.correct(1.0, 1.1, test::goodRegistration(encoderIncrement(1.0, 1.1)), &arcOdometry);
   EXPECT_TRUE(early.placed);
   EXPECT_FALSE(early.superseded);
 }

@@ -110,24 +110,15 @@ GoalVerdict NavigationGoalTracker::update(double now, const std::optional<Eigen:
   return verdict_;
 }
 
-void NavigationGoalTracker::clear() {
-  verdict_ = GoalVerdict::kNone;
-  text_.clear();
-  path_sent_ = false;
-  stopped_since_.reset();
-}
+void NavigationGoalTracker::clear() { end(GoalVerdict::kNone, ""); }
 
-GoalVerdict NavigationGoalTracker::abort(const std::string& why) {
-  verdict_ = GoalVerdict::kAborted;
-  text_ = why;
-  path_sent_ = false;
-  stopped_since_.reset();
-  return verdict_;
-}
+GoalVerdict NavigationGoalTracker::abort(const std::string& why) { return end(GoalVerdict::kAborted, why); }
 
-GoalVerdict NavigationGoalTracker::succeed(const std::string& how) {
-  verdict_ = GoalVerdict::kSucceeded;
-  text_ = how;
+GoalVerdict NavigationGoalTracker::succeed(const std::string& how) { return end(GoalVerdict::kSucceeded, how); }
+
+GoalVerdict NavigationGoalTracker::end(GoalVerdict verdict, const std::string& text) {
+  verdict_ = verdict;
+  text_ = text;
   path_sent_ = false;
   stopped_since_.reset();
   return verdict_;

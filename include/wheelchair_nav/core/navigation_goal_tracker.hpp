@@ -69,6 +69,8 @@ class NavigationGoalTracker {
  private:
   GoalVerdict abort(const std::string& why);
   GoalVerdict succeed(const std::string& how);
+  /// The goal's end (or none): the verdict and its text, nothing sent or stopped any more.
+  GoalVerdict end(GoalVerdict verdict, const std::string& text);
 
   NavigationGoalConfig config_;
   std::optional<uint32_t> last_goal_id_;  ///< the controller's count in its latest report
