@@ -123,6 +123,23 @@ OfflineOdometryResult runOfflineOdometry(const RecordedRun& run, const EncoderOd
     out.icp_only.push_back({frame.t, planarProjection(icp_pose)});
     out.fused.push_back({frame.t, planarProjection(corrector.pose())});
 
+    OfflineStepTrace trace;
+    trace.t0 = inc.previous_stamp;
+    trace.t1 = inc.stamp;
+    trace.registered = inc.registration.converged;
+    trace.icp_used = step.fused.icp_used;
+    trace.learned = step.learning.learned;
+    trace.constrained_directions = step.fused.constrained_directions;
+    trace.constrained_fraction = step.fused.constrained_fraction;
+    trace.encoder = step.encoder_increment;
+    trace.icp = incrementFromIsometry(inc.increment);
+    trace.fused = step.fused.increment;
+    trace.wheelbase_scale_in_use = corrector.encoderModel().wheelbase_scale;
+    trace.mahalanobis2 = step.fused.mahalanobis2;
+    trace.noise_scale = step.fused.noise_scale;
+    if (covers(run.truth, trace.t0, trace.t1)) trace.truth = truthIncrement(run.truth, trace.t0, trace.t1);
+    out.steps.push_back(trace);
+
     CalibrationSample sample;
     sample.t0 = inc.previous_stamp;
     sample.t1 = inc.stamp;

@@ -61,7 +61,7 @@ struct Options {
   double budget_ms = 15.0;
   int window = 15;
   int min_samples = 30;
-  std::string output_covariances, output_icp, json_path;
+  std::string output_covariances, output_icp, json_path, steps_csv;
 };
 
 [[noreturn]] void usage(const char* message) {
@@ -69,7 +69,7 @@ struct Options {
   std::cerr << "usage: calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F|\"\"] [--ekf-params F] [--encoder-params F]\n"
                "         [--calibration F] [--search] [--search-frames N] [--budget-ms MS] [--window N] [--min-samples N]\n"
                "         [--output-covariances F] [--output-icp F] [--json F]\n"
-               "       calibrate_from_bag BAG --self-calibrate [--chair F] [--output-chair F] [--json F] [--truth-topic T]\n"
+               "       calibrate_from_bag BAG --self-calibrate [--chair F] [--output-chair F] [--json F] [--truth-topic T] [--steps-csv F]\n"
                "         (the encoder calibration learned without ground truth; compared with motion capture when the bag has it)\n";
   std::exit(message ? 2 : 0);
 }
@@ -107,6 +107,7 @@ Options parseOptions(int argc, char** argv) {
     else if (arg == "--output-covariances") o.output_covariances = value;
     else if (arg == "--output-icp") o.output_icp = value;
     else if (arg == "--json") o.json_path = value;
+    else if (arg == "--steps-csv") o.steps_csv = value;
     else if (arg == "--output-chair") o.output_chair = value;
     else if (arg == "--truth-topic") o.truth_topic = value;
     else usage(("unknown option " + arg).c_str());
@@ -244,6 +245,25 @@ std::string calibrationJson(const OfflineSelfCalibrationStats& st) {
   return j.str();
 }
 
+/// --steps-csv: one row per increment (what the registration constrained, what the filter and
+/// the learning made of it, the truth when the bag has it), to see where a room starves ICP.
+void writeStepsCsv(const std::string& path, const OfflineOdometryResult& r) {
+  std::ofstream out(path);
+  out << "t0,t1,registered,icp_used,learned,constrained_directions,fraction_x,fraction_yaw,encoder_x,encoder_yaw,"
+         "icp_x,icp_yaw,fused_x,fused_yaw,truth_x,truth_yaw,wheelbase_scale_in_use,mahalanobis2,noise_scale\n";
+  out.precision(9);
+  for (const OfflineStepTrace& s : r.steps) {
+    out << s.t0 << ',' << s.t1 << ',' << s.registered << ',' << s.icp_used << ',' << s.learned << ','
+        << s.constrained_directions << ',' << s.constrained_fraction[kIncX] << ',' << s.constrained_fraction[kIncYaw]
+        << ',' << s.encoder[kIncX] << ',' << s.encoder[kIncYaw] << ',' << s.icp[kIncX] << ',' << s.icp[kIncYaw] << ','
+        << s.fused[kIncX] << ',' << s.fused[kIncYaw] << ',';
+    if (s.truth) out << (*s.truth)[kIncX] << ',' << (*s.truth)[kIncYaw];
+    else out << ',';
+    out << ',' << s.wheelbase_scale_in_use << ',' << s.mahalanobis2 << ',' << s.noise_scale << '\n';
+  }
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
 /// --self-calibrate: the learning over the bag, without ground truth; the motion-capture fit
 /// beside it when the bag has truth. 0 when the learning converged (and --output-chair written).
 int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& chair, const EncoderOdometryConfig& enc,
@@ -263,6 +283,7 @@ int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& 
             << "\n";
 
   const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, options);
+  if (!o.steps_csv.empty()) writeStepsCsv(o.steps_csv, r);
   std::cout << "all " << r.frames << " frames, " << r.registered << " registered, " << r.fused_icp << " fused\n";
   const OfflineSelfCalibrationStats& learned = r.self_calibration_stats;
   size_t refused = 0;

@@ -46,12 +46,26 @@ struct OfflineSelfCalibrationStats {
   std::map<std::string, size_t> refusals;
 };
 
+/// What happened to one increment, for diagnosing a room or a chair (calibrate_from_bag
+/// --steps-csv): which figures the registration constrained and what the filter made of it.
+struct OfflineStepTrace {
+  double t0 = 0.0, t1 = 0.0;
+  bool registered = false, icp_used = false, learned = false;
+  int constrained_directions = 0;
+  Vector6d constrained_fraction = Vector6d::Zero();  ///< FusionResult::constrained_fraction
+  Vector6d encoder = Vector6d::Zero(), icp = Vector6d::Zero(), fused = Vector6d::Zero();
+  std::optional<Vector6d> truth;                     ///< when the run's truth covers the interval
+  double wheelbase_scale_in_use = 1.0;              ///< the encoder model the prediction used
+  double mahalanobis2 = 0.0, noise_scale = 1.0;     ///< FusionResult's (NIS = mahalanobis2 / constrained)
+};
+
 struct OfflineOdometryResult {
   /// At the stamps of the frames with an increment (the first frame starts all three): the
   /// encoder odometry, the ICP increments alone composed, and the EKF-corrected pose.
   std::vector<StampedPose2D> encoder, icp_only, fused;
   /// One per increment; truth filled when the run has ground truth covering the interval.
   std::vector<CalibrationSample> samples;
+  std::vector<OfflineStepTrace> steps;  ///< one per increment placed
   int frames = 0;      ///< frames processed
   int registered = 0;  ///< converged registrations
   int fused_icp = 0;   ///< increments the EKF used (not rejected by a gate)
