@@ -19,7 +19,7 @@ set(ROS_COMPONENTS
   roscpp nodelet pluginlib tf2 tf2_ros tf2_eigen tf2_geometry_msgs
   geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs rosgraph_msgs topic_tools
   rosbag tf2_msgs visualization_msgs message_filters diagnostic_updater diagnostic_msgs dynamic_reconfigure
-  actionlib actionlib_msgs move_base_msgs)
+  actionlib actionlib_msgs move_base_msgs roslib)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -47,7 +47,6 @@ add_definitions(${PCL_DEFINITIONS})
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(wheelchair_nav_core ${CORE_SOURCES})
 target_link_libraries(wheelchair_nav_core yaml-cpp ${PCL_LIBRARIES} ${OpenCV_LIBRARIES} ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES})
-target_compile_definitions(wheelchair_nav_core PUBLIC WHEELCHAIR_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Thin ROS wrappers around the core, one nodelet per file, and ROS helpers (src/ros).
 file(GLOB NODELET_SOURCES CONFIGURE_DEPENDS src/nodelets/*.cpp src/ros/*.cpp)
@@ -71,6 +70,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(src ${UNIT_TESTS})
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(${name} ${src})
+    # The gtests read fixtures (config/, worlds/, test/data/) from the source tree; nothing installed does.
+    target_compile_definitions(${name} PRIVATE WHEELCHAIR_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     if(name MATCHES "^test_ros_")
       add_dependencies(${name} ${PROJECT_NAME}_generate_messages_cpp)
       target_link_libraries(${name} wheelchair_nav_nodelets wheelchair_nav_core ${catkin_LIBRARIES})

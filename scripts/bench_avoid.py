@@ -45,7 +45,7 @@ def run_avoid(results, scheme, seed, world=None, platform=None, json_path=None, 
     figures.update({"scheme": scheme, "seed": seed, "wall_time_s": round(wall, 1)})
     json_path.write_text(json.dumps(figures, indent=2) + "\n")
     if plots:
-        subprocess.run([sys.executable, str(wb.ROOT / "scripts" / "plot_avoid.py"), str(run_dir / "avoid"), str(json_path),
+        subprocess.run([sys.executable, str(wb.SCRIPTS / "plot_avoid.py"), str(run_dir / "avoid"), str(json_path),
                         f"obstacle avoidance, {scheme} scheme, seed {seed}"], stdout=subprocess.DEVNULL)
     return figures, run_dir
 

@@ -144,7 +144,7 @@ def main():
         summary["icp_updated"] = run_icp_updated(results, a.icp_loops, a.icp_seeds, a.modes.split(","), a.reuse)
 
     render_json = results / "render.json"
-    render = subprocess.run([str(pathlib.Path(sys.argv[0]).resolve().parent.parent / ".ws/devel/lib/wheelchair_nav/bench_render"),
+    render = subprocess.run([wb.program("bench_render"),
                              "--frames", "200", "--json", str(render_json)], capture_output=True, text=True)
     if render.returncode == 0 and render_json.exists():
         summary["render"] = wb.read_json(render_json)

@@ -6,7 +6,26 @@ import subprocess
 import sys
 import time
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+import rospkg
+from roslib.packages import find_node
+
+# The package's data (config/, launch/, worlds/) is where ROS_PACKAGE_PATH says, as for
+# $(find wheelchair_nav): the source tree from a devel space, share/wheelchair_nav installed.
+# The scripts themselves sit together (scripts/, or lib/wheelchair_nav/ installed).
+try:
+    ROOT = pathlib.Path(rospkg.RosPack().get_path("wheelchair_nav"))
+except rospkg.ResourceNotFound:
+    sys.exit("package 'wheelchair_nav' not found on ROS_PACKAGE_PATH: "
+             "source the devel/ or install/ setup.bash of its workspace")
+SCRIPTS = pathlib.Path(__file__).resolve().parent
+
+
+def program(name):
+    """The path of the package's executable NAME (devel or install space), as rosrun finds it."""
+    found = find_node("wheelchair_nav", name)
+    if not found:
+        raise FileNotFoundError(f"wheelchair_nav has no executable '{name}' (is the package built?)")
+    return found[0]
 
 
 def run_launch(launch_file, args, log_path, timeout_s):
@@ -31,7 +50,7 @@ def read_json(path):
 def plot(prefix_path, estimates, title):
     """Fig. 6/7-style PNGs from the evaluator's TUM and CSV files."""
     truth = f"{prefix_path}_truth.tum"
-    cmd = [sys.executable, str(ROOT / "scripts" / "plot_trajectories.py"), "--truth", truth,
+    cmd = [sys.executable, str(SCRIPTS / "plot_trajectories.py"), "--truth", truth,
            "--out-prefix", str(prefix_path), "--title", title]
     for name in estimates:
         cmd += ["--estimate", f"{name}={prefix_path}_{name}.tum", "--errors", f"{name}={prefix_path}_{name}_errors.csv"]

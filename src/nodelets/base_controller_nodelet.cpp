@@ -34,6 +34,7 @@
 #include "wheelchair_nav/ros/cloud_points.hpp"
 #include "wheelchair_nav/ros/cloud_validation.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
+#include "wheelchair_nav/ros/package_directory.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 #include "wheelchair_nav/ros/static_transform_keeper.hpp"
 #include "wheelchair_nav/ros/transform_conversions.hpp"
@@ -100,7 +101,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     BaseControllerNodeConfig c;
     RotateTranslateConfig& k = c.control;
     // The limits are the chair's: its profile's controller block (live tuning: dynamic_reconfigure).
-    c.chair_file = p.nonEmpty("chair_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/chairs/paper.yaml");
+    c.chair_file = p.nonEmpty("chair_file", packageDirectory() + "/config/chairs/paper.yaml");
     const ChairProfile chair = loadChairProfile(c.chair_file);
     c.chair_name = chair.name;
     k.max_linear_velocity = chair.controller.max_linear_velocity;

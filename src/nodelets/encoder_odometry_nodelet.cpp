@@ -21,6 +21,7 @@
 #include "wheelchair_nav/core/chair_profile.hpp"
 #include "wheelchair_nav/core/encoder_odometry_config_reader.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
+#include "wheelchair_nav/ros/package_directory.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 
 namespace wheelchair_nav {
@@ -67,7 +68,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     EncoderOdometryNodeConfig c;
     // The chair facts live in one place, the chair profile; counter_bits may be overridden
     // (bench faults injects a 16-bit counter wrap with it).
-    c.chair_file = p.nonEmpty("chair_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/chairs/paper.yaml");
+    c.chair_file = p.nonEmpty("chair_file", packageDirectory() + "/config/chairs/paper.yaml");
     for (const char* moved : {"wheel_radius", "wheelbase", "ticks_per_revolution"})
       if (p.handle().hasParam(moved))
         p.fail(moved, "is a chair fact: set it in the chair profile (chair_file '" + c.chair_file + "'), not here");

@@ -37,6 +37,7 @@
 #include "wheelchair_nav/core/tick_counter.hpp"
 #include "wheelchair_nav/core/triangle_mesh.hpp"
 #include "wheelchair_nav/core/world.hpp"
+#include "wheelchair_nav/ros/package_directory.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
 
 namespace wheelchair_nav {
@@ -180,7 +181,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
 
   static SimulatorConfig readConfig(const ParamReader& p) {
     SimulatorConfig c;
-    c.world_file = p.nonEmpty("world_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/worlds/mocap_lab.yaml");
+    const std::string package = packageDirectory();  // the default files' directory
+    c.world_file = p.nonEmpty("world_file", package + "/worlds/mocap_lab.yaml");
     c.seed = static_cast<uint64_t>(p.get("seed", 1));
     c.real_time_factor = p.nonNegative("rate", 1.0);
     c.physics_rate = p.positive("physics_rate", 600.0);
@@ -212,9 +214,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
         {{"base_frame", c.base_frame}, {"mocap_frame", c.mocap_frame}, {"mocap_body_frame", c.mocap_body_frame}});
     if (c.map_frame == c.base_frame || c.map_frame == c.mocap_frame || c.map_frame == c.mocap_body_frame)
       p.fail("map_frame", "'" + c.map_frame + "' is the same frame as another *_frame parameter");
-    c.platform_file = p.nonEmpty("platform_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/platform_paper.yaml");
+    c.platform_file = p.nonEmpty("platform_file", package + "/config/platform_paper.yaml");
     c.platform = loadPlatformYaml(c.platform_file);
-    c.chair_file = p.nonEmpty("chair_file", std::string(WHEELCHAIR_NAV_SOURCE_DIR) + "/config/chairs/paper.yaml");
+    c.chair_file = p.nonEmpty("chair_file", package + "/config/chairs/paper.yaml");
     c.chair = loadChairProfile(c.chair_file);
     if (c.cameras_enabled)
       for (const CameraMount& mount : c.platform.cameras)

@@ -35,6 +35,7 @@
 #include "wheelchair_nav/core/tum_rgbd_sequence.hpp"
 #include "wheelchair_nav/core/tum_rgbd_writer.hpp"
 #include "wheelchair_nav/core/world.hpp"
+#include "wheelchair_nav/ros/package_directory.hpp"
 
 using namespace wheelchair_nav;
 
@@ -49,6 +50,7 @@ constexpr double kEncoderRotationScale = 0.92;
 constexpr double kEncoderTranslationScale = 1.02;
 
 struct Options {
+  std::string world_path;  // the simulated lab: the package's worlds/mocap_lab.yaml
   int frames = 150;
   bool frames_given = false;
   std::string json_path;
@@ -75,6 +77,7 @@ std::vector<std::string> split(const std::string& text, char separator) {
 
 Options parseOptions(int argc, char** argv) {
   Options options;
+  options.world_path = packageDirectoryOrExit("bench_icp") + "/worlds/mocap_lab.yaml";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") usage(nullptr);
@@ -155,7 +158,7 @@ Eigen::Isometry3d encoderLikePrior(const Pose2D& base_from, const Pose2D& base_t
 }
 
 Recording recordSimulation(const Options& options) {
-  const World world = loadWorldYaml(WHEELCHAIR_NAV_SOURCE_DIR "/worlds/mocap_lab.yaml");
+  const World world = loadWorldYaml(options.world_path);
   const Eigen::Isometry3d T_base_link = poseFromXyzRpy({0.30, 0.0, 1.10}, {0.0, 0.20, 0.0});
   CameraIntrinsics intrinsics = options.intrinsics;
   SimulatedKinect kinect(triangulateWorld(world), intrinsics, KinectNoiseParams{}, T_base_link, options.seed);

@@ -42,6 +42,7 @@
 #include "wheelchair_nav/core/triangle_mesh.hpp"
 #include "wheelchair_nav/core/world.hpp"
 #include "wheelchair_nav/core/world_footprints.hpp"
+#include "wheelchair_nav/ros/package_directory.hpp"
 
 using namespace wheelchair_nav;
 
@@ -52,8 +53,8 @@ constexpr double kTurnCostMetresPerRad = 0.5;  // how turns in place share the f
 constexpr double kTargetMedianMs = 30.0;
 
 struct Options {
-  std::string world_path = WHEELCHAIR_NAV_SOURCE_DIR "/worlds/mocap_lab.yaml";
-  std::string platform_path = WHEELCHAIR_NAV_SOURCE_DIR "/config/platform_paper.yaml";
+  std::string world_path;     // default: the package's worlds/mocap_lab.yaml
+  std::string platform_path;  // default: the package's config/platform_paper.yaml
   int frames = 150;
   // Defaults: the measures that bring a full 640x480 cloud to the target (see the header).
   int stride = 2;
@@ -80,6 +81,9 @@ double parseNumber(const std::string& arg, const std::string& value, double lo, 
 
 Options parseOptions(int argc, char** argv) {
   Options options;
+  const std::string package = packageDirectoryOrExit("bench_map");
+  options.world_path = package + "/worlds/mocap_lab.yaml";
+  options.platform_path = package + "/config/platform_paper.yaml";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") usage(nullptr);

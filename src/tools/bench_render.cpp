@@ -22,6 +22,7 @@
 #include "wheelchair_nav/core/kinect_noise_model.hpp"
 #include "wheelchair_nav/core/triangle_mesh.hpp"
 #include "wheelchair_nav/core/world.hpp"
+#include "wheelchair_nav/ros/package_directory.hpp"
 
 using namespace wheelchair_nav;
 
@@ -32,7 +33,7 @@ constexpr double kCameraHeight = 1.0;
 constexpr double kTurnCostMetresPerRad = 0.5;  // how turns in place share the frames with driving
 
 struct Options {
-  std::string world_path = WHEELCHAIR_NAV_SOURCE_DIR "/worlds/mocap_lab.yaml";
+  std::string world_path;  // default: the package's worlds/mocap_lab.yaml
   int frames = 300;
   std::string json_path;
 };
@@ -45,6 +46,7 @@ struct Options {
 
 Options parseOptions(int argc, char** argv) {
   Options options;
+  options.world_path = packageDirectoryOrExit("bench_render") + "/worlds/mocap_lab.yaml";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") usage(nullptr);

@@ -40,6 +40,7 @@
 #include "wheelchair_nav/core/offline_odometry.hpp"
 #include "wheelchair_nav/core/yaml_param_reader.hpp"
 #include "wheelchair_nav/ros/bag_run_reader.hpp"
+#include "wheelchair_nav/ros/package_directory.hpp"
 
 using namespace wheelchair_nav;
 
@@ -47,12 +48,10 @@ namespace {
 
 struct Options {
   std::string bag;
-  std::string icp_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/icp_odometry.yaml";
-  std::string ekf_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/ekf_correction.yaml";
-  std::string encoder_params = WHEELCHAIR_NAV_SOURCE_DIR "/config/encoder_odometry.yaml";
-  std::string chair = WHEELCHAIR_NAV_SOURCE_DIR "/config/chairs/paper.yaml";  // the chair profile
-  std::string icp_calibrated = WHEELCHAIR_NAV_SOURCE_DIR "/config/icp_calibrated.yaml";
-  std::string calibration = WHEELCHAIR_NAV_SOURCE_DIR "/config/covariances_calibrated.yaml";
+  // Defaults: the package's config/ files (parseOptions).
+  std::string icp_params, ekf_params, encoder_params;
+  std::string chair;  // the chair profile
+  std::string icp_calibrated, calibration;
   bool search = false;
   bool self_calibrate = false;
   std::string output_chair;
@@ -76,6 +75,13 @@ struct Options {
 
 Options parseOptions(int argc, char** argv) {
   Options o;
+  const std::string config = packageDirectoryOrExit("calibrate_from_bag") + "/config/";
+  o.icp_params = config + "icp_odometry.yaml";
+  o.ekf_params = config + "ekf_correction.yaml";
+  o.encoder_params = config + "encoder_odometry.yaml";
+  o.chair = config + "chairs/paper.yaml";
+  o.icp_calibrated = config + "icp_calibrated.yaml";
+  o.calibration = config + "covariances_calibrated.yaml";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") usage(nullptr);
