@@ -63,6 +63,9 @@ foreach(src ${NODE_SOURCES})
   target_link_libraries(${name} wheelchair_nav_nodelets wheelchair_nav_core ${catkin_LIBRARIES})
 endforeach()
 
+# catkin_make install (sets wheelchair_nav_programs, the executables above).
+include(cmake/install_rules.cmake)
+
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # Unit tests of the core: test/test_<unit>.cpp; of the ROS helpers (no master): test/test_ros_<unit>.cpp.

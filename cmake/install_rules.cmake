@@ -1,18 +1,8 @@
-# DRAFT install rules for wheelchair_nav. NOT INCLUDED FROM CMakeLists.txt YET: written while the
-# package could not be built (a benchmark held the machine), so none of this has been configured,
-# built or installed even once. To enable it, add at the very end of CMakeLists.txt (after the
-# executables' foreach, whose NODE_SOURCES it reuses, and outside if(CATKIN_ENABLE_TESTING)):
-#
-#   include(cmake/install_rules.cmake)
-#
-# and check it with an install space, e.g. in a throw-away workspace:
-#   catkin_make install -DCMAKE_INSTALL_PREFIX=/tmp/wn_install
-#   source /tmp/wn_install/setup.bash && roslaunch wheelchair_nav wheelchair_nav.launch
-#
-# Before that works from an install space, the compile-time source paths must go:
-# WHEELCHAIR_NAV_SOURCE_DIR (CMakeLists.txt, target_compile_definitions on wheelchair_nav_core) is
-# the default of chair_file / world_file / platform_file in three nodelets and of the config and
-# world paths in the tools; in an install space (or a binary package) that source tree is absent.
+# Install rules for wheelchair_nav (catkin_make install; CMakeLists.txt includes this after the
+# executables' foreach, whose NODE_SOURCES it reuses). The installed package finds its data as
+# $(find wheelchair_nav) = share/wheelchair_nav: the nodelets' and tools' defaults are resolved at
+# start-up through ROS_PACKAGE_PATH (wheelchair_nav/ros/package_directory.hpp), never from the
+# source tree. test/install_space_check.py installs to a temporary prefix and runs the stack from it.
 #
 # Handled by catkin itself, nothing to add here: package.xml (catkin_package), the generated
 # message headers and Python modules (add_message_files / generate_messages), and the
@@ -28,12 +18,12 @@ install(TARGETS wheelchair_nav_core wheelchair_nav_nodelets
 # Plain nodes (src/nodes: square_driver, avoid_driver) and command-line tools (src/tools:
 # calibrate_from_bag, bench_icp, bench_map, bench_plan, bench_render), where `rosrun` and the
 # launch files' pkg="wheelchair_nav" type="..." find them: lib/wheelchair_nav/.
-set(_wheelchair_nav_programs)
+set(wheelchair_nav_programs)
 foreach(_src ${NODE_SOURCES})
   get_filename_component(_name ${_src} NAME_WE)
-  list(APPEND _wheelchair_nav_programs ${_name})
+  list(APPEND wheelchair_nav_programs ${_name})
 endforeach()
-install(TARGETS ${_wheelchair_nav_programs}
+install(TARGETS ${wheelchair_nav_programs}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Headers (include/wheelchair_nav/core, include/wheelchair_nav/ros): catkin_package exports
@@ -53,10 +43,8 @@ install(DIRECTORY launch config worlds urdf rviz cfg
 
 # Python scripts with a shebang, to lib/wheelchair_nav/ (rosrun wheelchair_nav <script>.py).
 # The bench and demo scripts import wheelchair_bench (a module, no shebang) and bench_square from
-# their own directory, so the module goes beside them. They locate the package as the parent of
-# their directory (wheelchair_bench.ROOT: config/, launch/, worlds/, scripts/plot_*.py) and demo.py
-# looks for .ws/devel/lib/wheelchair_nav/bench_render: from lib/wheelchair_nav/ that is wrong, so
-# as installed they serve only once they find the package by `rospack find` / rospkg instead.
+# their own directory, so the module goes beside them; they read the package's data through
+# rospkg (wheelchair_bench.ROOT) and run its executables where roslib finds them.
 catkin_install_python(PROGRAMS
   scripts/bench_avoid.py
   scripts/bench_faults.py
@@ -74,9 +62,8 @@ install(FILES scripts/wheelchair_bench.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # launch/rviz.launch runs "/usr/bin/python3 $(find wheelchair_nav)/scripts/chair_urdf.py": in an
-# install space $(find) is share/wheelchair_nav, so the script is needed there too (until the
-# launch file runs it through rosrun or the robot_description comes from an installed path).
+# install space $(find) is share/wheelchair_nav, so the script is needed there too.
 install(PROGRAMS scripts/chair_urdf.py
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
-# Not installed: test/ (the rostests and gtests run from the devel space), doc/, results/.
+# Not installed: test/ (the gtests and rostests run from the devel space), doc/, results/.
