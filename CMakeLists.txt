@@ -112,4 +112,11 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(launch/wheelchair_nav.launch sim:=false scheme:=encoder record:=true)
   roslaunch_add_file_check(launch/wheelchair_nav.launch rviz:=true use_nodelets:=false)
   roslaunch_add_file_check(launch/bench_square.launch scheme:=fused mode:=offline)
+  # The package as installed: the install rules to a scratch prefix, the simulated stack run from
+  # there alone (test/install_space_check.py writes the JUnit file).
+  set(install_space_results ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/installspace-check.xml)
+  catkin_run_tests_target(installspace check installspace-check.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/install_space_check.py --build-dir ${CMAKE_BINARY_DIR} --source-dir ${PROJECT_SOURCE_DIR} --devel-dir ${CATKIN_DEVEL_PREFIX} --results ${install_space_results}"
+    DEPENDENCIES wheelchair_nav_core wheelchair_nav_nodelets ${wheelchair_nav_programs}
+      ${PROJECT_NAME}_generate_messages ${PROJECT_NAME}_gencfg)
 endif()
