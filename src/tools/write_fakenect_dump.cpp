@@ -1,0 +1,116 @@
+// Writes a fakenect recording of the simulated lab, for replaying through the Kinect driver
+// without a Kinect (FAKENECT_PATH=DIR; see launch/kinect.launch's fakenect arg).
+//
+//   write_fakenect_dump --out DIR [--world F] [--chair F] [--camera NAME] [--start X,Y,YAW]
+//                       [--still S] [--linear V] [--angular W] [--drive S] [--rate HZ] [--seed N]
+//                       [--truth F]
+//
+// The chair starts at X, Y, YAW (m, m, rad; default: the world's start), stands still for S s, drives at (V m/s, W rad/s) for --drive s, stands still again
+// for S s; the camera NAME of the chair profile renders the world at the driver's factory
+// intrinsics, encoded as the Kinect's 11-bit raw disparity. --truth writes the base pose of
+// each frame (TUM format, recording times). Prints the frame count and the total motion.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "wheelchair_nav/core/chair_profile.hpp"
+#include "wheelchair_nav/core/simulated_fakenect_recording.hpp"
+#include "wheelchair_nav/core/tum_io.hpp"
+#include "wheelchair_nav/core/world.hpp"
+
+using namespace wheelchair_nav;
+
+namespace {
+
+struct Options {
+  std::string out;
+  std::string world = WHEELCHAIR_NAV_SOURCE_DIR "/worlds/mocap_lab.yaml";
+  std::string chair = WHEELCHAIR_NAV_SOURCE_DIR "/config/chairs/paper.yaml";
+  std::string camera = "odom_camera";
+  std::string truth;
+  std::optional<Pose2D> start;
+  double still = 0.5, linear = 0.2, angular = 0.2, drive = 3.0, rate = 30.0;
+  long seed = 1;
+};
+
+[[noreturn]] void usage(const char* message) {
+  if (message) std::cerr << "write_fakenect_dump: " << message << "\n";
+  std::cerr << "usage: write_fakenect_dump --out DIR [--world F] [--chair F] [--camera NAME] [--start X,Y,YAW]\n"
+               "                           [--still S] [--linear V] [--angular W] [--drive S] [--rate HZ] [--seed N]\n"
+               "                           [--truth F]\n";
+  std::exit(message ? 2 : 0);
+}
+
+double number(const std::string& option, const std::string& value) {
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if (*end != '\0' || !std::isfinite(v)) usage((option + " needs a number").c_str());
+  return v;
+}
+
+Pose2D pose(const std::string& option, const std::string& value) {
+  Pose2D p;
+  char tail = 0;
+  if (std::sscanf(value.c_str(), "%lf,%lf,%lf%c", &p.x, &p.y, &p.yaw, &tail) != 3 || !std::isfinite(p.x) ||
+      !std::isfinite(p.y) || !std::isfinite(p.yaw))
+    usage((option + " needs X,Y,YAW").c_str());
+  return p;
+}
+
+Options parseOptions(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") usage(nullptr);
+    if (i + 1 >= argc) usage(("missing value after " + arg).c_str());
+    const std::string value = argv[++i];
+    if (arg == "--out") o.out = value;
+    else if (arg == "--world") o.world = value;
+    else if (arg == "--chair") o.chair = value;
+    else if (arg == "--camera") o.camera = value;
+    else if (arg == "--truth") o.truth = value;
+    else if (arg == "--start") o.start = pose(arg, value);
+    else if (arg == "--still") o.still = number(arg, value);
+    else if (arg == "--linear") o.linear = number(arg, value);
+    else if (arg == "--angular") o.angular = number(arg, value);
+    else if (arg == "--drive") o.drive = number(arg, value);
+    else if (arg == "--rate") o.rate = number(arg, value);
+    else if (arg == "--seed") o.seed = static_cast<long>(number(arg, value));
+    else usage(("unknown option " + arg).c_str());
+  }
+  if (o.out.empty()) usage("--out is required");
+  if (o.still < 0.0 || o.drive <= 0.0 || o.rate <= 0.0) usage("--still must be >= 0, --drive and --rate > 0");
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parseOptions(argc, argv);
+  try {
+    const World world = loadWorldYaml(o.world);
+    const ChairProfile chair = loadChairProfile(o.chair);
+    const CameraMount* mount = chair.camera(o.camera);
+    if (!mount) throw std::runtime_error("the chair profile " + o.chair + " has no camera '" + o.camera + "'");
+    SimulatedRecordingOptions options;
+    options.camera = *mount;
+    options.camera.intrinsics = kinectV1DepthIntrinsics();
+    options.frame_rate = o.rate;
+    options.seed = static_cast<uint64_t>(o.seed);
+    options.start = o.start;
+    options.script = stillDriveStill(o.still, DriveSegment{o.drive, o.linear, o.angular}, o.still);
+    const std::vector<StampedPose2D> truth = recordSimulatedFakenectDump(world, options, o.out);
+    if (!o.truth.empty()) writeTumTrajectory(o.truth, truth);
+    const Pose2D motion = truth.front().pose.inverse() * truth.back().pose;
+    std::printf("%zu frames in %s; motion in the start frame: x %.4f m, y %.4f m, yaw %.3f deg\n", truth.size(),
+                o.out.c_str(), motion.x, motion.y, motion.yaw * 180.0 / M_PI);
+  } catch (const std::exception& e) {
+    std::cerr << "write_fakenect_dump: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
