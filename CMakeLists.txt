@@ -55,6 +55,19 @@ add_library(wheelchair_nav_nodelets ${NODELET_SOURCES})
 add_dependencies(wheelchair_nav_nodelets ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 target_link_libraries(wheelchair_nav_nodelets wheelchair_nav_core ${catkin_LIBRARIES})
 
+# The Kinect v1 driver over Debian's libfreenect, in a library of its own: the other nodelets
+# never load libfreenect, and the fakenect rostest puts fakenect's libfreenect (which replays a
+# recording through the same API) in front of this library only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FREENECT REQUIRED libfreenect)
+pkg_get_variable(FREENECT_LIBDIR libfreenect libdir)
+set(FAKENECT_LIBRARY_DIR ${FREENECT_LIBDIR}/fakenect)
+file(GLOB KINECT_SOURCES CONFIGURE_DEPENDS src/kinect/*.cpp)
+add_library(wheelchair_nav_kinect ${KINECT_SOURCES})
+add_dependencies(wheelchair_nav_kinect ${catkin_EXPORTED_TARGETS})
+target_include_directories(wheelchair_nav_kinect SYSTEM PRIVATE ${FREENECT_INCLUDE_DIRS})
+target_link_libraries(wheelchair_nav_kinect wheelchair_nav_core ${catkin_LIBRARIES} ${FREENECT_LINK_LIBRARIES})
+
 # Plain nodes (drivers of experiments) and command-line tools (benchmarks).
 file(GLOB NODE_SOURCES CONFIGURE_DEPENDS src/nodes/*.cpp src/tools/*.cpp)
 foreach(src ${NODE_SOURCES})

@@ -1,3 +1,4 @@
+<class_libraries>
 <library path="lib/libwheelchair_nav_nodelets">
   <class name="wheelchair_nav/simulator" type="wheelchair_nav::SimulatorNodelet" base_class_type="nodelet::Nodelet">
     <description>Simulated wheelchair lab: physics with the platform's error model, wheel encoders, two Kinect v1 depth cameras, motion-capture ground truth and /clock.</description>
@@ -33,3 +34,9 @@
     <description>A depth image (16UC1 mm or 32FC1 m) and camera_info into an organised x, y, z cloud, as depth_image_proc's point_cloud_xyz.</description>
   </class>
 </library>
+<library path="lib/libwheelchair_nav_kinect">
+  <class name="wheelchair_nav/kinect_driver" type="wheelchair_nav::KinectDriverNodelet" base_class_type="nodelet::Nodelet">
+    <description>Kinect v1 depth driver over libfreenect: &lt;camera&gt;/depth/image_raw (16UC1 mm or 32FC1 m) and camera_info, the link -> optical frame tf, device-lost and frame-rate diagnostics, reopening after an unplug; replays fakenect recordings.</description>
+  </class>
+</library>
+</class_libraries>

@@ -48,6 +48,9 @@
   <depend>libopencv-dev</depend>
   <depend>octomap</depend>
   <depend>ompl</depend>
+  <!-- The Kinect v1 driver (src/kinect): libfreenect; its fakenect replays recordings in the
+       kinect_fakenect rostest (both in Debian's libfreenect0.5, which libfreenect-dev pulls in). -->
+  <depend>libfreenect-dev</depend>
 
   <build_depend>message_generation</build_depend>
   <build_export_depend>message_runtime</build_export_depend>

@@ -17,6 +17,9 @@
   <arg name="calibration" default="$(find wheelchair_nav)/config/covariances_calibrated.yaml"/>
   <arg name="icp_calibrated" default="$(find wheelchair_nav)/config/icp_calibrated.yaml"/>
   <arg name="depth_clouds" default="true" doc="with sim:=false: make the clouds from your drivers' depth images (depth_clouds.launch)"/>
+  <arg name="kinect" default="false" doc="with sim:=false: start the Kinect v1 drivers (launch/kinect.launch, libfreenect) for odom_camera (device odom_kinect_index) and obstacle_camera (obstacle_kinect_index); ignored with sim (the simulator publishes those topics)"/>
+  <arg name="odom_kinect_index" default="0"/>
+  <arg name="obstacle_kinect_index" default="1"/>
   <arg name="obstacle_stop" default="true" doc="the controller stops forward motion on what the obstacle Kinect sees"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/wheelchair_nav.rviz (the model and the paths are published either way)"/>
   <arg name="use_nodelets" default="true" doc="false: every nodelet in a process of its own (debugging, or spreading over machines)"/>
@@ -39,6 +42,21 @@
   <include if="$(eval not sim and depth_clouds)" file="$(find wheelchair_nav)/launch/depth_clouds.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
+  </include>
+  <!-- The Kinects: in the stack's manager (each in a manager of its own with use_nodelets:=false). -->
+  <include if="$(eval not sim and kinect)" file="$(find wheelchair_nav)/launch/kinect.launch">
+    <arg name="camera" value="odom_camera"/>
+    <arg name="device_index" value="$(arg odom_kinect_index)"/>
+    <arg name="chair" value="$(arg chair)"/>
+    <arg name="manager" value="$(eval manager if use_nodelets else 'odom_camera_kinect_manager')"/>
+    <arg name="start_manager" value="$(eval not use_nodelets)"/>
+  </include>
+  <include if="$(eval not sim and kinect)" file="$(find wheelchair_nav)/launch/kinect.launch">
+    <arg name="camera" value="obstacle_camera"/>
+    <arg name="device_index" value="$(arg obstacle_kinect_index)"/>
+    <arg name="chair" value="$(arg chair)"/>
+    <arg name="manager" value="$(eval manager if use_nodelets else 'obstacle_camera_kinect_manager')"/>
+    <arg name="start_manager" value="$(eval not use_nodelets)"/>
   </include>
 
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">

@@ -21,8 +21,8 @@ PKGS=(
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libactionlib-dev libactionlib-msgs-dev libmove-base-msgs-dev python3-actionlib python3-move-base-msgs
   libpcl-conversions-dev liboctomap-dev libompl-dev
-  # <depend>: system libraries (eigen, yaml-cpp, libpcl-all-dev, libopencv-dev)
-  libeigen3-dev libyaml-cpp-dev libpcl-dev libopencv-dev
+  # <depend>: system libraries (eigen, yaml-cpp, libpcl-all-dev, libopencv-dev, libfreenect-dev)
+  libeigen3-dev libyaml-cpp-dev libpcl-dev libopencv-dev libfreenect-dev
   # <exec_depend>: launch files and scripts (robot_state_publisher, rviz, roslaunch, rospy,
   # python3-numpy, python3-matplotlib, python3-yaml)
   ros-robot-state-publisher rviz python3-roslaunch python3-rosmaster python3-rosgraph rosout
@@ -34,6 +34,9 @@ PKGS=(
   # rosparam, tf2_tools' view_frames). The README's optional rosdiagnostic (with
   # python3-diagnostic-msgs, which Debian's rosdiagnostic needs but does not depend on) is not here.
   python3-rostopic python3-rosservice python3-rosnode python3-rosparam tf2-tools
+  # no package.xml key (rosdep has none): fakenect-record and the fakenect wrapper, to record
+  # and replay a Kinect (README, real hardware); the tests need only libfreenect-dev's fakenect
+  libfreenect-bin
 )
 missing=()
 for p in "${PKGS[@]}"; do
