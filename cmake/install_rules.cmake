@@ -8,9 +8,10 @@
 # message headers and Python modules (add_message_files / generate_messages), and the
 # dynamic_reconfigure headers and Python modules (generate_dynamic_reconfigure_options).
 
-# Libraries: the core and the nodelet library (nodelet_plugins.xml names lib/libwheelchair_nav_nodelets,
-# relative to the package's prefix, which CATKIN_PACKAGE_LIB_DESTINATION is).
-install(TARGETS wheelchair_nav_core wheelchair_nav_nodelets
+# Libraries: the core, the nodelet library and the Kinect driver's (nodelet_plugins.xml names
+# lib/libwheelchair_nav_nodelets and lib/libwheelchair_nav_kinect, relative to the package's prefix,
+# which CATKIN_PACKAGE_LIB_DESTINATION is).
+install(TARGETS wheelchair_nav_core wheelchair_nav_nodelets wheelchair_nav_kinect
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
