@@ -44,10 +44,40 @@ ObstacleMapper::~ObstacleMapper() = default;
 void ObstacleMapper::clear() {
   last_bounds_.setEmpty();
   tree_ = std::make_unique<octomap::OcTree>(config_.resolution);
-  tree_->setProbHit(config_.prob_hit);
-  tree_->setProbMiss(config_.prob_miss);
-  tree_->setClampingThresMin(config_.clamping_min);
-  tree_->setClampingThresMax(config_.clamping_max);
+  setSensorModel(*tree_);
+}
+
+void ObstacleMapper::setSensorModel(octomap::OcTree& tree) const {
+  tree.setProbHit(config_.prob_hit);
+  tree.setProbMiss(config_.prob_miss);
+  tree.setClampingThresMin(config_.clamping_min);
+  tree.setClampingThresMax(config_.clamping_max);
+}
+
+std::string ObstacleMapper::load(const std::string& path) {
+  auto tree = std::make_unique<octomap::OcTree>(config_.resolution);
+  if (!tree->readBinary(path)) return "cannot read an OctoMap binary (.bt) from '" + path + "'";
+  if (std::abs(tree->getResolution() - config_.resolution) > 1e-9 * config_.resolution) {
+    std::ostringstream why;
+    why << "'" << path << "' has " << tree->getResolution() << " m voxels, the mapper " << config_.resolution << " m";
+    return why.str();
+  }
+  setSensorModel(*tree);  // the file keeps the occupancy, this mapper's sensor model updates it
+  tree_ = std::move(tree);
+  last_bounds_.setEmpty();
+  return "";
+}
+
+Eigen::AlignedBox3f ObstacleMapper::knownBounds() const {
+  Eigen::AlignedBox3f box;
+  if (tree_->size() == 0) return box;
+  const octomap::OcTree& tree = *tree_;
+  double x0, y0, z0, x1, y1, z1;
+  tree.getMetricMin(x0, y0, z0);
+  tree.getMetricMax(x1, y1, z1);
+  box.extend(Eigen::Vector3f(static_cast<float>(x0), static_cast<float>(y0), static_cast<float>(z0)));
+  box.extend(Eigen::Vector3f(static_cast<float>(x1), static_cast<float>(y1), static_cast<float>(z1)));
+  return box;
 }
 
 size_t ObstacleMapper::insertCloud(const std::vector<Eigen::Vector3f>& points_in_map,

@@ -1,5 +1,7 @@
 #include "wheelchair_nav/core/octomap_grid_projector.hpp"
 
+#include "wheelchair_nav/core/grid_reframe.hpp"
+
 #include <octomap/OcTree.h>
 
 #include <algorithm>
@@ -124,8 +126,48 @@ void OctomapGridProjector::update(const octomap::OcTree& tree, ProjectedGrids& g
     throw std::invalid_argument("OctomapGridProjector::update: grids were not made by this projector");
   const Eigen::Vector2i first = grid.cellOf(min).cwiseMax(Eigen::Vector2i(0, 0));
   const Eigen::Vector2i last = grid.cellOf(max).cwiseMin(Eigen::Vector2i(grid.width - 1, grid.height - 1));
-  if ((first.array() <= last.array()).all()) projectCells(tree, grid, first, last);
-  grids.inflated = inflator_.inflate(grid);
+  if ((first.array() <= last.array()).all()) {
+    projectCells(tree, grid, first, last);
+    reinflateAround(grids, first, last);
+  }
+}
+
+void OctomapGridProjector::reinflateAround(ProjectedGrids& grids, const Eigen::Vector2i& first,
+                                           const Eigen::Vector2i& last) const {
+  const Grid2D& occupancy = grids.occupancy;
+  const Eigen::Vector2i grid_last(occupancy.width - 1, occupancy.height - 1);
+  // An inflated cell depends on the occupancy within the radius: the cells within it of the
+  // changed ones may change, and they depend on the cells within it again.
+  const int reach = static_cast<int>(std::ceil(config_.inflation_radius / occupancy.resolution)) + 1;
+  const Eigen::Vector2i paste_first = (first.array() - reach).matrix().cwiseMax(Eigen::Vector2i(0, 0));
+  const Eigen::Vector2i paste_last = (last.array() + reach).matrix().cwiseMin(grid_last);
+  const Eigen::Vector2i crop_first = (first.array() - 2 * reach).matrix().cwiseMax(Eigen::Vector2i(0, 0));
+  const Eigen::Vector2i crop_last = (last.array() + 2 * reach).matrix().cwiseMin(grid_last);
+  const bool whole = crop_first == Eigen::Vector2i(0, 0) && crop_last == grid_last;
+  if (whole || grids.inflated.width != occupancy.width || grids.inflated.height != occupancy.height ||
+      grids.inflated.origin != occupancy.origin) {
+    grids.inflated = inflator_.inflate(occupancy);
+    return;
+  }
+  const Eigen::Vector2d crop_min = occupancy.origin + occupancy.resolution * crop_first.cast<double>();
+  const Eigen::Vector2d crop_max = occupancy.origin + occupancy.resolution * (crop_last + Eigen::Vector2i(1, 1)).cast<double>();
+  const Grid2D crop = inflator_.inflate(reframed(occupancy, Eigen::AlignedBox2d(crop_min, crop_max)));
+  const int row_cells = paste_last.x() - paste_first.x() + 1;
+  for (int y = paste_first.y(); y <= paste_last.y(); ++y) {
+    const auto from = crop.cells.begin() + crop.index(paste_first.x() - crop_first.x(), y - crop_first.y());
+    std::copy_n(from, row_cells, grids.inflated.cells.begin() + grids.inflated.index(paste_first.x(), y));
+  }
+}
+
+void OctomapGridProjector::reframe(const octomap::OcTree& tree, ProjectedGrids& grids,
+                                   const Eigen::AlignedBox2d& extent) const {
+  if (grids.occupancy.size() == 0 || std::abs(grids.occupancy.resolution - config_.resolution) > 1e-12)
+    throw std::invalid_argument("OctomapGridProjector::reframe: grids were not made by this projector");
+  CellRange kept;
+  grids.occupancy = reframed(grids.occupancy, extent, Grid2D::kUnknown, &kept);
+  for (const CellRange& r : cellsOutside(grids.occupancy.width, grids.occupancy.height, kept))
+    projectCells(tree, grids.occupancy, r.first, r.last);
+  grids.inflated = inflator_.inflate(grids.occupancy);
 }
 
 ProjectedGrids OctomapGridProjector::project(const octomap::OcTree& tree, const Eigen::Vector2d& min,

@@ -53,6 +53,14 @@ class ObstacleMapper {
   /// Forgets everything seen.
   void clear();
 
+  /// Replaces the map by an OctoMap binary file (.bt, octomap's writeBinary, e.g. ~save_map's)
+  /// of this mapper's resolution. Empty on success, else why (the map is then unchanged).
+  std::string load(const std::string& path);
+
+  /// Map-frame box of every leaf in the tree (known space, free or occupied); empty when the
+  /// tree is. Walks the whole tree: for after a load, not per cloud (see lastUpdateBounds()).
+  Eigen::AlignedBox3f knownBounds() const;
+
   /// Map-frame box holding every voxel the last insertCloud() may have changed (its rays,
   /// clipped at max_range, padded by a voxel); empty before the first or after an empty cloud.
   /// Feed its x, y to OctomapGridProjector::update() to re-project only that area.
@@ -64,6 +72,7 @@ class ObstacleMapper {
 
  private:
   size_t insertBuffered(const Eigen::Vector3f& sensor_origin);
+  void setSensorModel(octomap::OcTree& tree) const;
 
   ObstacleMapperConfig config_;
   std::unique_ptr<octomap::OcTree> tree_;

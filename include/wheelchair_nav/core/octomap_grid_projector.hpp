@@ -3,6 +3,7 @@
 // the environment"): only the height band the chair and its user sweep counts, so that the
 // floor and overhanging things above the user's head are not obstacles.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 
 #include "wheelchair_nav/core/grid2d.hpp"
@@ -52,9 +53,15 @@ class OctomapGridProjector {
 
   /// After an insertion that changed the tree only within [min, max] (x, y; e.g.
   /// ObstacleMapper::lastUpdateBounds()): re-projects the cells overlapping that area, the
-  /// same as a full project() there, and re-inflates. `grids` must come from project().
+  /// same as a full project() there, and re-inflates around it (bit-identical to inflating
+  /// the whole grid). `grids` must come from project() or reframe().
   void update(const octomap::OcTree& tree, ProjectedGrids& grids, const Eigen::Vector2d& min,
               const Eigen::Vector2d& max) const;
+
+  /// Moves `grids` to `extent` (a growing or rolling map; see reframed(): the origins must
+  /// differ by whole cells): cells both extents cover keep their values, the new ones are
+  /// projected from the tree, and the whole is re-inflated. The same as project() over extent.
+  void reframe(const octomap::OcTree& tree, ProjectedGrids& grids, const Eigen::AlignedBox2d& extent) const;
 
   const GridProjectionConfig& config() const { return config_; }
 
@@ -62,6 +69,8 @@ class OctomapGridProjector {
   /// Re-projects cells first..last (inclusive, on the grid) from scratch.
   void projectCells(const octomap::OcTree& tree, Grid2D& grid, const Eigen::Vector2i& first,
                     const Eigen::Vector2i& last) const;
+  /// Re-inflates the cells that occupancy cells first..last can affect (within the radius).
+  void reinflateAround(ProjectedGrids& grids, const Eigen::Vector2i& first, const Eigen::Vector2i& last) const;
 
   GridProjectionConfig config_;
   GridInflator inflator_;
