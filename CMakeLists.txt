@@ -29,6 +29,7 @@ find_package(octomap REQUIRED)  # OCTOMAP_INCLUDE_DIRS, OCTOMAP_LIBRARIES
 find_package(ompl REQUIRED)     # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES (Debian's omplConfig.cmake)
 
 add_message_files(FILES WheelEncoders.msg TrajectoryEvaluation.msg ControllerState.msg IcpIncrement.msg IncrementFusion.msg)
+add_service_files(FILES SaveMap.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 # Live-tunable parameters (rqt_reconfigure): the ICP thresholds and the controller's gains.
 generate_dynamic_reconfigure_options(cfg/IcpOdometry.cfg cfg/BaseController.cfg)

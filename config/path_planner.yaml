@@ -14,3 +14,7 @@ controller_timeout: 2.0   # s: a path the base controller has not taken by then 
 stopped_timeout: 20.0     # s: the controller stopped this long (obstacle held, stale pose) without a replan: ABORTED
 pose_timeout: 2.0         # s without the chair's pose (map_frame -> base_frame): ABORTED
 feedback_rate: 5.0        # Hz: feedback (the chair's pose) and the checks of the timeouts above
+# The grid may grow or roll between messages (obstacle_mapper's grid_mode): a goal beyond it is
+# planned through unknown cells (with unknown_is_free) on the grid grown to reach it.
+off_map_margin: 1.0       # m of unknown cells beyond an off-map start, goal or path point
+max_grid_cells: 4000000   # ... within this many cells (A* keeps 16 bytes per cell); beyond: goal_invalid

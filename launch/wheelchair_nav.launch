@@ -18,6 +18,8 @@
   <arg name="icp_calibrated" default="$(find wheelchair_nav)/config/icp_calibrated.yaml"/>
   <arg name="depth_clouds" default="true" doc="with sim:=false: make the clouds from your drivers' depth images (depth_clouds.launch)"/>
   <arg name="obstacle_stop" default="true" doc="the controller stops forward motion on what the obstacle Kinect sees"/>
+  <arg name="map_file" default="" doc="start the obstacle map from this saved OctoMap (.bt, from obstacle_mapper/save_map); empty: an empty map"/>
+  <arg name="grid_mode" default="bounds" doc="the obstacle grid: bounds (covers all that was mapped) or rolling (a window around the chair)"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/wheelchair_nav.rviz (the model and the paths are published either way)"/>
   <arg name="use_nodelets" default="true" doc="false: every nodelet in a process of its own (debugging, or spreading over machines)"/>
   <arg name="icp_machine" default="" doc="run the ICP odometry on this computer (launch/icp_remote.launch); empty: here"/>
@@ -67,6 +69,8 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="map_frame" value="$(arg frame)"/>
+    <arg name="map_file" value="$(arg map_file)"/>
+    <arg name="grid_mode" value="$(arg grid_mode)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/base_controller.launch">
     <arg name="chair" value="$(arg chair)"/>

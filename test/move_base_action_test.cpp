@@ -232,7 +232,7 @@ TEST_F(MoveBaseActionTest, GoalsThatCannotBePlannedAreAbortedWithTheReasonAndNoM
   };
   expectAborted(goalAt(1.5, 0.0, 0.0), "goal_in_obstacle");   // on the wall
   expectAborted(goalAt(3.0, 3.0, 0.0), "no_path");            // inside the closed box
-  expectAborted(goalAt(20.0, 0.0, 0.0), "goal_invalid");      // off the map
+  expectAborted(goalAt(20000.0, 0.0, 0.0), "goal_invalid");  // off the map, beyond max_grid_cells
   expectAborted(goalAt(0.0, 0.0, 0.0, "no_such_frame"), "no_such_frame");
   expectStopped("after ABORTED");
   EXPECT_LT((truthInOdom().translation() - start).head<2>().norm(), 0.01) << "the chair moved on refused goals";

@@ -80,7 +80,7 @@ class PlannerGoals : public ::testing::Test {
 TEST_F(PlannerGoals, RefusesBadGoalsWithoutMovingThenDrivesAroundTheWall) {
   EXPECT_EQ(sendGoal(1.5, 0.0), "failed: goal_in_obstacle");
   EXPECT_EQ(sendGoal(3.0, 3.0), "failed: no_path");  // inside the closed box
-  EXPECT_EQ(sendGoal(20.0, 0.0), "failed: goal_invalid");  // off the map
+  EXPECT_EQ(sendGoal(20000.0, 0.0), "failed: goal_invalid");  // off the map, beyond max_grid_cells
   testing_utils::waitFor([] { return false; }, 2.0);
   EXPECT_LT(distanceFromStart(), 0.01) << "the chair moved on a goal that was refused";
   {

@@ -1,15 +1,17 @@
 // Obstacle mapping (paper V-C): the obstacle Kinect's clouds go into an OctoMap in the map
 // frame, placed through tf at each cloud's stamp (so the ICP-updated pose places obstacles),
 // with ray casting clearing free space; a height band is projected into an occupancy grid and
-// inflated by the chair's footprint for the planner. Publishes both grids and the occupied
-// voxels for rviz; ~save_map writes the OctoMap (.bt) and the grid as map_server's yaml + pgm.
+// inflated by the chair's footprint for the planner. The grid grows with the mapped area (or
+// rolls with the chair: grid_mode), up to max_grid_cells. Publishes both grids and the occupied
+// voxels for rviz; ~save_map writes the OctoMap (.bt) and the grid as map_server's yaml + pgm;
+// map_file starts from a saved OctoMap.
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
 #include <octomap/OcTree.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
-#include <std_srvs/Trigger.h>
+#include <wheelchair_nav/SaveMap.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -19,6 +21,7 @@
 #include <memory>
 #include <mutex>
 
+#include "wheelchair_nav/core/grid_extent.hpp"
 #include "wheelchair_nav/core/obstacle_mapper.hpp"
 #include "wheelchair_nav/core/octomap_grid_projector.hpp"
 #include "wheelchair_nav/ros/cloud_points.hpp"
@@ -36,7 +39,9 @@ namespace wheelchair_nav {
 struct ObstacleMapperNodeConfig {
   ObstacleMapperConfig mapper;
   GridProjectionConfig projection;
-  Eigen::Vector2d map_min{-6.0, -6.0}, map_max{6.0, 6.0};  // extent of the grid in the map frame [m]
+  GridExtentConfig extent;
+  Eigen::Vector2d map_min{-6.0, -6.0}, map_max{6.0, 6.0};  // the grid's start extent in the map frame [m]
+  std::string map_file;            // an OctoMap (.bt) to start from; empty: an empty map
   int stride = 2;                  // every stride-th pixel of every stride-th row of the organised cloud
   std::string map_frame = "map";
   int tf_queue_size = 5;           // clouds waiting for map -> cloud frame to cover their stamp
@@ -51,8 +56,23 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     config_ = readConfigOrFail(getPrivateNodeHandle(), "obstacle_mapper", &readConfig);
     mapper_ = std::make_unique<ObstacleMapper>(config_.mapper);
+    if (!config_.map_file.empty()) {
+      const std::string why = mapper_->load(config_.map_file);
+      if (!why.empty()) {
+        NODELET_FATAL("obstacle_mapper: parameter map_file: %s", why.c_str());
+        throw std::invalid_argument("obstacle_mapper: parameter map_file: " + why);
+      }
+    }
     projector_ = std::make_unique<OctomapGridProjector>(config_.projection);
-    grids_ = projector_->project(mapper_->tree(), config_.map_min, config_.map_max);
+    extent_policy_ = std::make_unique<GridExtentPolicy>(config_.extent);
+    // The start extent, grown over a loaded map's known space (or the rolling window there).
+    const Eigen::AlignedBox2d start(config_.map_min, config_.map_max);
+    const Eigen::AlignedBox3f known = mapper_->knownBounds();
+    const Eigen::AlignedBox2d known_xy = known.isEmpty() ? Eigen::AlignedBox2d()
+        : Eigen::AlignedBox2d(known.min().head<2>().cast<double>(), known.max().head<2>().cast<double>());
+    const Eigen::AlignedBox2d extent = config_.extent.mode == GridMode::kRolling || !known.isEmpty()
+        ? extent_policy_->next(start, known_xy, start.center()) : start;
+    grids_ = projector_->project(mapper_->tree(), extent.min(), extent.max());
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, *tf_buffer_);
@@ -73,10 +93,12 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("obstacle mapper", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     publish_timer_ = nh.createTimer(ros::Duration(config_.publish_period), &ObstacleMapperNodelet::onPublish, this);
-    NODELET_INFO("obstacle_mapper: %.2f m voxels, band %.2f-%.2f m, inflation %.2f m, grid %dx%d in %s",
-                 config_.mapper.resolution, config_.projection.height_min, config_.projection.height_max,
-                 config_.projection.inflation_radius, grids_.inflated.width, grids_.inflated.height,
-                 config_.map_frame.c_str());
+    NODELET_INFO("obstacle_mapper: %.2f m voxels, band %.2f-%.2f m, inflation %.2f m, %s grid %dx%d at (%.2f, %.2f) "
+                 "in %s (at most %lld cells)%s%s", config_.mapper.resolution, config_.projection.height_min,
+                 config_.projection.height_max, config_.projection.inflation_radius, toString(config_.extent.mode),
+                 grids_.inflated.width, grids_.inflated.height, grids_.inflated.origin.x(), grids_.inflated.origin.y(),
+                 config_.map_frame.c_str(), config_.extent.max_cells, config_.map_file.empty() ? "" : ", from ",
+                 config_.map_file.c_str());
   }
 
   static ObstacleMapperNodeConfig readConfig(const ParamReader& p) {
@@ -97,6 +119,18 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     c.map_min = {p.get("map_min_x", c.map_min.x()), p.get("map_min_y", c.map_min.y())};
     c.map_max = {p.get("map_max_x", c.map_max.x()), p.get("map_max_y", c.map_max.y())};
     if (!(c.map_max.array() > c.map_min.array()).all()) p.fail("map_max_x", "the map extent must have max > min");
+    GridExtentConfig& e = c.extent;
+    const std::string mode = p.get("grid_mode", std::string(toString(e.mode)));
+    if (!parseGridMode(mode, &e.mode)) p.fail("grid_mode", "must be 'bounds' or 'rolling', got '" + mode + "'");
+    e.resolution = m.resolution;
+    e.chunk = p.positive("grid_chunk", e.chunk);
+    e.rolling_window_size = p.positive("rolling_window_size", e.rolling_window_size);
+    e.max_cells = p.get("max_grid_cells", static_cast<int>(e.max_cells));
+    p.require(e.validate());
+    const GridExtentPolicy policy(e);
+    if (policy.cellsOf(Eigen::AlignedBox2d(c.map_min, c.map_max)) > e.max_cells)
+      p.fail("max_grid_cells", "the start extent (map_min_*, map_max_*) alone needs more cells");
+    c.map_file = p.get("map_file", c.map_file);
     c.stride = p.get("stride", c.stride);
     if (c.stride < 1) p.fail("stride", "must be >= 1");
     c.map_frame = p.nonEmpty("map_frame", c.map_frame);
@@ -133,14 +167,39 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     mapper_->insertCloud(points, T.translation());
     const Eigen::AlignedBox3f& box = mapper_->lastUpdateBounds();
-    if (!box.isEmpty())
-      projector_->update(mapper_->tree(), grids_, box.min().head<2>().cast<double>(), box.max().head<2>().cast<double>());
+    if (!box.isEmpty()) {
+      const Eigen::AlignedBox2d changed(box.min().head<2>().cast<double>(), box.max().head<2>().cast<double>());
+      followExtent(changed, T.translation().head<2>().cast<double>());
+      projector_->update(mapper_->tree(), grids_, changed.min(), changed.max());
+    }
     stamp_ = msg->header.stamp;
     dirty_ = true;
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     update_ms_.add(ms);
     ++inserted_clouds_;
     NODELET_DEBUG_THROTTLE(5.0, "obstacle_mapper: %zu points in %.1f ms", points.size(), ms);
+  }
+
+  /// Re-makes the grids over a new extent when the mapped area left the current one (bounds) or
+  /// the chair moved on (rolling).
+  void followExtent(const Eigen::AlignedBox2d& changed, const Eigen::Vector2d& sensor) {
+    const Eigen::AlignedBox2d current(grids_.occupancy.origin, grids_.occupancy.maxCorner());
+    bool capped = false;
+    const Eigen::AlignedBox2d next = extent_policy_->next(current, changed, sensor, &capped);
+    constexpr double kSame = 1e-9;  // m: the policy returns the current extent itself when it serves
+    if ((next.min() - current.min()).cwiseAbs().maxCoeff() < kSame && (next.max() - current.max()).cwiseAbs().maxCoeff() < kSame)
+      return;
+    const auto start = std::chrono::steady_clock::now();
+    projector_->reframe(mapper_->tree(), grids_, next);
+    ++reframes_;
+    capped_ = capped;
+    NODELET_INFO_THROTTLE(1.0, "obstacle_mapper: grid now %dx%d cells at (%.2f, %.2f) (%.1f ms)", grids_.occupancy.width,
+                          grids_.occupancy.height, grids_.occupancy.origin.x(), grids_.occupancy.origin.y(),
+                          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (capped)
+      NODELET_WARN_THROTTLE(10.0, "obstacle_mapper: the mapped area needs more than max_grid_cells (%lld): the grid "
+                            "keeps only a window around the chair (the OctoMap keeps everything)",
+                            config_.extent.max_cells);
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
@@ -160,6 +219,11 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     s.add("update p50 [ms]", update_ms_.percentile(0.5));
     s.add("update p95 [ms]", update_ms_.percentile(0.95));
     s.add("map frame", config_.map_frame);
+    s.add("grid mode", std::string(toString(config_.extent.mode)));
+    s.add("grid cells", std::to_string(grids_.occupancy.width) + " x " + std::to_string(grids_.occupancy.height));
+    s.add("grid origin", std::to_string(grids_.occupancy.origin.x()) + ", " + std::to_string(grids_.occupancy.origin.y()));
+    s.add("grid re-made", reframes_);
+    s.add("grid capped by max_grid_cells", capped_);
   }
 
   void onPublish(const ros::TimerEvent&) {
@@ -195,12 +259,12 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     return out;
   }
 
-  bool onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  bool onSave(SaveMap::Request& req, SaveMap::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const std::string bt = config_.save_prefix + ".bt";
-    res.success = mapper_->tree().writeBinaryConst(bt) && saveMapServerFiles(grids_.occupancy, config_.save_prefix);
-    res.message = res.success ? "wrote " + bt + ", " + config_.save_prefix + ".yaml and .pgm"
-                              : "could not write " + config_.save_prefix + ".*";
+    const std::string prefix = req.prefix.empty() ? config_.save_prefix : req.prefix;
+    const std::string bt = prefix + ".bt";
+    res.success = mapper_->tree().writeBinaryConst(bt) && saveMapServerFiles(grids_.occupancy, prefix);
+    res.message = res.success ? "wrote " + bt + ", " + prefix + ".yaml and .pgm" : "could not write " + prefix + ".*";
     if (res.success) NODELET_INFO("obstacle_mapper: %s", res.message.c_str());
     else NODELET_ERROR("obstacle_mapper: %s", res.message.c_str());
     return true;
@@ -210,7 +274,10 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   std::unique_ptr<ObstacleMapper> mapper_;
   std::unique_ptr<OctomapGridProjector> projector_;
+  std::unique_ptr<GridExtentPolicy> extent_policy_;
   ProjectedGrids grids_;
+  size_t reframes_ = 0;
+  bool capped_ = false;
   ros::Time stamp_;
   bool dirty_ = false, published_once_ = false;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;

@@ -6,7 +6,9 @@
 // controller; when new obstacles cut the current path it replans from where the chair is. A
 // goal that cannot be planned gives a clear status (planner/status), a log line and no motion.
 // Whether an action goal succeeded is the controller's word (controller_state), checked
-// against the chair's pose; NavigationGoalTracker holds that policy.
+// against the chair's pose; NavigationGoalTracker holds that policy. The grid may change origin
+// and size between messages (a growing or rolling map); with unknown_is_free a goal beyond it
+// is planned on the grid grown by unknown cells to reach it (off_map_margin, max_grid_cells).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <move_base_msgs/MoveBaseAction.h>
@@ -30,6 +32,7 @@
 
 #include "wheelchair_nav/core/astar_planner.hpp"
 #include "wheelchair_nav/core/grid_path_check.hpp"
+#include "wheelchair_nav/core/grid_reframe.hpp"
 #include "wheelchair_nav/core/navigation_goal_tracker.hpp"
 #include "wheelchair_nav/core/path_headings.hpp"
 #include "wheelchair_nav/core/path_smoother.hpp"
@@ -48,6 +51,8 @@ struct PathPlannerNodeConfig {
   NavigationGoalConfig goal;  // the move_base action's tolerance and timeouts
   std::string action_name = "move_base";
   double feedback_rate = 5.0;  // Hz: the action's feedback and its timeouts' checks
+  double off_map_margin = 1.0;  // m of unknown cells around an off-map start, goal or path point
+  int max_grid_cells = 4000000;  // the grid grown for an off-map goal stays within this
 };
 
 /// One plan: its outcome and, on success, the smoothed waypoints (map frame).
@@ -125,6 +130,9 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     p.require(g.validate());
     c.action_name = p.nonEmpty("action_name", c.action_name);
     c.feedback_rate = p.positive("feedback_rate", c.feedback_rate);
+    c.off_map_margin = p.nonNegative("off_map_margin", c.off_map_margin);
+    c.max_grid_cells = p.get("max_grid_cells", c.max_grid_cells);
+    if (c.max_grid_cells < 1) p.fail("max_grid_cells", "must be >= 1");
     return c;
   }
 
@@ -175,6 +183,13 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     return Eigen::Vector3d(p.position.x, p.position.y, yaw);
   }
 
+  /// The grid to plan or check `points` on: the map itself, or with unknown_is_free the map
+  /// grown by unknown cells to reach them (within max_grid_cells).
+  Grid2D planningGrid(const std::vector<Eigen::Vector2d>& points) const {
+    if (!config_.astar.traversability.unknown_is_free) return *grid_;
+    return coveringPoints(*grid_, points, config_.off_map_margin, config_.max_grid_cells);
+  }
+
   PlanOutcome plan(const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
     PlanOutcome out;
     if (!grid_) {
@@ -182,10 +197,11 @@ class PathPlannerNodelet : public nodelet::Nodelet {
       return out;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const AStarResult a = astar_->plan(*grid_, start, goal);
+    const Grid2D grid = planningGrid({start, goal});
+    const AStarResult a = astar_->plan(grid, start, goal);
     out.status = a.status;
     if (a.status == PlanStatus::kSuccess) {
-      const SmoothedPath s = smoother_->smooth(*grid_, a.path);
+      const SmoothedPath s = smoother_->smooth(grid, a.path);
       out.waypoints = s.waypoints;
       out.length_m = s.length;
     }
@@ -405,7 +421,8 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     for (size_t i = 1; i < active_->size(); ++i)
       if (((*active_)[i] - here).norm() < ((*active_)[nearest] - here).norm()) nearest = i;
     std::vector<Eigen::Vector2d> rest(active_->begin() + static_cast<long>(nearest), active_->end());
-    if (rest.size() >= 2 && !pathIsFree(*grid_, config_.astar.traversability, rest)) planAndDrive("replanned (new obstacle on the path)");
+    if (rest.size() >= 2 && !pathIsFree(planningGrid(rest), config_.astar.traversability, rest))
+      planAndDrive("replanned (new obstacle on the path)");
   }
 
   bool onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res) {
