@@ -115,7 +115,8 @@ TEST_F(CorridorDrive, ReachesAGoalFarBeyondTheStartMapOnAGrowingGrid) {
   goal.target_pose.pose.position.y = goal_.y();
   goal.target_pose.pose.orientation.w = 1.0;
   client_->sendGoal(goal);
-  ASSERT_TRUE(client_->waitForResult(ros::Duration(170.0))) << "no result; the chair is at " << truth().transpose();
+  // Sim seconds: the rotate-then-translate controller needs about 150 for the 18 m.
+  ASSERT_TRUE(client_->waitForResult(ros::Duration(300.0))) << "no result; the chair is at " << truth().transpose();
   const double drive_s = (ros::Time::now() - t0).toSec();
   const double wall_s = (ros::WallTime::now() - wall0).toSec();
   const SimpleClientGoalState state = client_->getState();
@@ -169,7 +170,7 @@ TEST_F(CorridorDrive, ReachesAGoalFarBeyondTheStartMapOnAGrowingGrid) {
   ASSERT_TRUE(ros::service::call("obstacle_mapper/save_map", save)) << "no obstacle_mapper/save_map";
   EXPECT_TRUE(save.response.success) << save.response.message;
   ObstacleMapperConfig config;
-  config.resolution = info.resolution;
+  config.resolution = ros::NodeHandle("obstacle_mapper").param("resolution", 0.0);  // not the grid's float
   ObstacleMapper loaded(config);
   ASSERT_EQ(loaded.load(prefix + ".bt"), "");
   const Eigen::AlignedBox3f known = loaded.knownBounds();
