@@ -32,4 +32,7 @@
   <class name="wheelchair_nav/depth_to_cloud" type="wheelchair_nav::DepthToCloudNodelet" base_class_type="nodelet::Nodelet">
     <description>A depth image (16UC1 mm or 32FC1 m) and camera_info into an organised x, y, z cloud, as depth_image_proc's point_cloud_xyz.</description>
   </class>
+  <class name="wheelchair_nav/recorded_tf_filter" type="wheelchair_nav::RecordedTfFilterNodelet" base_class_type="nodelet::Nodelet">
+    <description>A replayed bag's /tf without the odometry transforms the replay computes anew (odom to base_link, map to odom).</description>
+  </class>
 </library>

@@ -15,6 +15,8 @@
   <arg name="cameras" default="true" doc="render the two Kinects (and make clouds)"/>
   <arg name="encoder_counter_bits" default="32"/>
   <arg name="encoder_initial_ticks" default="0"/>
+  <arg name="encoder_output" default="wheel_encoders" doc="wheel_encoders (counters), joint_states (sensor_msgs/JointState wheel angles, as ros_control) or both"/>
+  <arg name="extrinsics_on_tf" default="[]" doc="cameras whose mount goes on /tf with each frame (as some drivers do) instead of /tf_static, e.g. [odom_camera]"/>
   <arg name="glitch_time" default="-1" doc="sim seconds at which one absurd encoder jump is injected"/>
   <arg name="faults" default="[]" doc="injected faults, [type:start:duration, ...] (include/wheelchair_nav/core/fault_schedule.hpp)"/>
   <arg name="lockstep" default="false" doc="wait after each camera frame until lockstep_topics caught up"/>
@@ -35,6 +37,8 @@
     <param name="cameras_enabled" value="$(arg cameras)"/>
     <param name="encoder_counter_bits" value="$(arg encoder_counter_bits)"/>
     <param name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
+    <param name="encoder_output" value="$(arg encoder_output)"/>
+    <rosparam param="extrinsics_on_tf" subst_value="true">$(arg extrinsics_on_tf)</rosparam>
     <param name="glitch_time" value="$(arg glitch_time)"/>
     <rosparam param="faults" subst_value="true">$(arg faults)</rosparam>
     <param name="lockstep" value="$(arg lockstep)"/>

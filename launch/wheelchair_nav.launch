@@ -9,6 +9,7 @@
   <arg name="scheme" default="fused"/>
   <arg name="record" default="false" doc="record a compact bag (launch/record.launch) to bag:="/>
   <arg name="bag" default="/tmp/wheelchair_nav.bag"/>
+  <arg name="encoder_input" default="" doc="wheel_encoders (WheelEncoders counters) or joint_states (sensor_msgs/JointState wheel angles): what the encoder odometry reads (empty: config/encoder_odometry.yaml's input), the simulator publishes and record.launch records (empty: both)"/>
   <arg name="world" default="$(find wheelchair_nav)/worlds/paper_avoidance.yaml"/>
   <arg name="platform" default="paper" doc="with sim: the simulated truth, config/platform_NAME.yaml"/>
   <arg name="chair" default="$(find wheelchair_nav)/config/chairs/paper.yaml" doc="the chair profile (config/chairs/NAME.yaml): what the software is told about the chair"/>
@@ -31,6 +32,7 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
     <arg name="world" value="$(arg world)"/>
+    <arg name="encoder_output" value="$(eval encoder_input or 'wheel_encoders')"/>
     <arg name="platform" value="$(arg platform)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rate" value="$(arg rate)"/>
@@ -43,6 +45,7 @@
 
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
     <arg name="chair" value="$(arg chair)"/>
+    <arg name="input" value="$(arg encoder_input)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="use_nodelets" value="$(arg use_nodelets)"/>
   </include>
@@ -83,5 +86,6 @@
   </include>
   <include if="$(arg record)" file="$(find wheelchair_nav)/launch/record.launch">
     <arg name="bag" value="$(arg bag)"/>
+    <arg name="encoder_input" value="$(eval encoder_input or 'both')"/>
   </include>
 </launch>

@@ -8,23 +8,17 @@ them with the live ones at the same stamps. Then it plays the bag again with loo
 it during the second pass, and checks that the second pass repeats the live trajectory too:
 every node started over when time jumped back instead of carrying the first pass's state.
 """
-import bisect
 import math
-import os
 import pathlib
 import shutil
-import signal
-import socket
-import subprocess
 import threading
 import time
 import unittest
 
 import rospy
 import rostest
-from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path
-from rostest_helpers import ControllerWatchingTest, compose, inverse, wrap
+from rostest_helpers import ControllerWatchingTest, Recording, difference, read_tum, run_replay, waypoint_path, yaw_of
 
 # Same encoder messages, same arithmetic: the replayed encoder odometry is the live one.
 ENCODER_TOLERANCE_M = 1e-3
@@ -33,50 +27,6 @@ ENCODER_TOLERANCE_M = 1e-3
 # which must stay within that accuracy.
 FUSED_TOLERANCE_M = 0.02
 FUSED_TOLERANCE_DEG = 0.5
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def read_tum(path):
-    rows = []
-    for line in pathlib.Path(path).read_text().splitlines():
-        if not line or line.startswith("#"):
-            continue
-        t, x, y, _z, _qx, _qy, qz, qw = (float(v) for v in line.split())
-        rows.append((t, x, y, 2.0 * math.atan2(qz, qw)))
-    return rows
-
-
-
-def difference(replayed, live, max_dt=0.002):
-    """Largest position and heading difference (m, deg) between a replayed trajectory (the
-    evaluator's TUM rows, aligned to the truth at its first sample) and the live samples at the
-    same stamps, the live ones aligned to the replayed one at the first common stamp; and the
-    number of stamps compared."""
-    live_t = [row[0] for row in live]
-    pairs = []
-    for t, x, y, yaw in replayed:
-        i = bisect.bisect_left(live_t, t)
-        best = min((j for j in (i - 1, i) if 0 <= j < len(live)), key=lambda j: abs(live_t[j] - t), default=None)
-        if best is not None and abs(live_t[best] - t) <= max_dt:
-            pairs.append(((x, y, yaw), live[best][1:]))
-    if not pairs:
-        return math.inf, math.inf, 0
-    align = compose(pairs[0][0], inverse(pairs[0][1]))
-    pos, head = 0.0, 0.0
-    for r, l in pairs:
-        a = compose(align, l)
-        pos = max(pos, math.hypot(a[0] - r[0], a[1] - r[1]))
-        head = max(head, abs(math.degrees(wrap(a[2] - r[2]))))
-    return pos, head, len(pairs)
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("localhost", 0))
-        return s.getsockname()[1]
 
 
 class ReplayTest(ControllerWatchingTest, unittest.TestCase):
@@ -104,44 +54,25 @@ class ReplayTest(ControllerWatchingTest, unittest.TestCase):
     def drive(self):
         """1 m ahead, a 90 deg turn, 1 m to the left, facing the start heading at the end."""
         self.wait(lambda: self.state is not None and not self.state.pose_stale, 120, "a fresh pose for the controller")
-        active = pathlib.Path(str(self.bag) + ".active")
-        self.wait(active.exists, 60, f"the recording to start ({active})")
+        recording = Recording(self.bag)
+        self.wait(recording.started, 60, f"the recording to start ({recording.active})")
         time.sleep(2.0)  # standing still at the bag's start: both runs start from rest
-        path = Path()
-        path.header.frame_id = "odom"
-        path.header.stamp = rospy.Time.now()
-        for x, y in ((1.0, 0.0), (1.0, 1.0)):
-            wp = PoseStamped()
-            wp.header = path.header
-            wp.pose.position.x, wp.pose.position.y = x, y
-            wp.pose.orientation.w = 1.0
-            path.poses.append(wp)
-        self.waypoints.publish(path)
+        self.waypoints.publish(waypoint_path("odom", ((1.0, 0.0), (1.0, 1.0))))
         self.wait(lambda: self.state.phase not in ("idle", "done"), 30, "the controller to take the path")
         self.wait(lambda: self.state.phase == "done", 240, f"the path to be driven (phase {self.state.phase})")
         # The recorder stops itself after `duration` s and renames the bag.
-        self.wait(lambda: self.bag.exists() and not active.exists(), self.duration / self.rate + 60, "the recording to end")
+        self.wait(recording.finished, self.duration / self.rate + 60, "the recording to end")
         with self.lock:
             self.recording_live = False
 
     def replay(self, out_dir, loop):
         """replay.launch on a master of its own; with loop, stopped (Ctrl-C) in the second pass."""
-        port = free_port()
-        env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}")
-        log = open(out_dir.with_suffix(".log"), "w")
-        cmd = ["roslaunch", "-p", str(port), "wheelchair_nav", "replay.launch", f"bag:={self.bag}",
-               f"output_dir:={out_dir}", f"loop:={'true' if loop else 'false'}", f"rate:={self.rate}"]
-        proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-        try:
-            if loop:
-                time.sleep(10.0 + 1.6 * self.duration / self.rate)  # start-up, a pass, and most of the next
-                self.assertIsNone(proc.poll(), "the looping replay ended by itself")
-                os.killpg(proc.pid, signal.SIGINT)
-            proc.wait(timeout=self.duration / self.rate + 120)
-        finally:
-            if proc.poll() is None:
-                os.killpg(proc.pid, signal.SIGKILL)
-            log.close()
+        running = run_replay(self.bag, out_dir, self.rate, self.duration / self.rate + 120,
+                             [f"loop:={'true' if loop else 'false'}"],
+                             # start-up, a pass, and most of the next
+                             stop_after_s=10.0 + 1.6 * self.duration / self.rate if loop else None)
+        if loop:
+            self.assertTrue(running, "the looping replay ended by itself")
         for name in ("replay_encoder.tum", "replay_fused.tum", "replay.json"):
             self.assertTrue((out_dir / name).exists(), f"the replay wrote no {name} (log: {out_dir.with_suffix('.log')})")
         return read_tum(out_dir / "replay_encoder.tum"), read_tum(out_dir / "replay_fused.tum")

@@ -1,12 +1,18 @@
-"""Shared by the Python rostest nodes (replay_test.py, rviz_screenshot_test.py, self_calibration_test.py)."""
+"""Shared by the Python rostest nodes (replay_test.py, record_replay_complete_test.py,
+rviz_screenshot_test.py, self_calibration_test.py)."""
+import bisect
 import math
 import os
+import pathlib
 import signal
+import socket
 import subprocess
 import threading
 import time
 
 import rospy
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path
 from wheelchair_nav.msg import ControllerState
 
 
@@ -57,3 +63,98 @@ def inverse(a):
 
 def wrap(angle):
     return math.atan2(math.sin(angle), math.cos(angle))
+
+
+def yaw_of(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def waypoint_path(frame, points):
+    """A nav_msgs/Path through the (x, y) points in frame, each facing the frame's x axis."""
+    path = Path()
+    path.header.frame_id = frame
+    path.header.stamp = rospy.Time.now()
+    for x, y in points:
+        wp = PoseStamped()
+        wp.header = path.header
+        wp.pose.position.x, wp.pose.position.y = x, y
+        wp.pose.orientation.w = 1.0
+        path.poses.append(wp)
+    return path
+
+
+class Recording:
+    """launch/record.launch's bag: rosbag record writes BAG.active and renames it when it stops."""
+
+    def __init__(self, bag):
+        self.bag = pathlib.Path(bag)
+        self.active = pathlib.Path(str(self.bag) + ".active")
+
+    def started(self):
+        return self.active.exists()
+
+    def finished(self):
+        return self.bag.exists() and not self.active.exists()
+
+
+def read_tum(path):
+    """The (t, x, y, yaw) rows of a TUM trajectory file (the evaluator's)."""
+    rows = []
+    for line in pathlib.Path(path).read_text().splitlines():
+        if not line or line.startswith("#"):
+            continue
+        t, x, y, _z, _qx, _qy, qz, qw = (float(v) for v in line.split())
+        rows.append((t, x, y, 2.0 * math.atan2(qz, qw)))
+    return rows
+
+
+def difference(replayed, live, max_dt=0.002):
+    """Largest position and heading difference (m, deg) between a replayed trajectory (the
+    evaluator's TUM rows, aligned to the truth at its first sample) and the live samples at the
+    same stamps, the live ones aligned to the replayed one at the first common stamp; and the
+    number of stamps compared."""
+    live_t = [row[0] for row in live]
+    pairs = []
+    for t, x, y, yaw in replayed:
+        i = bisect.bisect_left(live_t, t)
+        best = min((j for j in (i - 1, i) if 0 <= j < len(live)), key=lambda j: abs(live_t[j] - t), default=None)
+        if best is not None and abs(live_t[best] - t) <= max_dt:
+            pairs.append(((x, y, yaw), live[best][1:]))
+    if not pairs:
+        return math.inf, math.inf, 0
+    align = compose(pairs[0][0], inverse(pairs[0][1]))
+    pos, head = 0.0, 0.0
+    for r, l in pairs:
+        a = compose(align, l)
+        pos = max(pos, math.hypot(a[0] - r[0], a[1] - r[1]))
+        head = max(head, abs(math.degrees(wrap(a[2] - r[2]))))
+    return pos, head, len(pairs)
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        return s.getsockname()[1]
+
+
+def run_replay(bag, out_dir, rate, timeout_s, extra_args=(), stop_after_s=None):
+    """launch/replay.launch on bag, on a master of its own (the replay has its own clock), writing
+    into out_dir, its output into out_dir.log. With stop_after_s it is stopped as by Ctrl-C after
+    that many wall seconds; returns whether it was still running then (None without)."""
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}")
+    cmd = ["roslaunch", "-p", str(port), "wheelchair_nav", "replay.launch", f"bag:={bag}", f"output_dir:={out_dir}",
+           f"rate:={rate}", *extra_args]
+    running = None
+    with open(pathlib.Path(out_dir).with_suffix(".log"), "w") as log:
+        proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            if stop_after_s is not None:
+                time.sleep(stop_after_s)
+                running = proc.poll() is None
+                if running:
+                    os.killpg(proc.pid, signal.SIGINT)
+            proc.wait(timeout=timeout_s)
+        finally:
+            stop_group(proc, signal.SIGKILL)
+    return running

@@ -8,6 +8,8 @@
   <arg name="cameras" default="false"/>
   <arg name="encoder_counter_bits" default="32"/>
   <arg name="encoder_initial_ticks" default="0"/>
+  <arg name="encoder_output" default="wheel_encoders" doc="wheel_encoders or joint_states: what the simulator publishes and the encoder odometry reads"/>
+  <arg name="extrinsics_on_tf" default="[]" doc="cameras whose mount the simulator sends on /tf instead of /tf_static"/>
   <arg name="glitch_time" default="-1"/>
   <arg name="with_controller" default="true"/>
   <arg name="world" default="$(find wheelchair_nav)/worlds/mocap_lab.yaml"/>
@@ -26,6 +28,8 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="encoder_counter_bits" value="$(arg encoder_counter_bits)"/>
     <arg name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
+    <arg name="encoder_output" value="$(arg encoder_output)"/>
+    <arg name="extrinsics_on_tf" value="$(arg extrinsics_on_tf)"/>
     <arg name="glitch_time" value="$(arg glitch_time)"/>
     <arg name="lockstep" value="$(eval lockstep and fused)"/>
     <arg name="lockstep_topics" value="[ekf_correction/fusion]"/>
@@ -34,6 +38,7 @@
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
     <arg name="chair" value="$(arg chair)"/>
     <arg name="counter_bits" value="$(arg encoder_counter_bits)"/>
+    <arg name="input" value="$(arg encoder_output)"/>
   </include>
   <group if="$(arg fused)">
     <include file="$(find wheelchair_nav)/launch/icp_odometry.launch"/>

@@ -13,7 +13,6 @@
 
 #include <array>
 #include <cmath>
-#include <optional>
 #include <memory>
 #include <mutex>
 
@@ -22,6 +21,7 @@
 #include "wheelchair_nav/core/encoder_odometry_config_reader.hpp"
 #include "wheelchair_nav/ros/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/param_reader.hpp"
+#include "wheelchair_nav/ros/wheel_joints.hpp"
 
 namespace wheelchair_nav {
 
@@ -86,6 +86,8 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     c.joint_states = input == "joint_states";
     c.left_wheel_joint = p.nonEmpty("left_wheel_joint", c.left_wheel_joint);
     c.right_wheel_joint = p.nonEmpty("right_wheel_joint", c.right_wheel_joint);
+    if (c.left_wheel_joint == c.right_wheel_joint)
+      p.fail("right_wheel_joint", "must differ from left_wheel_joint (both '" + c.left_wheel_joint + "')");
     if (c.joint_states && c.ticks_per_revolution == 0)
       p.fail("input", "joint_states needs the chair profile's ticks_per_revolution > 0 (the resolution to quantise to; "
                       "chair_file '" + c.chair_file + "')");
@@ -107,22 +109,16 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
   }
 
   void onJointStates(const sensor_msgs::JointState::ConstPtr& msg) {
-    const auto position = [&](const std::string& joint) -> std::optional<double> {
-      for (size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i)
-        if (msg->name[i] == joint && std::isfinite(msg->position[i])) return msg->position[i];
-      return std::nullopt;
-    };
-    const std::optional<double> left = position(config_.left_wheel_joint), right = position(config_.right_wheel_joint);
-    if (!left || !right) {
+    const WheelJointPositions wheels = wheelJointPositions(*msg, config_.left_wheel_joint, config_.right_wheel_joint);
+    if (!wheels.left || !wheels.right) {
       // Other joints (an arm) may come in their own messages: only warn when nothing matches.
-      if (left || right)
+      if (wheels.left || wheels.right)
         NODELET_WARN_THROTTLE(5.0, "encoder_odometry: joint_states has only one of %s, %s (or a non-finite position)",
                               config_.left_wheel_joint.c_str(), config_.right_wheel_joint.c_str());
       return;
     }
-    const double tpr = config_.ticks_per_revolution;
-    const auto ticks = [&](double rad) { return static_cast<int64_t>(std::llround(rad / (2.0 * M_PI) * tpr)); };
-    integrate(msg->header.stamp, ticks(*left), ticks(*right), static_cast<uint32_t>(tpr));
+    const auto tpr = static_cast<uint32_t>(config_.ticks_per_revolution);
+    integrate(msg->header.stamp, wheelAngleToTicks(*wheels.left, tpr), wheelAngleToTicks(*wheels.right, tpr), tpr);
   }
 
   void integrate(const ros::Time& stamp, int64_t left_ticks, int64_t right_ticks, uint32_t tpr) {

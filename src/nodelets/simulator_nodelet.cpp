@@ -11,13 +11,16 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
 #include <sensor_msgs/image_encodings.h>
 #include <std_srvs/SetBool.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
 #include <topic_tools/shape_shifter.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -53,6 +56,13 @@ struct SimulatorConfig {
   bool cameras_enabled = true;
   int encoder_counter_bits = 32;
   int64_t encoder_initial_ticks = 0;  // counters start here (tests start them near a wrap)
+  // encoder_output: wheel_encoders (counters), joint_states (the wheel angles in rad, as a
+  // ros_control robot's joint_state_controller publishes them) or both.
+  bool publish_wheel_encoders = true, publish_joint_states = false;
+  std::string left_wheel_joint = "left_wheel_joint", right_wheel_joint = "right_wheel_joint";
+  // Cameras whose mount (base -> link -> optical) goes on /tf with each of their frames, as some
+  // drivers publish it, instead of on /tf_static.
+  std::vector<std::string> extrinsics_on_tf;
   double glitch_time = -1.0;          // s of sim time; < 0: no injected glitch
   int64_t glitch_ticks = 100000;
   double mocap_position_noise = 0.0003;  // m
@@ -92,6 +102,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     std::unique_ptr<SimulatedKinect> kinect;
     ros::Publisher image_pub, info_pub;
     std::vector<uint8_t> last_data;  // for the frozen-frame fault
+    std::vector<geometry_msgs::TransformStamped> extrinsics_on_tf;  // sent with each frame (extrinsics_on_tf)
   };
 
   void onInit() override {
@@ -110,7 +121,8 @@ class SimulatorNodelet : public nodelet::Nodelet {
     mocap_rng_.seed(config_.seed * 7919 + 13);
 
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    encoder_pub_ = nh.advertise<WheelEncoders>("wheel_encoders", 50);
+    if (config_.publish_wheel_encoders) encoder_pub_ = nh.advertise<WheelEncoders>("wheel_encoders", 50);
+    if (config_.publish_joint_states) joint_state_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 50);
     truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 50);
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCommand, this);
     // Fault injection: the encoders fall silent (a loose cable) until called with false.
@@ -136,9 +148,11 @@ class SimulatorNodelet : public nodelet::Nodelet {
         ch.image_pub = nh.advertise<sensor_msgs::Image>(mount.name + "/depth/image_raw", 2);
         ch.info_pub = nh.advertise<sensor_msgs::CameraInfo>(mount.name + "/depth/camera_info", 2);
         const CameraMount* told = config_.chair.camera(mount.name);  // present: readConfig checked
-        static_transforms.push_back(toTransform(told->T_base_link, config_.base_frame, mount.name + "_link", ros::Time(0)));
         logMountDifference(mount, *told);
-        static_transforms.push_back(
+        std::vector<geometry_msgs::TransformStamped>& extrinsics =
+            isIn(mount.name, config_.extrinsics_on_tf) ? ch.extrinsics_on_tf : static_transforms;
+        extrinsics.push_back(toTransform(told->T_base_link, config_.base_frame, mount.name + "_link", ros::Time(0)));
+        extrinsics.push_back(
             toTransform(linkToOptical(), mount.name + "_link", mount.name + "_depth_optical_frame", ros::Time(0)));
         cameras_.push_back(std::move(ch));
       }
@@ -155,6 +169,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
     // Extrinsics as a real robot's URDF would give them (static, latched).
     static_broadcaster_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
+    if (!config_.extrinsics_on_tf.empty()) broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
     static_transforms_ = static_transforms;
     extrinsics_late_ = false;
     for (const Fault& f : config_.faults.faults())
@@ -196,6 +211,15 @@ class SimulatorNodelet : public nodelet::Nodelet {
     c.encoder_counter_bits = p.get("encoder_counter_bits", 32);
     if (c.encoder_counter_bits < 8 || c.encoder_counter_bits > 32) p.fail("encoder_counter_bits", "must be in [8, 32]");
     c.encoder_initial_ticks = static_cast<int64_t>(p.get("encoder_initial_ticks", 0.0));
+    const std::string output = p.get<std::string>("encoder_output", "wheel_encoders");
+    if (output != "wheel_encoders" && output != "joint_states" && output != "both")
+      p.fail("encoder_output", "must be wheel_encoders, joint_states or both, got '" + output + "'");
+    c.publish_wheel_encoders = output != "joint_states";
+    c.publish_joint_states = output != "wheel_encoders";
+    c.left_wheel_joint = p.nonEmpty("left_wheel_joint", c.left_wheel_joint);
+    c.right_wheel_joint = p.nonEmpty("right_wheel_joint", c.right_wheel_joint);
+    if (c.left_wheel_joint == c.right_wheel_joint)
+      p.fail("right_wheel_joint", "must differ from left_wheel_joint (both '" + c.left_wheel_joint + "')");
     c.glitch_time = p.get("glitch_time", -1.0);
     c.glitch_ticks = static_cast<int64_t>(p.get("glitch_ticks", 100000.0));
     c.mocap_position_noise = p.nonNegative("mocap_position_noise", c.mocap_position_noise);
@@ -221,6 +245,14 @@ class SimulatorNodelet : public nodelet::Nodelet {
         if (!c.chair.camera(mount.name))
           p.fail("chair_file", "'" + c.chair_file + "' has no mount for the camera '" + mount.name +
                                    "' the platform renders (platform_file '" + c.platform_file + "')");
+    c.extrinsics_on_tf = p.get<std::vector<std::string>>("extrinsics_on_tf", {});
+    for (const std::string& name : c.extrinsics_on_tf) {
+      bool rendered = false;
+      for (const CameraMount& mount : c.platform.cameras) rendered = rendered || mount.name == name;
+      if (!rendered || !c.cameras_enabled)
+        p.fail("extrinsics_on_tf", "'" + name + "' is not a camera the simulator renders (cameras_enabled " +
+                                       (c.cameras_enabled ? "true" : "false") + ", platform_file '" + c.platform_file + "')");
+    }
     std::vector<Fault> faults;
     for (const std::string& spec : p.get<std::vector<std::string>>("faults", {})) {
       try {
@@ -231,6 +263,10 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
     c.faults = FaultSchedule(std::move(faults));
     return c;
+  }
+
+  static bool isIn(const std::string& name, const std::vector<std::string>& names) {
+    return std::find(names.begin(), names.end(), name) != names.end();
   }
 
   /// The extrinsics published are the chair profile's; say so when they are not the truth.
@@ -389,7 +425,14 @@ class SimulatorNodelet : public nodelet::Nodelet {
         // Pipelined: the consumers of the previous frame need the encoder readings that follow
         // it (odometry at the frame's stamp), so wait for them one frame later.
         if (config_.lockstep && last_frame_t >= 0.0) waitForConsumers(last_frame_t);
-        for (CameraChannel& ch : cameras_) publishDepth(ch, stamp, since_start);
+        for (CameraChannel& ch : cameras_) {
+          // Before the image, with its stamp: as a driver sends its frames' transforms.
+          if (!ch.extrinsics_on_tf.empty() && !extrinsics_late_) {
+            for (auto& tf : ch.extrinsics_on_tf) tf.header.stamp = stamp;
+            broadcaster_->sendTransform(ch.extrinsics_on_tf);
+          }
+          publishDepth(ch, stamp, since_start);
+        }
         last_frame_t = t;
       }
 
@@ -401,17 +444,21 @@ class SimulatorNodelet : public nodelet::Nodelet {
   }
 
   /// `out_of_order`: readings go out in swapped pairs (each held until the next is sent first).
+  /// The joint states (if on) carry the same readings as angles, unwrapped; the out-of-order
+  /// fault swaps only the counter readings.
   void publishEncoders(const ros::Time& stamp, bool glitch, bool out_of_order) {
+    const int64_t extra = glitch ? config_.glitch_ticks : 0;
+    const int64_t left = chair_->leftTicks() - left_ticks_lost_ + config_.encoder_initial_ticks + extra;
+    const int64_t right = chair_->rightTicks() + config_.encoder_initial_ticks;
+    if (config_.publish_joint_states) publishJointStates(stamp, left, right);
+    if (!config_.publish_wheel_encoders) return;
     auto msg = boost::make_shared<WheelEncoders>();
     msg->header.stamp = stamp;
     msg->header.frame_id = config_.base_frame;
-    const int64_t extra = glitch ? config_.glitch_ticks : 0;
     const int bits = config_.encoder_counter_bits;
     // The hardware reports the low `bits` bits; the int32 field carries them two's-complement.
-    msg->left_ticks = static_cast<int32_t>(static_cast<uint32_t>(
-        wrapTicks(chair_->leftTicks() - left_ticks_lost_ + config_.encoder_initial_ticks + extra, bits)));
-    msg->right_ticks = static_cast<int32_t>(
-        static_cast<uint32_t>(wrapTicks(chair_->rightTicks() + config_.encoder_initial_ticks, bits)));
+    msg->left_ticks = static_cast<int32_t>(static_cast<uint32_t>(wrapTicks(left, bits)));
+    msg->right_ticks = static_cast<int32_t>(static_cast<uint32_t>(wrapTicks(right, bits)));
     msg->ticks_per_revolution = static_cast<uint32_t>(config_.platform.ticks_per_revolution);
     if (out_of_order && !held_encoders_) {
       held_encoders_ = msg;
@@ -420,6 +467,15 @@ class SimulatorNodelet : public nodelet::Nodelet {
     encoder_pub_.publish(msg);
     if (held_encoders_) encoder_pub_.publish(held_encoders_);
     held_encoders_.reset();
+  }
+
+  void publishJointStates(const ros::Time& stamp, int64_t left_ticks, int64_t right_ticks) {
+    auto msg = boost::make_shared<sensor_msgs::JointState>();
+    msg->header.stamp = stamp;
+    msg->name = {config_.left_wheel_joint, config_.right_wheel_joint};
+    const double rad_per_tick = 2.0 * M_PI / config_.platform.ticks_per_revolution;
+    msg->position = {rad_per_tick * static_cast<double>(left_ticks), rad_per_tick * static_cast<double>(right_ticks)};
+    joint_state_pub_.publish(msg);
   }
 
   double pauseLength(double since_start) const {
@@ -507,12 +563,13 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::unique_ptr<SimulatedWheelchair> chair_;
   std::vector<CameraChannel> cameras_;
   std::mt19937_64 mocap_rng_;
-  ros::Publisher clock_pub_, encoder_pub_, truth_pub_;
+  ros::Publisher clock_pub_, encoder_pub_, joint_state_pub_, truth_pub_;
   ros::Subscriber cmd_sub_;
   ros::ServiceServer dropout_srv_, depth_dropout_srv_;
   std::atomic<bool> depth_lost_{false};
   std::atomic<bool> encoders_silent_{false};
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;  // extrinsics_on_tf
   std::vector<geometry_msgs::TransformStamped> static_transforms_;
   bool extrinsics_late_ = false;
   double clock_offset_ = 0.0;        // s added to every stamp (the clock-back fault)

@@ -3,9 +3,14 @@
 // the encoder and ICP increment errors, and writes both as YAML the nodelets load.
 //
 //   calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F] [--ekf-params F]
-//                      [--encoder-params F] [--calibration F] [--search] [--search-frames N] [--budget-ms MS]
+//                      [--encoder-params F] [--encoder-input wheel_encoders|joint_states] [--calibration F] [--search] [--search-frames N] [--budget-ms MS]
 //                      [--window N] [--min-samples N] [--output-covariances F] [--output-icp F] [--json F]
 //   calibrate_from_bag BAG --self-calibrate [--chair F] [--output-chair F] [--json F] [--truth-topic T] [...]
+//
+// The encoder readings are the bag's wheel_encoders, or with `input: joint_states` in
+// --encoder-params (or --encoder-input joint_states) its sensor_msgs/JointState wheel positions
+// (the joints `left_wheel_joint`, `right_wheel_joint` of --encoder-params), as encoder_odometry
+// reads them. The camera's extrinsic may be on /tf_static or /tf (a driver's).
 //
 // --self-calibrate needs no ground truth: the bag goes through the offline ICP + EKF with the
 // encoder self-calibration learning (as ekf_correction does online, its self_calibration_*
@@ -57,6 +62,7 @@ struct Options {
   bool self_calibrate = false;
   std::string output_chair;
   std::string truth_topic = BagRunTopics().truth;
+  std::string encoder_input;  // empty: --encoder-params' `input`
   size_t search_frames = 900;
   double budget_ms = 15.0;
   int window = 15;
@@ -67,6 +73,7 @@ struct Options {
 [[noreturn]] void usage(const char* message) {
   if (message) std::cerr << "calibrate_from_bag: " << message << "\n";
   std::cerr << "usage: calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F|\"\"] [--ekf-params F] [--encoder-params F]\n"
+               "         [--encoder-input wheel_encoders|joint_states]\n"
                "         [--calibration F] [--search] [--search-frames N] [--budget-ms MS] [--window N] [--min-samples N]\n"
                "         [--output-covariances F] [--output-icp F] [--json F]\n"
                "       calibrate_from_bag BAG --self-calibrate [--chair F] [--output-chair F] [--json F] [--truth-topic T]\n"
@@ -109,11 +116,14 @@ Options parseOptions(int argc, char** argv) {
     else if (arg == "--json") o.json_path = value;
     else if (arg == "--output-chair") o.output_chair = value;
     else if (arg == "--truth-topic") o.truth_topic = value;
+    else if (arg == "--encoder-input") o.encoder_input = value;
     else usage(("unknown option " + arg).c_str());
   }
   if (o.bag.empty()) usage("no bag given");
   if (o.window < 1) usage("--window must be >= 1");
   if (!(o.budget_ms > 0.0)) usage("--budget-ms must be > 0");
+  if (!o.encoder_input.empty() && o.encoder_input != "wheel_encoders" && o.encoder_input != "joint_states")
+    usage("--encoder-input must be wheel_encoders or joint_states");
   if (o.self_calibrate && (o.search || !o.output_covariances.empty() || !o.output_icp.empty()))
     usage("--self-calibrate does not search ICP or estimate covariances (those need ground truth): "
           "drop --search, --output-covariances and --output-icp");
@@ -343,16 +353,23 @@ int main(int argc, char** argv) {
   try {
     // As the nodelet: the chair facts from the chair profile, the rest from the parameters.
     const ChairProfile chair = loadChairProfile(o.chair);
-    const EncoderOdometryConfig enc =
-        readEncoderOdometryConfig(YamlParamReader(o.encoder_params), encoderOdometryConfigFromChair(chair));
+    const YamlParamReader encoder_params(o.encoder_params);
+    const EncoderOdometryConfig enc = readEncoderOdometryConfig(encoder_params, encoderOdometryConfigFromChair(chair));
     // As icp_odometry.launch loads them: the defaults, then the calibrated registration keys.
     IcpConfig icp = readIcpConfig(YamlParamReader(std::vector<std::string>{o.icp_params, o.icp_calibrated}));
     const IncrementEkfConfig ekf = readIncrementEkfConfig(YamlParamReader(o.ekf_params), nullptr, o.calibration);
     std::cout << "reading " << o.bag << " ...\n";
     BagRunTopics topics;
     topics.truth = o.truth_topic;
+    // As encoder_odometry reads its readings: the same keys of the same file.
+    topics.encoder_input = parseEncoderInput(
+        o.encoder_input.empty() ? encoder_params.get<std::string>("input", "wheel_encoders") : o.encoder_input);
+    topics.left_wheel_joint = encoder_params.get("left_wheel_joint", topics.left_wheel_joint);
+    topics.right_wheel_joint = encoder_params.get("right_wheel_joint", topics.right_wheel_joint);
+    topics.joint_ticks_per_revolution = static_cast<uint32_t>(chair.ticks_per_revolution);
     const RecordedRun run = readBagRun(o.bag, topics);
-    std::cout << "  " << run.encoders.size() << " encoder readings, " << run.frames.size() << " depth frames "
+    std::cout << "  " << run.encoders.size() << " encoder readings ("
+              << (topics.encoder_input == EncoderInput::kJointStates ? topics.joint_states : topics.encoders) << "), " << run.frames.size() << " depth frames "
               << run.intrinsics.width << "x" << run.intrinsics.height << ", " << run.truth.size() << " truth poses\n";
     if (o.self_calibrate) return selfCalibrate(o, run, chair, enc, icp, ekf);
     if (run.truth.size() < 2)
