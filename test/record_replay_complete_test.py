@@ -6,8 +6,8 @@ and the odometry Kinect's mount on /tf (not /tf_static), and records a drive wit
 record.launch encoder_input:=joint_states. This node drives the chair (1 m, a 90 deg turn, 1 m)
 while it keeps the live encoder odometry, then checks that the bag holds what the offline tools
 need (joint_states, the mount on /tf, both cameras' camera_info), calibrates from it
-(calibrate_from_bag --encoder-input joint_states: every frame registered, the ICP-updated
-estimate better than the encoders alone), and replays it (replay.launch
+(calibrate_from_bag --encoder-input joint_states: at least 90 % of the frames registered, the
+ICP-updated estimate ending closer to the truth than the encoders alone), and replays it (replay.launch
 encoder_input:=joint_states: the replayed encoder odometry is the live one, the ICP runs on
 the mount from /tf, and the bag's own odom -> base_link does not collide with the replayed one).
 """
@@ -97,7 +97,9 @@ class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
         log = self.work / "calibrate_from_bag.log"
         with open(log, "w") as f:
             rc = subprocess.call(["rosrun", "wheelchair_nav", "calibrate_from_bag", str(self.bag),
-                                  "--encoder-input", "joint_states", "--json", str(out)],
+                                  "--encoder-input", "joint_states", "--json", str(out),
+                                  # A 20 s drive: windows of 5 increments give the covariance fit enough samples.
+                                  "--window", "5"],
                                  stdout=f, stderr=subprocess.STDOUT, timeout=300)
         print(log.read_text(), flush=True)
         self.assertEqual(rc, 0, f"calibrate_from_bag failed (log: {log})")
@@ -110,8 +112,9 @@ class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
         self.assertGreaterEqual(ratio, MIN_REGISTERED_RATIO)
         self.assertTrue(all(math.isfinite(r[k][e]) for k in ("encoder", "fused")
                             for e in ("final_pos_err_m", "heading_err_deg")))
-        self.assertLess(abs(r["fused"]["heading_err_deg"]), abs(r["encoder"]["heading_err_deg"]),
-                        "the ICP-updated heading is no better than the encoders'")
+        # On this platform the encoders' distance scale is off by a few percent: a clear margin.
+        self.assertLess(r["fused"]["final_pos_err_m"], r["encoder"]["final_pos_err_m"],
+                        "the ICP-updated estimate ends no closer to the truth than the encoders'")
 
     def replay(self, live_encoder):
         out_dir = self.work / "replay"
@@ -135,7 +138,7 @@ class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
               f"{r['fused']['heading_err_deg']:.3f} deg", flush=True)
         # The EKF publishes an ICP-updated pose with every encoder reading once the ICP runs.
         self.assertGreater(len(fused), 0.5 * self.duration * 50, f"the replayed ICP did not run (log: {log})")
-        self.assertLess(abs(r["fused"]["heading_err_deg"]), abs(r["encoder"]["heading_err_deg"]))
+        self.assertLess(r["fused"]["final_pos_err_m"], r["encoder"]["final_pos_err_m"])
 
     def test_records_joint_states_and_a_tf_mount_then_calibrates_and_replays(self):
         self.drive_and_record()

@@ -3,7 +3,8 @@
 // the encoder and ICP increment errors, and writes both as YAML the nodelets load.
 //
 //   calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F] [--ekf-params F]
-//                      [--encoder-params F] [--encoder-input wheel_encoders|joint_states] [--calibration F] [--search] [--search-frames N] [--budget-ms MS]
+//                      [--encoder-params F] [--encoder-input wheel_encoders|joint_states] [--calibration F]
+//                      [--search] [--search-frames N] [--budget-ms MS]
 //                      [--window N] [--min-samples N] [--output-covariances F] [--output-icp F] [--json F]
 //   calibrate_from_bag BAG --self-calibrate [--chair F] [--output-chair F] [--json F] [--truth-topic T] [...]
 //
@@ -368,8 +369,9 @@ int main(int argc, char** argv) {
     topics.right_wheel_joint = encoder_params.get("right_wheel_joint", topics.right_wheel_joint);
     topics.joint_ticks_per_revolution = static_cast<uint32_t>(chair.ticks_per_revolution);
     const RecordedRun run = readBagRun(o.bag, topics);
-    std::cout << "  " << run.encoders.size() << " encoder readings ("
-              << (topics.encoder_input == EncoderInput::kJointStates ? topics.joint_states : topics.encoders) << "), " << run.frames.size() << " depth frames "
+    const bool joint_states = topics.encoder_input == EncoderInput::kJointStates;
+    std::cout << "  " << run.encoders.size() << " encoder readings (" << (joint_states ? topics.joint_states : topics.encoders)
+              << "), " << run.frames.size() << " depth frames "
               << run.intrinsics.width << "x" << run.intrinsics.height << ", " << run.truth.size() << " truth poses\n";
     if (o.self_calibrate) return selfCalibrate(o, run, chair, enc, icp, ekf);
     if (run.truth.size() < 2)
