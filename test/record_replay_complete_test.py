@@ -7,7 +7,7 @@ record.launch encoder_input:=joint_states. This node drives the chair (1 m, a 90
 while it keeps the live encoder odometry, then checks that the bag holds what the offline tools
 need (joint_states, the mount on /tf, both cameras' camera_info), calibrates from it
 (calibrate_from_bag --encoder-input joint_states: at least 90 % of the frames registered, the
-ICP-updated estimate ending closer to the truth than the encoders alone), and replays it (replay.launch
+ICP-updated estimate's relative error per metre below the encoders'), and replays it (replay.launch
 encoder_input:=joint_states: the replayed encoder odometry is the live one, the ICP runs on
 the mount from /tf, and the bag's own odom -> base_link does not collide with the replayed one).
 """
@@ -107,14 +107,16 @@ class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
         ratio = r["registered"] / r["frames"]
         print(f"calibrate_from_bag: {r['frames']} frames, {r['registered']} registered ({ratio:.3f}); final error "
               f"encoder {r['encoder']['final_pos_err_m']:.4f} m {r['encoder']['heading_err_deg']:.3f} deg, ICP-updated "
-              f"{r['fused']['final_pos_err_m']:.4f} m {r['fused']['heading_err_deg']:.3f} deg", flush=True)
+              f"{r['fused']['final_pos_err_m']:.4f} m {r['fused']['heading_err_deg']:.3f} deg; RPE encoder "
+              f"{r['encoder']['rpe_trans_per_m']:.4f} m/m, ICP-updated {r['fused']['rpe_trans_per_m']:.4f} m/m", flush=True)
         self.assertGreater(r["frames"], 0.8 * self.duration * CAMERA_RATE_HZ)
         self.assertGreaterEqual(ratio, MIN_REGISTERED_RATIO)
         self.assertTrue(all(math.isfinite(r[k][e]) for k in ("encoder", "fused")
-                            for e in ("final_pos_err_m", "heading_err_deg")))
-        # On this platform the encoders' distance scale is off by a few percent: a clear margin.
-        self.assertLess(r["fused"]["final_pos_err_m"], r["encoder"]["final_pos_err_m"],
-                        "the ICP-updated estimate ends no closer to the truth than the encoders'")
+                            for e in ("final_pos_err_m", "heading_err_deg", "rpe_trans_per_m")))
+        # On this platform the encoders' distance scale is off by a few percent: the relative error
+        # per metre, over the whole drive, has a clear margin (the final error alone is one sample).
+        self.assertLess(r["fused"]["rpe_trans_per_m"], r["encoder"]["rpe_trans_per_m"],
+                        "the ICP-updated estimate drifts no less than the encoders'")
 
     def replay(self, live_encoder):
         out_dir = self.work / "replay"

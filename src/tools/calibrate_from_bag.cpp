@@ -233,6 +233,13 @@ std::string describe(const char* name, const TrajectoryErrors& e) {
   return line;
 }
 
+std::string errorsJson(const TrajectoryErrors& e) {
+  std::ostringstream j;
+  j << "{\"final_pos_err_m\": " << e.final_pos_err_m << ", \"heading_err_deg\": " << e.heading_err_deg
+    << ", \"rpe_trans_per_m\": " << e.rpe_trans_per_m << ", \"rpe_rot_deg_per_m\": " << e.rpe_rot_deg_per_m << "}";
+  return j.str();
+}
+
 /// "1.1144 +- 0.0012" with `digits` decimals.
 std::string withSigma(double value, double sigma, int digits) {
   char text[64];
@@ -419,9 +426,8 @@ int main(int argc, char** argv) {
       std::ofstream j(o.json_path);
       j << "{\"frames\": " << r.frames << ", \"registered\": " << r.registered << ", \"fused\": " << r.fused_icp
         << ", \"icp\": {\"ms_p50\": " << percentile(r.icp_ms, 0.5) << ", \"ms_p95\": " << percentile(r.icp_ms, 0.95) << "}"
-        << ", \"encoder\": {\"final_pos_err_m\": " << e.encoder.final_pos_err_m << ", \"heading_err_deg\": " << e.encoder.heading_err_deg << "}"
-        << ", \"icp_only\": {\"final_pos_err_m\": " << e.icp_only.final_pos_err_m << ", \"heading_err_deg\": " << e.icp_only.heading_err_deg << "}"
-        << ", \"fused\": {\"final_pos_err_m\": " << e.fused.final_pos_err_m << ", \"heading_err_deg\": " << e.fused.heading_err_deg << "}}\n";
+        << ", \"encoder\": " << errorsJson(e.encoder) << ", \"icp_only\": " << errorsJson(e.icp_only)
+        << ", \"fused\": " << errorsJson(e.fused) << "}\n";
     }
   } catch (const std::exception& ex) {
     std::cerr << "calibrate_from_bag: " << ex.what() << "\n";
