@@ -21,6 +21,7 @@
 #include "wheelchair_nav/core/simulated_fakenect_recording.hpp"
 #include "wheelchair_nav/core/tum_io.hpp"
 #include "wheelchair_nav/core/world.hpp"
+#include "wheelchair_nav/ros/package_directory.hpp"
 
 using namespace wheelchair_nav;
 
@@ -28,8 +29,8 @@ namespace {
 
 struct Options {
   std::string out;
-  std::string world = WHEELCHAIR_NAV_SOURCE_DIR "/worlds/mocap_lab.yaml";
-  std::string chair = WHEELCHAIR_NAV_SOURCE_DIR "/config/chairs/paper.yaml";
+  std::string world;  // default: the package's worlds/mocap_lab.yaml
+  std::string chair;  // default: the package's config/chairs/paper.yaml
   std::string camera = "odom_camera";
   std::string truth;
   std::optional<Pose2D> start;
@@ -83,6 +84,11 @@ Options parseOptions(int argc, char** argv) {
     else usage(("unknown option " + arg).c_str());
   }
   if (o.out.empty()) usage("--out is required");
+  if (o.world.empty() || o.chair.empty()) {
+    const std::string package = packageDirectoryOrExit("write_fakenect_dump");
+    if (o.world.empty()) o.world = package + "/worlds/mocap_lab.yaml";
+    if (o.chair.empty()) o.chair = package + "/config/chairs/paper.yaml";
+  }
   if (o.still < 0.0 || o.drive <= 0.0 || o.rate <= 0.0) usage("--still must be >= 0, --drive and --rate > 0");
   return o;
 }
