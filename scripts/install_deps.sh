@@ -38,9 +38,13 @@ PKGS=(
   # and replay a Kinect (README, real hardware); the tests need only libfreenect-dev's fakenect
   libfreenect-bin
 )
+# One dpkg-query for the whole list (one per package took seconds of every no-op build); it
+# names unknown packages on stderr and exits 1, so its status is ignored.
+installed=" $({ dpkg-query -W -f='${Package}=${Status}\n' "${PKGS[@]}" 2>/dev/null || true; } \
+  | sed -n 's/=install ok installed$//p' | tr '\n' ' ') "
 missing=()
 for p in "${PKGS[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  [[ "$installed" == *" $p "* ]] || missing+=("$p")
 done
 [ ${#missing[@]} -eq 0 ] && exit 0
 SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
