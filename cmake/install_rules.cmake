@@ -43,9 +43,10 @@ install(DIRECTORY launch config worlds urdf rviz cfg
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # Python scripts with a shebang, to lib/wheelchair_nav/ (rosrun wheelchair_nav <script>.py).
-# The bench and demo scripts import wheelchair_bench (a module, no shebang) and bench_square from
-# their own directory, so the module goes beside them; they read the package's data through
-# rospkg (wheelchair_bench.ROOT) and run its executables where roslib finds them.
+# The bench and demo scripts import wheelchair_bench and demo_paper (modules, no shebang),
+# bench_square and bench_avoid from their own directory, so the modules go beside them; they
+# read the package's data through rospkg (wheelchair_bench.ROOT) and run its executables where
+# roslib finds them.
 catkin_install_python(PROGRAMS
   scripts/bench_avoid.py
   scripts/bench_faults.py
@@ -59,7 +60,7 @@ catkin_install_python(PROGRAMS
   scripts/plot_trajectories.py
   scripts/test_summary.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(FILES scripts/wheelchair_bench.py
+install(FILES scripts/wheelchair_bench.py scripts/demo_paper.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # launch/rviz.launch runs "/usr/bin/python3 $(find wheelchair_nav)/scripts/chair_urdf.py": in an

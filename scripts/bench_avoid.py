@@ -23,7 +23,8 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import wheelchair_bench as wb  # noqa: E402
 
 
-def run_avoid(results, scheme, seed, world=None, platform=None, json_path=None, plots=True, trace=False):
+def run_avoid(results, scheme, seed, world=None, platform=None, json_path=None, plots=True, trace=False, timeout_s=400):
+    """One run; returns (figures dict or None, run directory). timeout_s: wall limit of the launch."""
     run_dir = pathlib.Path(results) / f"avoid_{scheme}_seed{seed}"
     shutil.rmtree(run_dir, ignore_errors=True)
     run_dir.mkdir(parents=True)
@@ -37,7 +38,7 @@ def run_avoid(results, scheme, seed, world=None, platform=None, json_path=None, 
         args["platform_file"] = pathlib.Path(platform).resolve()
     if trace:
         args["trace_bag"] = (run_dir / "trace.bag").resolve()
-    code, wall = wb.run_launch("bench_avoid.launch", args, run_dir / "roslaunch.log", 400)
+    code, wall = wb.run_launch("bench_avoid.launch", args, run_dir / "roslaunch.log", timeout_s)
     if not json_path.exists():
         print(f"avoid: run failed (roslaunch exit {code}); see {run_dir / 'roslaunch.log'}", file=sys.stderr)
         return None, run_dir

@@ -1,5 +1,4 @@
-#!/usr/bin/python3
-"""./wheelchair demo: the paper's experiments that exist so far, headless.
+"""./wheelchair demo --full: the paper's experiments that exist so far, headless (about 90 min).
 
 1. The uncalibrated platform's encoder-only drift over one 2 x 2 m square loop (paper V-A/B),
    UMBmark style (CW and CCW separately), seeds 1-5, beside the paper's figures.
@@ -101,8 +100,9 @@ def print_icp_table(icp, loops):
               f"{wb.fmt(m['icp_ms_p95'], 1)} |")
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="./wheelchair demo --full", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--results", default="results")
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--rate", type=float, default=5.0)
@@ -112,7 +112,7 @@ def main():
     parser.add_argument("--reuse", action="store_true",
                         help="use the figures of runs already in --results (from ./wheelchair bench square with the "
                              "same loops, seed, direction and mode) instead of running them again")
-    a = parser.parse_args()
+    a = parser.parse_args(argv)
     results = pathlib.Path(a.results)
     results.mkdir(parents=True, exist_ok=True)
 
