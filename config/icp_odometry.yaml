@@ -22,6 +22,7 @@ odom_frame: odom            # empty: no odometry prior (hand-held camera): last 
 # (clouds wait in a tf2_ros::MessageFilter until odom covers their stamp: no tf timeout)
 expected_rate: 30.0         # Hz of the clouds, for /diagnostics (WARN outside half to double)
 cloud_timeout: 1.0          # s without a cloud: ERROR in /diagnostics (the EKF falls back to encoders)
+cloud_queue_size: 2         # clouds waiting for the registration: online, a slow one skips to the newest
 future_stamp_tolerance: 0.5 # s: a cloud stamped further ahead of the clock is refused (it would hold the tf queue)
 # Live tuning (dynamic_reconfigure, cfg/IcpOdometry.cfg): max_iterations, max_correspondence_distance,
 # convergence_*, min_inlier_ratio, min_correspondences, keyframe_distance, keyframe_angle_deg.

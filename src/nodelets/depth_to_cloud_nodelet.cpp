@@ -12,6 +12,7 @@
 #include <mutex>
 
 #include "wheelchair_nav/ros/depth_cloud.hpp"
+#include "wheelchair_nav/ros/param_reader.hpp"
 
 namespace wheelchair_nav {
 
@@ -19,9 +20,15 @@ class DepthToCloudNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("points", 2);
+    // Two: online, a late image is dropped rather than queued; a replay that must keep every
+    // image (a test) raises it.
+    const ParamReader p(getPrivateNodeHandle());
+    const int queue_size = p.get("queue_size", 2);
+    if (queue_size < 1 || queue_size > 10000) p.fail("queue_size", "must be in [1, 10000], got " + std::to_string(queue_size));
+    const uint32_t queue = static_cast<uint32_t>(queue_size);
+    cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("points", queue);
     info_sub_ = nh.subscribe("camera_info", 2, &DepthToCloudNodelet::onInfo, this);
-    image_sub_ = nh.subscribe("image", 2, &DepthToCloudNodelet::onImage, this);
+    image_sub_ = nh.subscribe("image", queue, &DepthToCloudNodelet::onImage, this);
   }
 
   void onInfo(const sensor_msgs::CameraInfo::ConstPtr& info) {

@@ -3,8 +3,8 @@
 // frame by the extrinsic (eq. 2), and publishes the base-frame increment (eqs. 3-4) with the
 // registration's covariance and Hessian. Clouds wait in a tf2_ros::MessageFilter until odom
 // covers their stamp (never blocking a manager thread on tf: in one manager with the encoder
-// odometry, and in lockstep, a blocking wait deadlocks); its queue of two drops stale clouds
-// (newest wins) instead of falling behind real time.
+// odometry, and in lockstep, a blocking wait deadlocks); its queue (cloud_queue_size, two) drops
+// stale clouds (newest wins) instead of falling behind real time.
 #include <nodelet/nodelet.h>
 #include <pcl_conversions/pcl_conversions.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -45,6 +45,9 @@ struct IcpOdometryNodeConfig {
   double expected_rate = 30.0;  // Hz of the clouds, for /diagnostics (half to double is fine)
   double cloud_timeout = 1.0;   // s without a cloud: ERROR in /diagnostics
   double future_stamp_tolerance = 0.5;  // s: clouds stamped further ahead of the clock are refused
+  // Clouds waiting for the registration (and for tf): few, so that a slow registration skips to
+  // the newest cloud online; a replay that must not drop any (a test) raises it.
+  int cloud_queue_size = 2;
 };
 
 class IcpOdometryNodelet : public nodelet::Nodelet {
@@ -71,11 +74,12 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
       icp_ = std::make_unique<BaseFrameIcpOdometry>(config_.icp);
     }
     if (config_.odom_frame.empty()) {
-      // No odometry to wait for. Queue of one: a slow registration skips to the newest cloud.
-      cloud_sub_ = nh.subscribe("points", 1, &IcpOdometryNodelet::onCloud, this);
+      // No odometry to wait for.
+      cloud_sub_ = nh.subscribe("points", static_cast<uint32_t>(config_.cloud_queue_size), &IcpOdometryNodelet::onCloud, this);
     } else {
       clouds_ = std::make_unique<FilteredCloudSubscriber>(
-          nh, "points", *tf_buffer_, config_.odom_frame, 2, config_.future_stamp_tolerance,
+          nh, "points", *tf_buffer_, config_.odom_frame, static_cast<uint32_t>(config_.cloud_queue_size),
+          config_.future_stamp_tolerance,
           [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); },
           [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
             NODELET_ERROR_THROTTLE(2.0, "icp_odometry: cloud at %.3f in '%s' dropped: %s", msg->header.stamp.toSec(),
@@ -98,6 +102,9 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     c.expected_rate = p.positive("expected_rate", c.expected_rate);
     c.cloud_timeout = p.positive("cloud_timeout", c.cloud_timeout);
     c.future_stamp_tolerance = p.nonNegative("future_stamp_tolerance", c.future_stamp_tolerance);
+    c.cloud_queue_size = p.get("cloud_queue_size", c.cloud_queue_size);
+    if (c.cloud_queue_size < 1 || c.cloud_queue_size > 10000)
+      p.fail("cloud_queue_size", "must be in [1, 10000], got " + std::to_string(c.cloud_queue_size));
     return c;
   }
 
