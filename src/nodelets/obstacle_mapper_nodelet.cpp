@@ -83,13 +83,18 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     // Clouds wait in a tf2_ros::MessageFilter until map -> cloud frame covers their stamp: the
     // correction (map -> odom) lags the cloud by the ICP time, so a lookup right away would
     // extrapolate, and a blocking one would hold a manager thread (and deadlock in lockstep).
-    clouds_ = std::make_unique<FilteredCloudSubscriber>(
-        nh, "points", *tf_buffer_, config_.map_frame, static_cast<uint32_t>(config_.tf_queue_size),
-        config_.future_stamp_tolerance, [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); },
-        [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
-          NODELET_WARN_THROTTLE(5.0, "obstacle_mapper: cloud at %.3f in '%s' dropped: %s (%zu so far)",
-                                msg->header.stamp.toSec(), msg->header.frame_id.c_str(), why.c_str(), clouds_->dropped());
-        });
+    // A drop may be reported before clouds_ is assigned: the report waits for it under mutex_.
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      clouds_ = std::make_unique<FilteredCloudSubscriber>(
+          nh, "points", *tf_buffer_, config_.map_frame, static_cast<uint32_t>(config_.tf_queue_size),
+          config_.future_stamp_tolerance, [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); },
+          [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            NODELET_WARN_THROTTLE(5.0, "obstacle_mapper: cloud at %.3f in '%s' dropped: %s (%zu so far)",
+                                  msg->header.stamp.toSec(), msg->header.frame_id.c_str(), why.c_str(), clouds_->dropped());
+          });
+    }
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("obstacle mapper", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     publish_timer_ = nh.createTimer(ros::Duration(config_.publish_period), &ObstacleMapperNodelet::onPublish, this);

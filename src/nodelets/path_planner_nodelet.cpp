@@ -77,15 +77,18 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     waypoints_pub_ = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 1, true);
     status_pub_ = nh.advertise<std_msgs::String>("planner/status", 1, true);
-    grid_sub_ = nh.subscribe("obstacle_map/inflated", 1, &PathPlannerNodelet::onGrid, this);
-    goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &PathPlannerNodelet::onGoal, this);
-    plan_srv_ = getPrivateNodeHandle().advertiseService("make_plan", &PathPlannerNodelet::onMakePlan, this);
+    // Everything the callbacks use exists before the first subscription: the manager's threads
+    // run a callback as soon as its subscriber exists, while onInit goes on (controller_state
+    // is latched: it arrives at once, and its callback reaches action_).
     tracker_ = std::make_unique<NavigationGoalTracker>(config_.goal);
-    controller_sub_ = nh.subscribe("controller_state", 10, &PathPlannerNodelet::onControllerState, this);
     // Its callbacks come through this nodelet's queue, one at a time, like the others.
     action_ = std::make_unique<MoveBaseServer>(nh, config_.action_name, false);
     action_->registerGoalCallback([this] { onActionGoal(); });
     action_->registerPreemptCallback([this] { onActionPreempt(); });
+    grid_sub_ = nh.subscribe("obstacle_map/inflated", 1, &PathPlannerNodelet::onGrid, this);
+    goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &PathPlannerNodelet::onGoal, this);
+    plan_srv_ = getPrivateNodeHandle().advertiseService("make_plan", &PathPlannerNodelet::onMakePlan, this);
+    controller_sub_ = nh.subscribe("controller_state", 10, &PathPlannerNodelet::onControllerState, this);
     action_->start();
     feedback_timer_ = nh.createTimer(ros::Duration(1.0 / config_.feedback_rate), &PathPlannerNodelet::onFeedbackTimer, this);
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
