@@ -92,7 +92,11 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     reconfigure_->setCallback([this](BaseControllerConfig& c, uint32_t) { onReconfigure(c); });
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("base controller", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
-    publishState(ros::Time::now());
+    {
+      // The timer and a latched path on waypoints may already be running: same lock as theirs.
+      std::lock_guard<std::mutex> lock(control_mutex_);
+      publishState(ros::Time::now());
+    }
     NODELET_INFO("base_controller: pose from %s -> %s at %.0f Hz, stops on pose older than %.2f s",
                  config_.pose_frame.c_str(), config_.base_frame.c_str(), config_.control_rate, config_.pose_timeout);
   }

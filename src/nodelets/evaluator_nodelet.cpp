@@ -80,6 +80,8 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     config_ = readConfigOrFail(getPrivateNodeHandle(), "evaluator", &readConfig);
     truth_sub_ = nh.subscribe<nav_msgs::Odometry>(config_.ground_truth_topic, 500,
                                                   [this](const nav_msgs::Odometry::ConstPtr& m) { record(m, truth_); });
+    // The subscriptions' callbacks may run before this loop ends, and record() walks recordings_.
+    std::unique_lock<std::mutex> recordings_lock(mutex_);
     for (const auto& [name, topic, frame] : config_.estimates) {
       auto rec = std::make_unique<Recording>();
       rec->name = name;
@@ -90,6 +92,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
       rec->result_pub = nh.advertise<TrajectoryEvaluation>("evaluation/" + name, 1, true);
       recordings_.push_back(std::move(rec));
     }
+    recordings_lock.unlock();
     if (!config_.cloud_topic.empty())
       cloud_sub_ = nh.subscribe<sensor_msgs::PointCloud2>(config_.cloud_topic, 5, [this](const sensor_msgs::PointCloud2::ConstPtr&) {
         std::lock_guard<std::mutex> lock(mutex_);
