@@ -13,10 +13,7 @@ the mount from /tf, and the bag's own odom -> base_link does not collide with th
 """
 import json
 import math
-import pathlib
-import shutil
 import subprocess
-import threading
 import time
 import unittest
 
@@ -36,16 +33,8 @@ ENCODER_TOLERANCE_M = 1e-3
 
 class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
     def setUp(self):
-        self.bag = pathlib.Path(rospy.get_param("~bag"))
-        self.duration = float(rospy.get_param("~duration"))
-        self.rate = float(rospy.get_param("~rate"))
-        self.work = self.bag.with_suffix("")
-        shutil.rmtree(self.work, ignore_errors=True)
-        self.work.mkdir(parents=True)
-        self.lock = threading.Lock()
+        self.start_recording_test()
         self.live_encoder = []
-        self.recording_live = True
-        self.watch_controller()
         rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=200)
         self.waypoints = rospy.Publisher("waypoints", Path, queue_size=1, latch=True)
 

@@ -9,9 +9,6 @@ it during the second pass, and checks that the second pass repeats the live traj
 every node started over when time jumped back instead of carrying the first pass's state.
 """
 import math
-import pathlib
-import shutil
-import threading
 import time
 import unittest
 
@@ -31,16 +28,8 @@ FUSED_TOLERANCE_DEG = 0.5
 
 class ReplayTest(ControllerWatchingTest, unittest.TestCase):
     def setUp(self):
-        self.bag = pathlib.Path(rospy.get_param("~bag"))
-        self.duration = float(rospy.get_param("~duration"))
-        self.rate = float(rospy.get_param("~rate"))
-        self.work = self.bag.with_suffix("")
-        shutil.rmtree(self.work, ignore_errors=True)
-        self.work.mkdir(parents=True)
-        self.lock = threading.Lock()
+        self.start_recording_test()
         self.live = {"encoder": [], "fused": []}
-        self.recording_live = True
-        self.watch_controller()
         rospy.Subscriber("odom", Odometry, self.on_odom, ("encoder",), queue_size=200)
         rospy.Subscriber("odom_corrected", Odometry, self.on_odom, ("fused",), queue_size=200)
         self.waypoints = rospy.Publisher("waypoints", Path, queue_size=1, latch=True)

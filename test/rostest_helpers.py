@@ -4,6 +4,7 @@ import bisect
 import math
 import os
 import pathlib
+import shutil
 import signal
 import socket
 import subprocess
@@ -27,6 +28,19 @@ class ControllerWatchingTest:
     def on_state(self, msg):
         with self.lock:
             self.state = msg
+
+    def start_recording_test(self):
+        """The recording tests' common set-up: ~bag, ~duration and ~rate, a fresh work directory
+        beside the bag, the lock, and the controller watched."""
+        self.bag = pathlib.Path(rospy.get_param("~bag"))
+        self.duration = float(rospy.get_param("~duration"))
+        self.rate = float(rospy.get_param("~rate"))
+        self.work = self.bag.with_suffix("")
+        shutil.rmtree(self.work, ignore_errors=True)
+        self.work.mkdir(parents=True)
+        self.lock = threading.Lock()
+        self.recording_live = True
+        self.watch_controller()
 
     def wait(self, done, wall_s, what, poll_s=0.05):
         """Polls done() until it is true; fails the test after wall_s seconds of wall time."""
