@@ -140,14 +140,14 @@ OfflineOdometryResult runOfflineOdometry(const RecordedRun& run, const EncoderOd
     if (covers(run.truth, trace.t0, trace.t1)) trace.truth = truthIncrement(run.truth, trace.t0, trace.t1);
     out.steps.push_back(trace);
 
-    CalibrationSample sample;
-    sample.t0 = inc.previous_stamp;
-    sample.t1 = inc.stamp;
-    sample.encoder = step.encoder_increment;
-    sample.icp = incrementFromIsometry(inc.increment);
-    sample.icp_valid = inc.registration.converged;
-    if (covers(run.truth, sample.t0, sample.t1)) {
-      sample.truth = truthIncrement(run.truth, sample.t0, sample.t1);
+    if (trace.truth) {  // the calibration's sample: the trace's increments, the truth computed once
+      CalibrationSample sample;
+      sample.t0 = trace.t0;
+      sample.t1 = trace.t1;
+      sample.encoder = trace.encoder;
+      sample.icp = trace.icp;
+      sample.icp_valid = trace.registered;
+      sample.truth = *trace.truth;
       out.samples.push_back(sample);
     }
   }
