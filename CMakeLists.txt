@@ -45,12 +45,16 @@ include_directories(SYSTEM ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${OCTOMAP_
 add_definitions(${PCL_DEFINITIONS})
 
 # ROS-free core: algorithms only (Eigen, yaml-cpp, PCL, OpenCV, OctoMap, OMPL), time as seconds.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+# Folders by capability (common, sensors, localization/{encoder,icp,fusion}, mapping, planning,
+# control, simulation, evaluation); src/ros mirrors them with the ROS layer.
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER CORE_SOURCES EXCLUDE REGEX "/src/(ros|tools|nodes|sensors/kinect)/")
 add_library(wheelchair_nav_core ${CORE_SOURCES})
 target_link_libraries(wheelchair_nav_core yaml-cpp ${PCL_LIBRARIES} ${OpenCV_LIBRARIES} ${OCTOMAP_LIBRARIES} ${OMPL_LIBRARIES})
 
-# Thin ROS wrappers around the core, one nodelet per file, and ROS helpers (src/ros).
-file(GLOB NODELET_SOURCES CONFIGURE_DEPENDS src/nodelets/*.cpp src/ros/*.cpp)
+# Thin ROS wrappers around the core, one nodelet per file, and ROS helpers (src/ros/<capability>).
+file(GLOB_RECURSE NODELET_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
+list(FILTER NODELET_SOURCES EXCLUDE REGEX "/kinect_driver_nodelet\\.cpp$")
 add_library(wheelchair_nav_nodelets ${NODELET_SOURCES})
 add_dependencies(wheelchair_nav_nodelets ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 target_link_libraries(wheelchair_nav_nodelets wheelchair_nav_core ${catkin_LIBRARIES})
@@ -62,7 +66,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FREENECT REQUIRED libfreenect)
 pkg_get_variable(FREENECT_LIBDIR libfreenect libdir)
 set(FAKENECT_LIBRARY_DIR ${FREENECT_LIBDIR}/fakenect)
-file(GLOB KINECT_SOURCES CONFIGURE_DEPENDS src/kinect/*.cpp)
+file(GLOB KINECT_SOURCES CONFIGURE_DEPENDS src/sensors/kinect/*.cpp src/ros/sensors/kinect_driver_nodelet.cpp)
 add_library(wheelchair_nav_kinect ${KINECT_SOURCES})
 add_dependencies(wheelchair_nav_kinect ${catkin_EXPORTED_TARGETS})
 target_include_directories(wheelchair_nav_kinect SYSTEM PRIVATE ${FREENECT_INCLUDE_DIRS})
@@ -82,11 +86,13 @@ include(cmake/install_rules.cmake)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  # Unit tests of the core: test/test_<unit>.cpp; of the ROS helpers (no master): test/test_ros_<unit>.cpp.
-  file(GLOB UNIT_TESTS CONFIGURE_DEPENDS test/test_*.cpp)
+  # Unit tests of the core: test/<capability>/test_<unit>.cpp; of the ROS helpers (no master):
+  # test/ros/<capability>/test_ros_<unit>.cpp (the layout of src/). Shared fixtures stay in test/.
+  file(GLOB_RECURSE UNIT_TESTS CONFIGURE_DEPENDS test/test_*.cpp)
   foreach(src ${UNIT_TESTS})
     get_filename_component(name ${src} NAME_WE)
     catkin_add_gtest(${name} ${src})
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test)
     # The gtests read fixtures (config/, worlds/, test/data/) from the source tree; nothing installed does.
     target_compile_definitions(${name} PRIVATE WHEELCHAIR_NAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     if(name MATCHES "^test_ros_")

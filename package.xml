@@ -49,7 +49,7 @@
   <depend>libopencv-dev</depend>
   <depend>octomap</depend>
   <depend>ompl</depend>
-  <!-- The Kinect v1 driver (src/kinect): libfreenect; its fakenect replays recordings in the
+  <!-- The Kinect v1 driver (src/sensors/kinect, src/ros/sensors/kinect_driver_nodelet.cpp): libfreenect; its fakenect replays recordings in the
        kinect_fakenect rostest (both in Debian's libfreenect0.5, which libfreenect-dev pulls in). -->
   <depend>libfreenect-dev</depend>
 

@@ -1,7 +1,7 @@
 # Install rules for wheelchair_nav (catkin_make install; CMakeLists.txt includes this after the
 # executables' foreach, whose NODE_SOURCES it reuses). The installed package finds its data as
 # $(find wheelchair_nav) = share/wheelchair_nav: the nodelets' and tools' defaults are resolved at
-# start-up through ROS_PACKAGE_PATH (wheelchair_nav/ros/package_directory.hpp), never from the
+# start-up through ROS_PACKAGE_PATH (wheelchair_nav/ros/common/package_directory.hpp), never from the
 # source tree. test/install_space_check.py installs to a temporary prefix and runs the stack from it.
 #
 # Handled by catkin itself, nothing to add here: package.xml (catkin_package), the generated
@@ -27,7 +27,7 @@ endforeach()
 install(TARGETS ${wheelchair_nav_programs}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-# Headers (include/wheelchair_nav/core, include/wheelchair_nav/ros): catkin_package exports
+# Headers (include/wheelchair_nav/<capability>, include/wheelchair_nav/ros/<capability>): catkin_package exports
 # INCLUDE_DIRS include, so dependants compile against them.
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}

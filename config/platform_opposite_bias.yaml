@@ -1,6 +1,6 @@
 # A second uncalibrated chair for the robustness matrix (issue 12, `bench matrix`): the true
 # geometry the floor sees, same schema as config/platform_paper.yaml (read by
-# src/core/platform_yaml.cpp). Against the paper chair: the radius bias on the other wheel,
+# src/simulation/platform_yaml.cpp). Against the paper chair: the radius bias on the other wheel,
 # 1.3x its wheelbase error, the caster bias of the opposite sign, half the encoder resolution,
 # and the odometry Kinect mounted 5 cm lower and turned 1 deg in yaw. The nominal geometry
 # (wheel_radius, wheelbase) is the paper chair's; the stack is told it by

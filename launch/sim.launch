@@ -18,7 +18,7 @@
   <arg name="encoder_output" default="wheel_encoders" doc="wheel_encoders (counters), joint_states (sensor_msgs/JointState wheel angles, as ros_control) or both"/>
   <arg name="extrinsics_on_tf" default="[]" doc="cameras whose mount goes on /tf with each frame (as some drivers do) instead of /tf_static, e.g. [odom_camera]"/>
   <arg name="glitch_time" default="-1" doc="sim seconds at which one absurd encoder jump is injected"/>
-  <arg name="faults" default="[]" doc="injected faults, [type:start:duration, ...] (include/wheelchair_nav/core/fault_schedule.hpp)"/>
+  <arg name="faults" default="[]" doc="injected faults, [type:start:duration, ...] (include/wheelchair_nav/simulation/fault_schedule.hpp)"/>
   <arg name="lockstep" default="false" doc="wait after each camera frame until lockstep_topics caught up"/>
   <arg name="lockstep_topics" default="[odom_camera/depth/points, obstacle_camera/depth/points]"/>
   <arg name="lockstep_timeout" default="1.0" doc="wall s to wait for the lockstep topics before going on"/>

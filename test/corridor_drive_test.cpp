@@ -23,9 +23,9 @@
 #include <vector>
 
 #include "rostest_utils.hpp"
-#include "wheelchair_nav/core/obstacle_mapper.hpp"
-#include "wheelchair_nav/core/world.hpp"
-#include "wheelchair_nav/core/world_footprints.hpp"
+#include "wheelchair_nav/mapping/obstacle_mapper.hpp"
+#include "wheelchair_nav/simulation/world.hpp"
+#include "wheelchair_nav/simulation/world_footprints.hpp"
 
 namespace wheelchair_nav {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // A registration that passes every quality gate of the EKF, for the filter's gtests.
-#include "wheelchair_nav/core/increment_ekf.hpp"
+#include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
 
 namespace wheelchair_nav {
 namespace test {

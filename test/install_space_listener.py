@@ -14,7 +14,7 @@ import rospy
 import wheelchair_nav.msg
 from wheelchair_nav.msg import IcpIncrement
 
-TOPIC = "icp_odometry/increment"  # src/nodelets/icp_odometry_nodelet.cpp's output
+TOPIC = "icp_odometry/increment"  # src/ros/localization/icp_odometry_nodelet.cpp's output
 
 
 def main(seconds):

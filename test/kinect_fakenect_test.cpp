@@ -22,10 +22,10 @@
 
 #include "rostest_utils.hpp"
 #include "wheelchair_nav/IcpIncrement.h"
-#include "wheelchair_nav/core/chair_profile.hpp"
-#include "wheelchair_nav/core/simulated_fakenect_recording.hpp"
-#include "wheelchair_nav/core/world.hpp"
-#include "wheelchair_nav/ros/transform_conversions.hpp"
+#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/simulation/simulated_fakenect_recording.hpp"
+#include "wheelchair_nav/simulation/world.hpp"
+#include "wheelchair_nav/ros/common/transform_conversions.hpp"
 
 using namespace wheelchair_nav;
 

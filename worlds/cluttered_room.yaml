@@ -10,7 +10,7 @@
 # office holds, not placed for ICP: thin legs, chair backs and monitors, slabs at desk height,
 # open shelves, round things; chairs stand turned at odd angles.
 #
-# Schema: see include/wheelchair_nav/core/world.hpp or worlds/mocap_lab.yaml.
+# Schema: see include/wheelchair_nav/simulation/world.hpp or worlds/mocap_lab.yaml.
 name: cluttered_room
 floor_z: 0.0
 ceiling_z: 2.8

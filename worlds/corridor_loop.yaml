@@ -15,7 +15,7 @@
 # and, only for the last metres, the end wall 5 m away at the start; the recesses, a pilaster,
 # a radiator and a notice board are the only features along the way.
 #
-# Schema: see include/wheelchair_nav/core/world.hpp or worlds/mocap_lab.yaml.
+# Schema: see include/wheelchair_nav/simulation/world.hpp or worlds/mocap_lab.yaml.
 name: corridor_loop
 floor_z: 0.0
 ceiling_z: 2.5

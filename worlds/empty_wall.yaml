@@ -7,7 +7,7 @@
 # ahead filling its whole image: point-to-plane ICP cannot resolve translation along y
 # or z there, nor rotation about the wall normal (for the chair: sliding sideways).
 #
-# Schema: see include/wheelchair_nav/core/world.hpp or worlds/mocap_lab.yaml.
+# Schema: see include/wheelchair_nav/simulation/world.hpp or worlds/mocap_lab.yaml.
 name: empty_wall
 floor_z: 0.0
 start: {x: 0.0, y: 0.0, yaw: 0.0}

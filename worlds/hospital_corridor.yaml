@@ -11,7 +11,7 @@
 # at x = 9.5 and [0.2, 0.65] past the linen cart at x = 14.5; the rest stands within 0.5 m of
 # a wall. Ceiling lights aside (above the 1.5 m band), the corridor is bare: few features for
 # ICP, which this world is not for.
-# Schema: see include/wheelchair_nav/core/world.hpp or worlds/mocap_lab.yaml.
+# Schema: see include/wheelchair_nav/simulation/world.hpp or worlds/mocap_lab.yaml.
 name: hospital_corridor
 floor_z: 0.0
 ceiling_z: 2.6

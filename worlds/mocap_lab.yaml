@@ -9,7 +9,7 @@
 # so that a camera 1 m above the floor, anywhere in the area and facing any way, sees
 # structure 0.5 - 4.5 m away (test_depth_renderer checks this).
 #
-# Schema (see include/wheelchair_nav/core/world.hpp):
+# Schema (see include/wheelchair_nav/simulation/world.hpp):
 #   name: <string>                   floor_z: <z>            ceiling_z: <z>  (optional)
 #   has_floor: true                  start: {x: .., y: .., yaw: ..}
 #   objects: list of

@@ -6,7 +6,7 @@
 # Frame: world = mocap frame, z up, metres. The room spans x in [-4, 2.5], y in [-1.8, 4.5]
 # (wall centre lines); furniture stands along the walls (structure for the ICP odometry), at
 # least 1.2 m from the start, the goal and the line between them, except the obstacle.
-# Schema: see include/wheelchair_nav/core/world.hpp or worlds/mocap_lab.yaml.
+# Schema: see include/wheelchair_nav/simulation/world.hpp or worlds/mocap_lab.yaml.
 name: paper_avoidance
 floor_z: 0.0
 ceiling_z: 3.0

@@ -15,7 +15,7 @@
 # - legs 3 and 4, facing -x and -y: the west wall with a sofa and a bookcase, the south wall
 #   with a radiator and a plant in the corner.
 #
-# Schema: see include/wheelchair_nav/core/world.hpp or worlds/mocap_lab.yaml.
+# Schema: see include/wheelchair_nav/simulation/world.hpp or worlds/mocap_lab.yaml.
 name: sparse_room
 floor_z: 0.0
 ceiling_z: 2.7

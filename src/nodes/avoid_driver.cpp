@@ -22,9 +22,9 @@
 #include <mutex>
 
 #include "wheelchair_nav/ControllerState.h"
-#include "wheelchair_nav/core/circle_fit.hpp"
-#include "wheelchair_nav/core/world.hpp"
-#include "wheelchair_nav/core/world_footprints.hpp"
+#include "wheelchair_nav/evaluation/circle_fit.hpp"
+#include "wheelchair_nav/simulation/world.hpp"
+#include "wheelchair_nav/simulation/world_footprints.hpp"
 
 namespace wheelchair_nav {
 

@@ -12,7 +12,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "wheelchair_nav/ControllerState.h"
-#include "wheelchair_nav/core/pose2d.hpp"
+#include "wheelchair_nav/common/pose2d.hpp"
 
 namespace wheelchair_nav {
 

@@ -28,14 +28,14 @@
 #include <unistd.h>
 #include <vector>
 
-#include "wheelchair_nav/core/percentile.hpp"
-#include "wheelchair_nav/core/icp_odometry.hpp"
-#include "wheelchair_nav/core/simulated_kinect.hpp"
-#include "wheelchair_nav/core/triangle_mesh.hpp"
-#include "wheelchair_nav/core/tum_rgbd_sequence.hpp"
-#include "wheelchair_nav/core/tum_rgbd_writer.hpp"
-#include "wheelchair_nav/core/world.hpp"
-#include "wheelchair_nav/ros/package_directory.hpp"
+#include "wheelchair_nav/common/percentile.hpp"
+#include "wheelchair_nav/localization/icp/icp_odometry.hpp"
+#include "wheelchair_nav/simulation/simulated_kinect.hpp"
+#include "wheelchair_nav/simulation/triangle_mesh.hpp"
+#include "wheelchair_nav/sensors/tum_rgbd_sequence.hpp"
+#include "wheelchair_nav/sensors/tum_rgbd_writer.hpp"
+#include "wheelchair_nav/simulation/world.hpp"
+#include "wheelchair_nav/ros/common/package_directory.hpp"
 
 using namespace wheelchair_nav;
 

@@ -34,15 +34,15 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/core/percentile.hpp"
-#include "wheelchair_nav/core/obstacle_mapper.hpp"
-#include "wheelchair_nav/core/octomap_grid_projector.hpp"
-#include "wheelchair_nav/core/platform_model.hpp"
-#include "wheelchair_nav/core/simulated_kinect.hpp"
-#include "wheelchair_nav/core/triangle_mesh.hpp"
-#include "wheelchair_nav/core/world.hpp"
-#include "wheelchair_nav/core/world_footprints.hpp"
-#include "wheelchair_nav/ros/package_directory.hpp"
+#include "wheelchair_nav/common/percentile.hpp"
+#include "wheelchair_nav/mapping/obstacle_mapper.hpp"
+#include "wheelchair_nav/mapping/octomap_grid_projector.hpp"
+#include "wheelchair_nav/simulation/platform_model.hpp"
+#include "wheelchair_nav/simulation/simulated_kinect.hpp"
+#include "wheelchair_nav/simulation/triangle_mesh.hpp"
+#include "wheelchair_nav/simulation/world.hpp"
+#include "wheelchair_nav/simulation/world_footprints.hpp"
+#include "wheelchair_nav/ros/common/package_directory.hpp"
 
 using namespace wheelchair_nav;
 

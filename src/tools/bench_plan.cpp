@@ -30,15 +30,15 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/core/percentile.hpp"
-#include "wheelchair_nav/core/astar_planner.hpp"
-#include "wheelchair_nav/core/grid2d.hpp"
-#include "wheelchair_nav/core/grid_inflator.hpp"
-#include "wheelchair_nav/core/grid_path_check.hpp"
-#include "wheelchair_nav/core/path_smoother.hpp"
-#include "wheelchair_nav/core/random_clutter.hpp"
-#include "wheelchair_nav/core/rrt_star_planner.hpp"
-#include "wheelchair_nav/core/world_footprints.hpp"
+#include "wheelchair_nav/common/percentile.hpp"
+#include "wheelchair_nav/planning/astar_planner.hpp"
+#include "wheelchair_nav/mapping/grid2d.hpp"
+#include "wheelchair_nav/mapping/grid_inflator.hpp"
+#include "wheelchair_nav/planning/grid_path_check.hpp"
+#include "wheelchair_nav/planning/path_smoother.hpp"
+#include "wheelchair_nav/simulation/random_clutter.hpp"
+#include "wheelchair_nav/planning/rrt_star_planner.hpp"
+#include "wheelchair_nav/simulation/world_footprints.hpp"
 
 using namespace wheelchair_nav;
 

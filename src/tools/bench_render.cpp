@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/core/percentile.hpp"
-#include "wheelchair_nav/core/depth_renderer.hpp"
-#include "wheelchair_nav/core/kinect_noise_model.hpp"
-#include "wheelchair_nav/core/triangle_mesh.hpp"
-#include "wheelchair_nav/core/world.hpp"
-#include "wheelchair_nav/ros/package_directory.hpp"
+#include "wheelchair_nav/common/percentile.hpp"
+#include "wheelchair_nav/simulation/depth_renderer.hpp"
+#include "wheelchair_nav/sensors/kinect_noise_model.hpp"
+#include "wheelchair_nav/simulation/triangle_mesh.hpp"
+#include "wheelchair_nav/simulation/world.hpp"
+#include "wheelchair_nav/ros/common/package_directory.hpp"
 
 using namespace wheelchair_nav;
 

@@ -37,16 +37,16 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/core/percentile.hpp"
-#include "wheelchair_nav/core/chair_profile.hpp"
-#include "wheelchair_nav/core/covariance_calibration.hpp"
-#include "wheelchair_nav/core/ekf_config_reader.hpp"
-#include "wheelchair_nav/core/encoder_odometry_config_reader.hpp"
-#include "wheelchair_nav/core/icp_config_reader.hpp"
-#include "wheelchair_nav/core/offline_odometry.hpp"
-#include "wheelchair_nav/core/yaml_param_reader.hpp"
-#include "wheelchair_nav/ros/bag_run_reader.hpp"
-#include "wheelchair_nav/ros/package_directory.hpp"
+#include "wheelchair_nav/common/percentile.hpp"
+#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/fusion/covariance_calibration.hpp"
+#include "wheelchair_nav/localization/fusion/ekf_config_reader.hpp"
+#include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"
+#include "wheelchair_nav/localization/icp/icp_config_reader.hpp"
+#include "wheelchair_nav/localization/offline_odometry.hpp"
+#include "wheelchair_nav/common/yaml_param_reader.hpp"
+#include "wheelchair_nav/ros/evaluation/bag_run_reader.hpp"
+#include "wheelchair_nav/ros/common/package_directory.hpp"
 
 using namespace wheelchair_nav;
 

@@ -17,11 +17,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "wheelchair_nav/core/chair_profile.hpp"
-#include "wheelchair_nav/core/simulated_fakenect_recording.hpp"
-#include "wheelchair_nav/core/tum_io.hpp"
-#include "wheelchair_nav/core/world.hpp"
-#include "wheelchair_nav/ros/package_directory.hpp"
+#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/simulation/simulated_fakenect_recording.hpp"
+#include "wheelchair_nav/evaluation/tum_io.hpp"
+#include "wheelchair_nav/simulation/world.hpp"
+#include "wheelchair_nav/ros/common/package_directory.hpp"
 
 using namespace wheelchair_nav;
 

@@ -1,0 +1,218 @@
+#pragma once
+// The paper's EKF on local increments (Mashali et al., III-B-2, eqs. 5-8): the encoder
+// increment (eq. 7) is the prediction, the ICP increment (eqs. 3-4) the measurement, and the
+// state is the increment itself, so "the previous state has no effect on the current one".
+// Added to the paper: gating of bad registrations (the encoder prediction then stands, the
+// paper's worst case) and fusing only the directions a degenerate scene constrains.
+#include <deque>
+#include <limits>
+#include <map>
+#include <string>
+
+#include "wheelchair_nav/common/increment.hpp"
+
+namespace wheelchair_nav {
+
+/// Which pair of covariances applies (paper V-A: translation and rotation are estimated apart,
+/// because the encoders are far worse while turning).
+enum class MotionType { kTranslation, kRotation };
+
+/// "translation" | "rotation" (the IncrementFusion message's `motion`).
+const char* motionTypeName(MotionType motion);
+
+/// Classifies an increment: a rotation when it turns more than `rotation_threshold_rad_per_m`
+/// per metre travelled plus a floor,
+///   |dyaw| > rotation_threshold_rad_per_m * |(dx, dy, dz)| + min_rotation_rad,
+/// i.e. arcs tighter than radius 1 / rotation_threshold_rad_per_m. The floor keeps encoder
+/// quantisation (about 0.5 mrad of yaw per tick of wheel difference) and a standing chair from
+/// counting as turning.
+struct MotionTypeRule {
+  double rotation_threshold_rad_per_m = 1.0;
+  double min_rotation_rad = 1e-3;
+
+  MotionType classify(const Vector6d& increment) const;
+  /// "" when valid, else "name: why".
+  std::string validate() const;
+};
+
+/// Diagonal covariance from standard deviations (x y z [m], roll pitch yaw [rad]).
+inline Matrix6d covarianceFromSigmas(double x, double y, double z, double roll, double pitch, double yaw) {
+  Vector6d sigma;
+  sigma << x, y, z, roll, pitch, yaw;
+  return sigma.cwiseProduct(sigma).asDiagonal();
+}
+
+/// The four noise covariances of the paper (V-A), in increment order x y z roll pitch yaw
+/// [m^2, rad^2] per increment at the Kinect's 30 Hz (0.5 m/s and 1 rad/s give 17 mm and 33 mrad
+/// steps); increments over longer intervals need matrices calibrated at that rate.
+/// The defaults are guesses for an uncalibrated chair, to be replaced by the offline
+/// calibration (covariance_calibration.hpp): the encoders are good along a straight line and
+/// poor in yaw while turning (casters, slip), as the paper found; eq. 7 predicts z = roll =
+/// pitch = 0, which the flat floor nearly keeps. ICP is about equally good in both motions.
+struct MotionCovariances {
+  Matrix6d encoder_translation = covarianceFromSigmas(0.001, 0.001, 0.001, 0.002, 0.002, 0.002);
+  Matrix6d encoder_rotation = covarianceFromSigmas(0.002, 0.002, 0.001, 0.002, 0.002, 0.010);
+  Matrix6d icp_translation = covarianceFromSigmas(0.003, 0.003, 0.003, 0.003, 0.003, 0.003);
+  Matrix6d icp_rotation = covarianceFromSigmas(0.004, 0.004, 0.003, 0.003, 0.003, 0.003);
+
+  /// W (encoder) and V (ICP) for a motion type.
+  const Matrix6d& encoder(MotionType motion) const;
+  const Matrix6d& icp(MotionType motion) const;
+  /// "" when all four are finite, symmetric and positive definite, else "name: why".
+  std::string validate() const;
+};
+
+/// Free-form provenance stored with the matrices (date, bag, sample counts, ...).
+using CovarianceMetadata = std::map<std::string, std::string>;
+
+/// Reads a YAML map with keys encoder_translation, encoder_rotation, icp_translation,
+/// icp_rotation (each a list of 36 numbers, row-major 6x6) and an optional `metadata` map of
+/// scalars. Throws std::runtime_error naming the file and the key (missing, unknown, not 36
+/// finite numbers, not symmetric positive definite).
+MotionCovariances loadMotionCovariancesYaml(const std::string& path, CovarianceMetadata* metadata = nullptr);
+/// Writes the format above with full double precision; throws std::runtime_error naming the
+/// file when it cannot be written or the matrices fail validate().
+void saveMotionCovariancesYaml(const std::string& path, const MotionCovariances& covariances,
+                               const CovarianceMetadata& metadata = {});
+
+/// Where the ICP measurement covariance V comes from.
+///  kCalibrated:   the calibrated icp_translation / icp_rotation matrix (the paper).
+///  kRegistration: the registration's own covariance times registration_covariance_scale
+///                 (it follows the scene, but Hessian-based covariances are optimistic).
+///  kMax:          the smallest matrix at least as large as both in every direction (both
+///                 clamped in their common generalised eigenbasis), so that the filter never
+///                 trusts ICP more than either the calibration or the registration says.
+enum class MeasurementCovarianceSource { kCalibrated, kRegistration, kMax };
+
+/// "calibrated" | "registration" | "max".
+const char* measurementCovarianceSourceName(MeasurementCovarianceSource source);
+/// False (and *out untouched) for any other name.
+bool parseMeasurementCovarianceSource(const std::string& name, MeasurementCovarianceSource* out);
+
+struct IncrementEkfConfig {
+  MotionCovariances covariances;
+  MotionTypeRule motion_rule;
+  MeasurementCovarianceSource measurement_covariance = MeasurementCovarianceSource::kCalibrated;
+  double registration_covariance_scale = 1.0;
+  // Gates: a registration failing one is not used and the encoder prediction stands.
+  double min_inlier_ratio = 0.3;   ///< inlier correspondences / source points
+  double max_fitness = 2.5e-3;     ///< mean squared inlier residual [m^2] (5 cm rms); +inf disables
+  bool mahalanobis_gate = true;
+  double gate_probability = 0.999; ///< chi-square quantile of the innovation's squared Mahalanobis distance
+  /// Information-matrix eigenvalues below this fraction of the largest mark unconstrained
+  /// directions (translations [m] and rotations [rad] mix in one matrix, so this is a tuning
+  /// value, not a physical one); 0 fuses every direction with a positive eigenvalue.
+  double degeneracy_threshold = 1e-2;
+  /// The interval [s] the encoder covariances W are for (one 30 Hz frame): an increment over
+  /// a longer interval (frames dropped) gets W times its length in intervals, so that a gap
+  /// does not make the encoders look more certain than they are.
+  double covariance_interval_s = 1.0 / 30.0;
+  /// After this many registrations in a row that pass every quality gate but fail the
+  /// Mahalanobis gate, the encoders are the suspect (a slipping wheel, a stuck counter), not
+  /// ICP: the prediction's covariance is then inflated by the fading factor d^2 / m that makes
+  /// the innovation consistent, and ICP corrects the encoders until an innovation meets the
+  /// gate again. 0: never (every such registration is rejected, the paper's behaviour).
+  int encoder_suspect_after = 4;
+  /// Covariance matching (Mehra): the calibrated W and V set the shape of the innovation
+  /// covariance S, the innovations its level. Per motion type, the median squared Mahalanobis
+  /// distance of the last adaptive_window full-rank registrations that passed the quality gates
+  /// (whatever the Mahalanobis gate said), over the chi-square(6) median, scales W and V alike:
+  /// the gain is unchanged, the gate and the reported covariances become consistent.
+  bool adaptive_noise = false;
+  int adaptive_window = 300;
+  int adaptive_min_samples = 30;  ///< fewer samples: scale 1
+  double adaptive_max_scale = 100.0;  ///< the scale stays within [1 / this, this]
+
+  /// "" when valid, else "name: why".
+  std::string validate() const;
+};
+
+/// One registration as the fusion needs it (msg/IcpIncrement.msg): the base-frame increment
+/// from ICP and the registration's own quality figures, all in increment order.
+struct IcpMeasurement {
+  Vector6d increment = Vector6d::Zero();
+  bool converged = false;
+  double inlier_ratio = 0.0;
+  double fitness = 0.0;  ///< mean squared inlier residual [m^2]
+  bool has_covariance = false;
+  Matrix6d covariance = Matrix6d::Zero();  ///< needed by kRegistration and kMax
+  bool has_information = false;
+  Matrix6d information = Matrix6d::Zero();  ///< the Hessian J^T J; without it all 6 directions are fused
+};
+
+/// The outcome of one step (msg/IncrementFusion.msg).
+struct FusionResult {
+  Vector6d increment = Vector6d::Zero();   ///< fused, or the encoder prediction when rejected
+  Matrix6d covariance = Matrix6d::Zero();  ///< of `increment`
+  bool icp_used = false;
+  std::string rejection;  ///< why the ICP increment was not used; "" when it was
+  double mahalanobis2 = std::numeric_limits<double>::quiet_NaN();  ///< of the innovation; NaN if not reached
+  int constrained_directions = 0;  ///< fused directions (6 = all); 0 if not reached
+  /// Per increment axis (x y z roll pitch yaw), the part of it inside the measured subspace:
+  /// 1 when ICP measured that axis, 0 when it did not (or the update was not reached).
+  Vector6d constrained_fraction = Vector6d::Zero();
+  MotionType motion = MotionType::kTranslation;
+  /// The encoders disagreed with ICP for encoder_suspect_after registrations in a row: the
+  /// prediction's covariance was inflated by prediction_inflation for this update.
+  bool encoders_suspect = false;
+  double prediction_inflation = 1.0;
+  int disagreements = 0;  ///< registrations in a row (this one included) beyond the Mahalanobis gate
+  double noise_scale = 1.0;  ///< the covariance-matching scale applied to W and V (adaptive_noise)
+};
+
+/// Upper-tail quantile of the chi-square distribution: x with P(X <= x) = probability, for
+/// 1 <= dof <= 6 (exact closed-form CDF for integer dof, inverted by bisection).
+/// Throws std::invalid_argument outside 0 < probability < 1 or the dof range.
+double chiSquareQuantile(double probability, int dof);
+
+class IncrementEkf {
+ public:
+  /// Throws std::invalid_argument with config.validate()'s message.
+  explicit IncrementEkf(const IncrementEkfConfig& config = IncrementEkfConfig());
+
+  const IncrementEkfConfig& config() const { return config_; }
+
+  /// Prediction (eqs. 6-7): S^ = the encoder increment (eq. 7, computed by the caller from the
+  /// wheel travels), P^ = F P F^T + W with W chosen by the increment's motion type.
+  /// The result is the encoder-only estimate (rejection "prediction only").
+  /// Throws std::invalid_argument on a non-finite increment.
+  /// `intervals` (>= 1): the increment's length in covariance intervals (W is scaled by it).
+  FusionResult predict(const Vector6d& encoder_increment, double intervals = 1.0);
+
+  /// Update (eq. 8) of the last prediction with an ICP increment, or the prediction unchanged
+  /// when a gate rejects it. Consumes the prediction: throws std::logic_error without one.
+  FusionResult update(const IcpMeasurement& icp);
+
+  /// predict() then update().
+  FusionResult fuse(const Vector6d& encoder_increment, const IcpMeasurement& icp, double intervals = 1.0);
+
+  /// The latest estimate: the posterior after update(), the prediction after predict().
+  const Vector6d& state() const { return state_; }
+  const Matrix6d& covariance() const { return covariance_; }
+  bool hasPrediction() const { return has_prediction_; }
+
+  /// The covariance-matching scale now in use for a motion type (1 without adaptive_noise).
+  double noiseScaleFor(MotionType motion) const { return noiseScale(motion); }
+
+  /// Back to no estimate (zero state and covariance, no pending prediction, no disagreement,
+  /// no adaptive-scale samples): as constructed.
+  void reset();
+
+ private:
+  /// Fills *V for this measurement; returns "" or why V cannot be formed.
+  std::string measurementCovariance(const IcpMeasurement& icp, MotionType motion, Matrix6d* V) const;
+
+  IncrementEkfConfig config_;
+  Vector6d state_ = Vector6d::Zero();
+  Matrix6d covariance_ = Matrix6d::Zero();
+  bool has_prediction_ = false;
+  Vector6d predicted_state_ = Vector6d::Zero();
+  Matrix6d predicted_covariance_ = Matrix6d::Zero();
+  MotionType predicted_motion_ = MotionType::kTranslation;
+  int disagreements_ = 0;
+  /// Raw squared Mahalanobis distances of recent full-rank registrations, per motion type.
+  std::deque<double> recent_d2_[2];
+  double noiseScale(MotionType motion) const;
+};
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,48 @@
+#pragma once
+// The ICP odometry's parameter names, shared by the nodelet (ROS parameters) and the offline
+// tools (the same YAML file read directly), so a file tuned offline loads unchanged online.
+#include <string>
+
+#include "wheelchair_nav/localization/icp/icp_config.hpp"
+
+namespace wheelchair_nav {
+
+/// `Params` provides get<T>(name, fallback), fail(name, why) and require(problem) (both throw),
+/// as ParamReader and YamlParamReader do. Fails on the first invalid parameter.
+template <typename Params>
+IcpConfig readIcpConfig(const Params& p) {
+  IcpConfig k;
+  const std::string method = p.template get<std::string>("method", toString(k.method));
+  if (!parseIcpMethod(method, k.method)) p.fail("method", "unknown method '" + method + "'");
+  PreprocessConfig& pre = k.preprocess;
+  pre.min_range_m = p.get("min_range", pre.min_range_m);
+  pre.max_range_m = p.get("max_range", pre.max_range_m);
+  const std::string downsample = p.template get<std::string>("downsample", "stride");
+  if (!parseDownsampleMode(downsample, pre.downsample))
+    p.fail("downsample", "must be stride, voxel or none, got '" + downsample + "'");
+  pre.stride = p.get("stride", pre.stride);
+  pre.voxel_size_m = p.get("voxel_size", pre.voxel_size_m);
+  pre.compute_normals = p.get("compute_normals", pre.compute_normals);
+  CameraIntrinsics& K = pre.intrinsics;
+  K.width = p.get("width", K.width);
+  K.height = p.get("height", K.height);
+  K.fx = p.get("fx", K.fx);
+  K.fy = p.get("fy", K.fy);
+  K.cx = p.get("cx", K.cx);
+  K.cy = p.get("cy", K.cy);
+  k.max_iterations = p.get("max_iterations", k.max_iterations);
+  k.max_correspondence_distance_m = p.get("max_correspondence_distance", k.max_correspondence_distance_m);
+  k.transformation_epsilon = p.get("transformation_epsilon", k.transformation_epsilon);
+  k.convergence_translation_m = p.get("convergence_translation", k.convergence_translation_m);
+  k.convergence_rotation_rad = p.get("convergence_rotation", k.convergence_rotation_rad);
+  k.min_inlier_ratio = p.get("min_inlier_ratio", k.min_inlier_ratio);
+  k.min_correspondences = p.get("min_correspondences", k.min_correspondences);
+  const std::string target = p.template get<std::string>("target", "previous");
+  if (!parseIcpTarget(target, k.target)) p.fail("target", "must be previous or keyframe, got '" + target + "'");
+  k.keyframe_distance_m = p.get("keyframe_distance", k.keyframe_distance_m);
+  k.keyframe_angle_deg = p.get("keyframe_angle_deg", k.keyframe_angle_deg);
+  p.require(k.validate());
+  return k;
+}
+
+}  // namespace wheelchair_nav

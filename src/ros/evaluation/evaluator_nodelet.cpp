@@ -1,0 +1,278 @@
+// Records estimates (nav_msgs/Odometry topics) and the motion-capture ground truth by stamp,
+// and on `~finish` evaluates each estimate against the truth: JSON figures, TUM trajectories,
+// error-vs-distance CSV (the paper's Figs. 6 and 7 are plotted from those), and a latched
+// TrajectoryErrors message per estimate on `evaluation/<name>`. With ~finish_on_shutdown it also
+// evaluates when it is unloaded (replay.launch: the bag ended), unless ~finish already ran.
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+#include <tf2/utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "wheelchair_nav/IcpIncrement.h"
+#include "wheelchair_nav/IncrementFusion.h"
+#include "wheelchair_nav/TrajectoryEvaluation.h"
+#include "wheelchair_nav/common/percentile.hpp"
+#include "wheelchair_nav/evaluation/trajectory_metrics.hpp"
+#include "wheelchair_nav/evaluation/tum_io.hpp"
+#include "wheelchair_nav/ros/common/param_reader.hpp"
+
+namespace wheelchair_nav {
+
+struct EvaluatorConfig {
+  std::vector<ParamReader::NamedTopic> estimates;  // name, topic
+  std::string ground_truth_topic = "ground_truth";
+  std::string output_dir;   // empty: no files, only the messages
+  std::string prefix = "run";
+  std::string json_path;    // empty: <output_dir>/<prefix>.json
+  double rpe_segment_m = 1.0;
+  std::string metadata_json = "{}";  // copied into the JSON under "experiment"
+  // Optional pipeline statistics (empty: not recorded): the clouds the ICP gets, its results,
+  // and the EKF's verdicts.
+  std::string cloud_topic;
+  std::string icp_increment_topic;
+  std::string fusion_topic;
+  bool finish_on_shutdown = false;  // evaluate and write when unloaded, if ~finish was not called
+};
+
+/// Counts of the ICP-updated pipeline over a run.
+struct PipelineStats {
+  int frames_received = 0, frames_registered = 0, frames_rejected = 0, frames_fused = 0;
+  std::vector<double> icp_ms;
+  // NIS per constrained direction of the fused increments (mahalanobis2 / constrained_directions):
+  // its sum and count over those with a finite mahalanobis2 (about 1 when the covariances fit).
+  double nis_per_dof_sum = 0.0;
+  int nis_count = 0;
+};
+
+class EvaluatorNodelet : public nodelet::Nodelet {
+ public:
+  ~EvaluatorNodelet() override {
+    if (!config_.finish_on_shutdown) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (finished_) return;
+    std::string message;
+    // No messages: the node is going down. The files are what a replay leaves behind.
+    if (evaluate(false, message)) NODELET_INFO("evaluator (at shutdown): %s", message.c_str());
+  }
+
+ private:
+  struct Recording {
+    std::string name;
+    ros::Subscriber sub;
+    ros::Publisher result_pub;
+    std::vector<StampedPose2D> poses;
+    size_t nonfinite = 0;  // poses with NaN or inf: counted, not evaluated
+  };
+
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "evaluator", &readConfig);
+    truth_sub_ = nh.subscribe<nav_msgs::Odometry>(config_.ground_truth_topic, 500,
+                                                  [this](const nav_msgs::Odometry::ConstPtr& m) { record(m, truth_); });
+    // The subscriptions' callbacks may run before this loop ends, and record() walks recordings_.
+    std::unique_lock<std::mutex> recordings_lock(mutex_);
+    for (const auto& [name, topic, frame] : config_.estimates) {
+      auto rec = std::make_unique<Recording>();
+      rec->name = name;
+      Recording* raw = rec.get();
+      rec->sub = nh.subscribe<nav_msgs::Odometry>(topic, 500, [this, raw](const nav_msgs::Odometry::ConstPtr& m) {
+        record(m, raw->poses, &raw->nonfinite);
+      });
+      rec->result_pub = nh.advertise<TrajectoryEvaluation>("evaluation/" + name, 1, true);
+      recordings_.push_back(std::move(rec));
+    }
+    recordings_lock.unlock();
+    if (!config_.cloud_topic.empty())
+      cloud_sub_ = nh.subscribe<sensor_msgs::PointCloud2>(config_.cloud_topic, 5, [this](const sensor_msgs::PointCloud2::ConstPtr&) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++stats_.frames_received;
+      });
+    if (!config_.icp_increment_topic.empty())
+      icp_sub_ = nh.subscribe<IcpIncrement>(config_.icp_increment_topic, 50, [this](const IcpIncrement::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (m->converged) ++stats_.frames_registered;
+        stats_.icp_ms.push_back(m->processing_ms);
+      });
+    if (!config_.fusion_topic.empty())
+      fusion_sub_ = nh.subscribe<IncrementFusion>(config_.fusion_topic, 50, [this](const IncrementFusion::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++(m->icp_used ? stats_.frames_fused : stats_.frames_rejected);
+        if (m->icp_used && std::isfinite(m->mahalanobis2) && m->constrained_directions > 0) {
+          stats_.nis_per_dof_sum += m->mahalanobis2 / m->constrained_directions;
+          ++stats_.nis_count;
+        }
+      });
+    finish_srv_ = getPrivateNodeHandle().advertiseService("finish", &EvaluatorNodelet::onFinish, this);
+    NODELET_INFO("evaluator: %zu estimates against %s", recordings_.size(), config_.ground_truth_topic.c_str());
+  }
+
+  static EvaluatorConfig readConfig(const ParamReader& p) {
+    EvaluatorConfig c;
+    c.estimates = p.namedTopics("estimates", {"encoder:odom"});
+    c.ground_truth_topic = p.nonEmpty("ground_truth_topic", c.ground_truth_topic);
+    c.output_dir = p.get("output_dir", c.output_dir);
+    c.prefix = p.nonEmpty("prefix", c.prefix);
+    c.json_path = p.get("json_path", c.json_path);
+    c.rpe_segment_m = p.positive("rpe_segment_m", c.rpe_segment_m);
+    c.metadata_json = p.get("metadata_json", c.metadata_json);
+    c.cloud_topic = p.get("cloud_topic", c.cloud_topic);
+    c.icp_increment_topic = p.get("icp_increment_topic", c.icp_increment_topic);
+    c.fusion_topic = p.get("fusion_topic", c.fusion_topic);
+    c.finish_on_shutdown = p.get("finish_on_shutdown", c.finish_on_shutdown);
+    return c;
+  }
+
+  void record(const nav_msgs::Odometry::ConstPtr& msg, std::vector<StampedPose2D>& into, size_t* nonfinite = nullptr) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double t = msg->header.stamp.toSec();
+    const auto& q = msg->pose.pose;
+    if (!std::isfinite(q.position.x) || !std::isfinite(q.position.y) || !std::isfinite(q.orientation.z) ||
+        !std::isfinite(q.orientation.w)) {
+      if (nonfinite) ++*nonfinite;
+      NODELET_ERROR_THROTTLE(1.0, "evaluator: a non-finite pose at %.3f", t);
+      return;
+    }
+    if (!into.empty() && t < into.back().t) {
+      NODELET_WARN_THROTTLE(1.0, "evaluator: time jumped back by %.3f s: restarting the recording", into.back().t - t);
+      truth_.clear();
+      for (auto& rec : recordings_) rec->poses.clear();
+      stats_ = PipelineStats{};
+      finished_ = false;
+    }
+    if (!into.empty() && t == into.back().t) return;
+    const auto& p = msg->pose.pose;
+    into.push_back({t, Pose2D{p.position.x, p.position.y, tf2::getYaw(p.orientation)}});
+  }
+
+  bool onFinish(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    res.success = evaluate(true, res.message);
+    return true;
+  }
+
+  /// Evaluates every estimate, writes the files, publishes the results if `publish`; false and
+  /// the reason in `message` when the files cannot be written. Caller holds the mutex.
+  bool evaluate(bool publish, std::string& message) {
+    std::ostringstream json;
+    json << "{\n  \"experiment\": " << config_.metadata_json;
+    bool first_figures = true;
+    std::ostringstream summary;
+    const bool files = !config_.output_dir.empty();
+    try {
+      if (files) {
+        std::filesystem::create_directories(config_.output_dir);
+        writeTumTrajectory(config_.output_dir + "/" + config_.prefix + "_truth.tum", truth_);
+      }
+      for (auto& rec : recordings_) {
+        const Evaluation eval = evaluateTrajectory(truth_, rec->poses, config_.rpe_segment_m);
+        const TrajectoryErrors& e = eval.errors;
+        if (first_figures) {
+          json << ",\n  \"distance_m\": " << e.distance_m << ",\n  \"rotation_deg\": " << e.rotation_deg;
+          first_figures = false;
+        }
+        json << ",\n  \"" << rec->name << "\": " << trajectoryErrorsToJson(e, 2);
+        if (files) {
+          const std::string base = config_.output_dir + "/" + config_.prefix + "_" + rec->name;
+          writeTumTrajectory(base + ".tum", eval.aligned_estimate);
+          writeErrorSeriesCsv(base + "_errors.csv", eval.series);
+        }
+        if (publish) rec->result_pub.publish(toMessage(rec->name, e));
+        summary << rec->name << ": " << e.final_pos_err_m << " m (" << e.pos_err_pct << " %), "
+                << e.heading_err_deg << " deg (" << e.heading_err_pct << " %); ";
+      }
+      json << ",\n  \"nonfinite_samples\": {";
+      for (size_t i = 0; i < recordings_.size(); ++i)
+        json << (i ? ", " : "") << "\"" << recordings_[i]->name << "\": " << recordings_[i]->nonfinite;
+      json << "}";
+      json << statsJson();
+      json << "\n}\n";
+      const std::string json_path =
+          !config_.json_path.empty() ? config_.json_path : (files ? config_.output_dir + "/" + config_.prefix + ".json" : "");
+      if (!json_path.empty()) {
+        std::ofstream out(json_path);
+        if (!(out << json.str())) throw std::runtime_error("cannot write " + json_path);
+      }
+    } catch (const std::exception& e) {
+      message = e.what();
+      NODELET_ERROR("evaluator: %s", e.what());
+      return false;
+    }
+    finished_ = true;
+    message = summary.str();
+    if (publish) NODELET_INFO("evaluator: %s", message.c_str());
+    return true;
+  }
+
+  // JSON members for the pipeline statistics that were recorded (caller holds the mutex).
+  std::string statsJson() const {
+    std::ostringstream out;
+    if (!config_.cloud_topic.empty()) out << ",\n  \"frames_received\": " << stats_.frames_received;
+    if (!config_.icp_increment_topic.empty()) {
+      out << ",\n  \"frames_registered\": " << stats_.frames_registered;
+      // No results: 0 rather than NaN, which JSON cannot hold.
+      const auto ms = [&](double q) { return stats_.icp_ms.empty() ? 0.0 : percentile(stats_.icp_ms, q); };
+      out << ",\n  \"icp\": {\"ms_p50\": " << ms(0.5) << ", \"ms_p95\": " << ms(0.95)
+          << ", \"results\": " << stats_.icp_ms.size() << "}";
+    }
+    // Ratios without a denominator are null (JSON has no NaN).
+    if (!config_.cloud_topic.empty() && !config_.icp_increment_topic.empty()) {
+      out << ",\n  \"frames_ratio\": ";
+      if (stats_.frames_received > 0)
+        out << static_cast<double>(stats_.frames_registered) / stats_.frames_received;
+      else
+        out << "null";
+    }
+    if (!config_.fusion_topic.empty()) {
+      out << ",\n  \"frames_rejected\": " << stats_.frames_rejected << ",\n  \"frames_fused\": " << stats_.frames_fused;
+      out << ",\n  \"nis_per_dof\": ";
+      if (stats_.nis_count > 0)
+        out << stats_.nis_per_dof_sum / stats_.nis_count;
+      else
+        out << "null";
+    }
+    return out.str();
+  }
+
+  static TrajectoryEvaluation toMessage(const std::string& name, const TrajectoryErrors& e) {
+    TrajectoryEvaluation m;
+    m.header.stamp = ros::Time::now();
+    m.estimate = name;
+    m.distance_m = e.distance_m;
+    m.rotation_deg = e.rotation_deg;
+    m.final_pos_err_m = e.final_pos_err_m;
+    m.pos_err_pct = e.pos_err_pct;
+    m.max_pos_err_m = e.max_pos_err_m;
+    m.heading_err_deg = e.heading_err_deg;
+    m.heading_err_pct = e.heading_err_pct;
+    m.max_heading_err_deg = e.max_heading_err_deg;
+    m.ate_rmse_m = e.ate_rmse_m;
+    m.rpe_trans_per_m = e.rpe_trans_per_m;
+    m.rpe_rot_deg_per_m = e.rpe_rot_deg_per_m;
+    m.samples = e.samples;
+    return m;
+  }
+
+  EvaluatorConfig config_;
+  std::mutex mutex_;
+  std::vector<StampedPose2D> truth_;
+  std::vector<std::unique_ptr<Recording>> recordings_;
+  PipelineStats stats_;
+  bool finished_ = false;
+  ros::Subscriber truth_sub_, cloud_sub_, icp_sub_, fusion_sub_;
+  ros::ServiceServer finish_srv_;
+};
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::EvaluatorNodelet, nodelet::Nodelet)

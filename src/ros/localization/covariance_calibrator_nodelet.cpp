@@ -1,0 +1,117 @@
+// Offline calibration (paper V-A/B): collects, for every EKF step, the encoder and the ICP
+// increments of the same interval, and the motion-capture truth; on `~finish` it estimates the
+// four covariance matrices (encoder / ICP x translation / rotation) from their errors and
+// writes the YAML the EKF loads. Runs live beside a lockstep experiment or on a replayed bag.
+#include <nav_msgs/Odometry.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+#include <tf2/utils.h>
+
+#include <mutex>
+#include <sstream>
+
+#include "wheelchair_nav/IncrementFusion.h"
+#include "wheelchair_nav/localization/fusion/covariance_calibration.hpp"
+#include "wheelchair_nav/ros/common/param_reader.hpp"
+#include "wheelchair_nav/ros/common/transform_conversions.hpp"
+
+namespace wheelchair_nav {
+
+class CovarianceCalibratorNodelet : public nodelet::Nodelet {
+ private:
+  struct Step {
+    double t0, t1;
+    Vector6d encoder, icp;
+    bool icp_valid;
+  };
+
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    const ParamReader p(getPrivateNodeHandle());
+    try {
+      output_file_ = p.nonEmpty("output_file", "calibration.yaml");
+      options_.min_samples = p.get("min_samples", options_.min_samples);
+      // The uncalibrated chair's error is mostly systematic: counting the bias in (mean squared
+      // error) is what makes the filter distrust the encoders where they are wrong.
+      options_.include_bias = p.get("include_bias", true);
+      options_.window = p.get("window", 15);  // increments; see CovarianceCalibrationOptions::window
+      options_.motion_rule.rotation_threshold_rad_per_m =
+          p.get("rotation_threshold_rad_per_m", options_.motion_rule.rotation_threshold_rad_per_m);
+      options_.motion_rule.min_rotation_rad = p.get("min_rotation_rad", options_.motion_rule.min_rotation_rad);
+      p.require(options_.validate());
+    } catch (const std::exception& e) {
+      NODELET_FATAL("covariance_calibrator: %s", e.what());
+      throw;
+    }
+    truth_sub_ = nh.subscribe("ground_truth", 500, &CovarianceCalibratorNodelet::onTruth, this);
+    fusion_sub_ = nh.subscribe("ekf_correction/fusion", 100, &CovarianceCalibratorNodelet::onFusion, this);
+    finish_srv_ = getPrivateNodeHandle().advertiseService("finish", &CovarianceCalibratorNodelet::onFinish, this);
+  }
+
+  void onTruth(const nav_msgs::Odometry::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double t = m->header.stamp.toSec();
+    if (!truth_.empty() && t < truth_.back().t) {
+      NODELET_WARN("covariance_calibrator: time jumped back: starting over");
+      truth_.clear();
+      steps_.clear();
+    }
+    if (!truth_.empty() && t == truth_.back().t) return;
+    truth_.push_back({t, Pose2D{m->pose.pose.position.x, m->pose.pose.position.y, tf2::getYaw(m->pose.pose.orientation)}});
+  }
+
+  void onFusion(const IncrementFusion::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    steps_.push_back({m->previous_stamp.toSec(), m->header.stamp.toSec(),
+                      incrementFromIsometry(toIsometry(m->encoder_increment)),
+                      incrementFromIsometry(toIsometry(m->icp_increment)), static_cast<bool>(m->icp_converged)});
+  }
+
+  bool onFinish(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    try {
+      std::vector<CalibrationSample> samples;
+      for (const Step& s : steps_) {
+        if (truth_.empty() || s.t0 < truth_.front().t || s.t1 > truth_.back().t) continue;
+        CalibrationSample c;
+        c.encoder = s.encoder;
+        c.icp = s.icp;
+        c.icp_valid = s.icp_valid;
+        c.t0 = s.t0;
+        c.t1 = s.t1;
+        c.truth = truthIncrement(truth_, s.t0, s.t1);
+        samples.push_back(c);
+      }
+      const CovarianceCalibration cal = calibrateMotionCovariances(samples, options_);
+      std::ostringstream counts;
+      counts << "encoder translation " << cal.encoder_translation.samples << ", encoder rotation "
+             << cal.encoder_rotation.samples << ", icp translation " << cal.icp_translation.samples
+             << ", icp rotation " << cal.icp_rotation.samples;
+      saveMotionCovariancesYaml(output_file_, cal.covariances,
+                                {{"source", "covariance_calibrator: increment errors against motion capture"},
+                                 {"samples", counts.str()}});
+      res.success = true;
+      res.message = "wrote " + output_file_ + " (" + counts.str() + " samples)";
+      NODELET_INFO("covariance_calibrator: %s", res.message.c_str());
+    } catch (const std::exception& e) {
+      res.success = false;
+      res.message = e.what();
+      NODELET_ERROR("covariance_calibrator: %s", e.what());
+    }
+    return true;
+  }
+
+  std::string output_file_;
+  CovarianceCalibrationOptions options_;
+  std::mutex mutex_;
+  std::vector<StampedPose2D> truth_;
+  std::vector<Step> steps_;
+  ros::Subscriber truth_sub_, fusion_sub_;
+  ros::ServiceServer finish_srv_;
+};
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::CovarianceCalibratorNodelet, nodelet::Nodelet)

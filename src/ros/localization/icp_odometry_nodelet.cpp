@@ -1,0 +1,324 @@
+// ICP odometry (paper III-B): registers each odometry-Kinect cloud against the previous one
+// (or a keyframe), seeded by the encoder motion between the two stamps moved into the camera
+// frame by the extrinsic (eq. 2), and publishes the base-frame increment (eqs. 3-4) with the
+// registration's covariance and Hessian. Clouds wait in a tf2_ros::MessageFilter until odom
+// covers their stamp (never blocking a manager thread on tf: in one manager with the encoder
+// odometry, and in lockstep, a blocking wait deadlocks); its queue (cloud_queue_size, two) drops
+// stale clouds (newest wins) instead of falling behind real time.
+#include <nodelet/nodelet.h>
+#include <pcl_conversions/pcl_conversions.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <dynamic_reconfigure/server.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "wheelchair_nav/IcpIncrement.h"
+#include "wheelchair_nav/IcpOdometryConfig.h"
+#include "wheelchair_nav/localization/icp/icp_config_reader.hpp"
+#include "wheelchair_nav/localization/icp/base_frame_icp_odometry.hpp"
+#include "wheelchair_nav/sensors/frame_fingerprint.hpp"
+#include "wheelchair_nav/common/rolling_window.hpp"
+#include "wheelchair_nav/ros/sensors/cloud_validation.hpp"
+#include "wheelchair_nav/ros/sensors/filtered_cloud_subscriber.hpp"
+#include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
+#include "wheelchair_nav/ros/common/param_reader.hpp"
+#include "wheelchair_nav/ros/common/static_transform_keeper.hpp"
+#include "wheelchair_nav/ros/common/transform_conversions.hpp"
+
+namespace wheelchair_nav {
+
+struct IcpOdometryNodeConfig {
+  IcpConfig icp;
+  std::string base_frame = "base_link";
+  std::string odom_frame = "odom";  // empty: no odometry prior (hand-held camera)
+  bool intrinsics_from_camera_info = true;
+  double expected_rate = 30.0;  // Hz of the clouds, for /diagnostics (half to double is fine)
+  double cloud_timeout = 1.0;   // s without a cloud: ERROR in /diagnostics
+  double future_stamp_tolerance = 0.5;  // s: clouds stamped further ahead of the clock are refused
+  // Clouds waiting for the registration (and for tf): few, so that a slow registration skips to
+  // the newest cloud online; a replay that must not drop any (a test) raises it.
+  int cloud_queue_size = 2;
+};
+
+class IcpOdometryNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "icp_odometry", &readConfig);
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, *tf_buffer_);
+    increment_pub_ = nh.advertise<IcpIncrement>("icp_odometry/increment", 10);
+    // Before the subscriptions: their callbacks tick the rate checks and use the tuning.
+    // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<IcpOdometryConfig>>(reconfigure_mutex_, getPrivateNodeHandle());
+    reconfigure_->setCallback([this](IcpOdometryConfig& c, uint32_t) { onReconfigure(c); });
+    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
+    cloud_rate_ = &diagnostics_->addRate("cloud rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
+    registration_rate_ =
+        &diagnostics_->addRate("registration rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
+    diagnostics_->add("ICP odometry", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    if (config_.intrinsics_from_camera_info) {
+      info_sub_ = nh.subscribe("camera_info", 1, &IcpOdometryNodelet::onCameraInfo, this);
+    } else {
+      icp_ = std::make_unique<BaseFrameIcpOdometry>(config_.icp);
+    }
+    if (config_.odom_frame.empty()) {
+      // No odometry to wait for.
+      cloud_sub_ = nh.subscribe("points", static_cast<uint32_t>(config_.cloud_queue_size), &IcpOdometryNodelet::onCloud, this);
+    } else {
+      clouds_ = std::make_unique<FilteredCloudSubscriber>(
+          nh, "points", *tf_buffer_, config_.odom_frame, static_cast<uint32_t>(config_.cloud_queue_size),
+          config_.future_stamp_tolerance,
+          [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); },
+          [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
+            NODELET_ERROR_THROTTLE(2.0, "icp_odometry: cloud at %.3f in '%s' dropped: %s", msg->header.stamp.toSec(),
+                                   msg->header.frame_id.c_str(), why.c_str());
+          });
+    }
+    NODELET_INFO("icp_odometry: %s, target %s, prior from %s", toString(config_.icp.method),
+                 config_.icp.target == IcpTarget::kKeyframe ? "keyframe" : "previous frame",
+                 config_.odom_frame.empty() ? "the last increment (no odometry)" : config_.odom_frame.c_str());
+  }
+
+  static IcpOdometryNodeConfig readConfig(const ParamReader& p) {
+    IcpOdometryNodeConfig c;
+    c.icp = readIcpConfig(p);
+    c.base_frame = p.nonEmpty("base_frame", c.base_frame);
+    c.odom_frame = p.get("odom_frame", c.odom_frame);
+    if (!c.odom_frame.empty())
+      ParamReader::requireUniqueFrames({{"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
+    c.intrinsics_from_camera_info = p.get("intrinsics_from_camera_info", c.intrinsics_from_camera_info);
+    c.expected_rate = p.positive("expected_rate", c.expected_rate);
+    c.cloud_timeout = p.positive("cloud_timeout", c.cloud_timeout);
+    c.future_stamp_tolerance = p.nonNegative("future_stamp_tolerance", c.future_stamp_tolerance);
+    c.cloud_queue_size = p.get("cloud_queue_size", c.cloud_queue_size);
+    if (c.cloud_queue_size < 1 || c.cloud_queue_size > 10000)
+      p.fail("cloud_queue_size", "must be in [1, 10000], got " + std::to_string(c.cloud_queue_size));
+    return c;
+  }
+
+  void onReconfigure(const IcpOdometryConfig& c) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    IcpConfig next = config_.icp;
+    next.max_iterations = c.max_iterations;
+    next.max_correspondence_distance_m = c.max_correspondence_distance;
+    next.convergence_translation_m = c.convergence_translation;
+    next.convergence_rotation_rad = c.convergence_rotation;
+    next.min_inlier_ratio = c.min_inlier_ratio;
+    next.min_correspondences = c.min_correspondences;
+    next.keyframe_distance_m = c.keyframe_distance;
+    next.keyframe_angle_deg = c.keyframe_angle_deg;
+    const std::string why = next.validate();
+    if (!why.empty()) {
+      NODELET_ERROR("icp_odometry: reconfigure refused (%s); the previous thresholds stay", why.c_str());
+      return;
+    }
+    config_.icp = next;
+    if (icp_) icp_->retune(next);
+    NODELET_INFO("icp_odometry: %d iterations, correspondences within %.3f m, inlier ratio >= %.2f, keyframe %.2f m / %.1f deg",
+                 next.max_iterations, next.max_correspondence_distance_m, next.min_inlier_ratio, next.keyframe_distance_m,
+                 next.keyframe_angle_deg);
+  }
+
+  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (icp_) return;
+    if (info->K[0] <= 0.0 || info->K[4] <= 0.0 || info->width == 0 || info->height == 0) {
+      NODELET_ERROR_THROTTLE(5.0, "icp_odometry: camera_info has no valid intrinsics; waiting for a valid one");
+      return;
+    }
+    CameraIntrinsics& K = config_.icp.preprocess.intrinsics;
+    K.width = info->width;
+    K.height = info->height;
+    K.fx = info->K[0];
+    K.fy = info->K[4];
+    K.cx = info->K[2];
+    K.cy = info->K[5];
+    icp_ = std::make_unique<BaseFrameIcpOdometry>(config_.icp);
+    NODELET_INFO("icp_odometry: intrinsics from camera_info: %dx%d, f = %.1f, %.1f", K.width, K.height, K.fx, K.fy);
+  }
+
+  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    cloud_rate_->tick();
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++stats_.clouds;
+    // Stamps closer than half the expected period: a burst (a driver catching up, a second
+    // publisher on the topic); the registration cannot keep up and frames will be skipped.
+    const double gap = (msg->header.stamp - stats_.last_stamp).toSec();
+    if (!stats_.last_stamp.isZero() && gap > 0.0 && gap < 0.5 / config_.expected_rate)
+      NODELET_WARN_THROTTLE(5.0, "icp_odometry: clouds %.1f ms apart, faster than the expected %.0f Hz (a burst?)",
+                            1000.0 * gap, config_.expected_rate);
+    stats_.last_stamp = msg->header.stamp;
+    stats_.last_cloud = ros::Time::now();
+    if (!icp_) {
+      NODELET_WARN_THROTTLE(5.0, "icp_odometry: no camera_info yet; clouds are not registered");
+      return;
+    }
+    const ros::Time stamp = msg->header.stamp;
+    if (const std::string problem = cloudProblem(*msg); !problem.empty()) {
+      ++stats_.failed;
+      stats_.last_failure = "malformed cloud: " + problem;
+      NODELET_ERROR_THROTTLE(5.0, "icp_odometry: malformed cloud at %.3f ignored: %s", stamp.toSec(), problem.c_str());
+      return;
+    }
+    // The extrinsic: static, but it may appear after start-up.
+    Eigen::Isometry3d T_base_camera;
+    try {
+      T_base_camera = toIsometry(tf_buffer_->lookupTransform(config_.base_frame, msg->header.frame_id, ros::Time(0)).transform);
+    } catch (const tf2::TransformException& e) {
+      ++stats_.failed;
+      stats_.last_failure = "no camera extrinsic " + config_.base_frame + " -> " + msg->header.frame_id + " yet";
+      NODELET_WARN_THROTTLE(2.0, "icp_odometry: no extrinsic %s -> %s yet: %s", config_.base_frame.c_str(),
+                            msg->header.frame_id.c_str(), e.what());
+      return;
+    }
+    const std::optional<Eigen::Isometry3d> T_odom_base = odomPose(stamp);
+
+    // Processing time: conversion, preprocessing and registration (not the wait for tf).
+    const auto start = std::chrono::steady_clock::now();
+
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    cloudFromMsg(*msg, *cloud);
+    // A camera that keeps sending its last frame would register as "no motion" with full
+    // confidence, and the EKF would believe it (bench faults: 2.7 m off after 5 s frozen).
+    // Real depth frames always differ by their noise: an identical frame is refused.
+    const uint64_t fingerprint = frameFingerprint(msg->data);
+    // (Frames with no return at all are alike too: they go on to fail as empty, not as frozen.)
+    const bool frozen = have_fingerprint_ && fingerprint == last_fingerprint_ &&
+                        std::any_of(cloud->begin(), cloud->end(), [](const pcl::PointXYZ& p) { return std::isfinite(p.z); });
+    last_fingerprint_ = fingerprint;
+    have_fingerprint_ = true;
+    if (frozen) {
+      ++stats_.failed;
+      stats_.last_failure = "frame identical to the previous one (a frozen camera?)";
+      NODELET_ERROR_THROTTLE(2.0, "icp_odometry: cloud at %.3f is identical to the previous one (a frozen camera?): not "
+                             "registered, the encoders stand in", stamp.toSec());
+      return;
+    }
+    const BaseIncrement inc = icp_->process(stamp.toSec(), cloud, T_base_camera, T_odom_base);
+    const double elapsed_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const RegistrationResult& result = inc.registration;
+    stats_.processing_ms.add(elapsed_ms);
+    if (inc.has_increment && result.converged) {
+      ++stats_.registered;
+      registration_rate_->tick();
+      stats_.last_failure.clear();
+    } else if (!result.failure.empty()) {
+      ++stats_.failed;
+      stats_.last_failure = result.failure;
+    }
+    if (inc.restarted) ++stats_.restarts;
+    if (inc.restarted)
+      NODELET_WARN("icp_odometry: cloud stamp went back (a looping bag?): starting over at %.3f", stamp.toSec());
+
+    if (inc.has_increment) {
+      auto out = boost::make_shared<IcpIncrement>();
+      out->header.stamp = stamp;
+      out->header.frame_id = config_.base_frame;
+      out->previous_stamp = ros::Time(inc.previous_stamp);
+      out->increment = toTransformMsg(inc.increment);
+      out->prior = toTransformMsg(inc.prior);
+      toArray36(inc.covariance, out->covariance);
+      toArray36(inc.information, out->information);
+      out->fitness = result.fitness;
+      out->inlier_ratio = result.inlier_ratio;
+      out->iterations = result.iterations;
+      out->converged = result.converged;
+      out->source_points = static_cast<int>(result.source_points);
+      out->target_points = static_cast<int>(result.target_points);
+      out->processing_ms = elapsed_ms;
+      increment_pub_.publish(out);
+      if (!result.converged)
+        NODELET_WARN_THROTTLE(2.0, "icp_odometry: registration failed (%s); the encoders stand in", result.failure.c_str());
+    } else if (!result.failure.empty()) {
+      NODELET_WARN_THROTTLE(2.0, "icp_odometry: cloud unusable: %s", result.failure.c_str());
+    }
+    if (!inc.prior_from_odometry && !config_.odom_frame.empty() && icp_->hasPrevious())
+      NODELET_WARN_THROTTLE(5.0, "icp_odometry: no %s -> %s at the cloud stamps; prior = last increment",
+                            config_.odom_frame.c_str(), config_.base_frame.c_str());
+  }
+
+  std::optional<Eigen::Isometry3d> odomPose(const ros::Time& stamp) {
+    if (config_.odom_frame.empty()) return std::nullopt;
+    try {
+      // The message filter let the cloud through once odom covered its stamp: no waiting here.
+      return toIsometry(tf_buffer_->lookupTransform(config_.odom_frame, config_.base_frame, stamp).transform);
+    } catch (const tf2::TransformException&) {
+      return std::nullopt;
+    }
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double age = stats_.last_cloud.isZero() ? -1.0 : (ros::Time::now() - stats_.last_cloud).toSec();
+    using diagnostic_msgs::DiagnosticStatus;
+    if (!icp_) s.summary(DiagnosticStatus::ERROR, "no camera_info yet: clouds are not registered");
+    else if (stats_.last_cloud.isZero()) s.summary(DiagnosticStatus::ERROR, "no clouds yet");
+    else if (age > config_.cloud_timeout)
+      s.summaryf(DiagnosticStatus::ERROR, "no cloud for %.1f s: the EKF runs on encoders%s", age, recentDrop().c_str());
+    else if (!stats_.last_failure.empty()) s.summary(DiagnosticStatus::WARN, "last frame not registered: " + stats_.last_failure);
+    else if (stats_.restarts > reported_restarts_)
+      s.summary(DiagnosticStatus::WARN, "cloud stamps went back (a looping bag?): started over");
+    else s.summary(DiagnosticStatus::OK, "registering");
+    reported_restarts_ = stats_.restarts;
+    s.add("clouds", stats_.clouds);
+    s.add("registered", stats_.registered);
+    s.add("not registered", stats_.failed);
+    s.add("restarts (time went back)", stats_.restarts);
+    s.add("last cloud age [s]", age);
+    s.add("processing p50 [ms]", stats_.processing_ms.percentile(0.5));
+    s.add("processing p95 [ms]", stats_.processing_ms.percentile(0.95));
+    s.add("last failure", stats_.last_failure);
+    if (clouds_) {
+      s.add("clouds dropped before registration", clouds_->dropped());
+      s.add("last drop", clouds_->lastDrop());
+    }
+  }
+
+  /// "; clouds dropped: why" when the last drop came after the last registered cloud.
+  std::string recentDrop() const {
+    if (!clouds_) return "";
+    return clouds_->dropNoteSince(stats_.last_cloud);
+  }
+
+  IcpOdometryNodeConfig config_;
+  std::mutex mutex_;
+  uint64_t last_fingerprint_ = 0;
+  bool have_fingerprint_ = false;
+  struct Stats {
+    size_t clouds = 0, registered = 0, failed = 0, restarts = 0;
+    ros::Time last_cloud;  // arrival (sim) time
+    ros::Time last_stamp;  // the cloud's stamp
+    std::string last_failure;
+    RollingWindow processing_ms{300};  // about 10 s of frames
+  } stats_;
+  size_t reported_restarts_ = 0;  // stats_.restarts at the last diagnostics report
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<IcpOdometryConfig>> reconfigure_;
+  std::unique_ptr<NodeletDiagnostics> diagnostics_;
+  diagnostic_updater::FrequencyStatus* cloud_rate_ = nullptr;         // owned by diagnostics_
+  diagnostic_updater::FrequencyStatus* registration_rate_ = nullptr;  // owned by diagnostics_
+  std::unique_ptr<BaseFrameIcpOdometry> icp_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<StaticTransformKeeper> static_keeper_;
+  ros::Publisher increment_pub_;
+  ros::Subscriber cloud_sub_, info_sub_;
+  std::unique_ptr<FilteredCloudSubscriber> clouds_;
+};
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::IcpOdometryNodelet, nodelet::Nodelet)

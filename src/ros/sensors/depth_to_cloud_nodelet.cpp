@@ -1,0 +1,69 @@
+// A Kinect's depth image into an organised cloud (depthImageToCloudMsg), with the latest
+// camera_info: the simulator's images and a real driver's take the same path. It replaces
+// depth_image_proc's point_cloud_xyz, whose image_transport plugin loading crashed the manager
+// now and then when both cameras' converters started at once.
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include <mutex>
+
+#include "wheelchair_nav/ros/sensors/depth_cloud.hpp"
+#include "wheelchair_nav/ros/common/param_reader.hpp"
+
+namespace wheelchair_nav {
+
+class DepthToCloudNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    // Two: online, a late image is dropped rather than queued; a replay that must keep every
+    // image (a test) raises it.
+    const ParamReader p(getPrivateNodeHandle());
+    const int queue_size = p.get("queue_size", 2);
+    if (queue_size < 1 || queue_size > 10000) p.fail("queue_size", "must be in [1, 10000], got " + std::to_string(queue_size));
+    const uint32_t queue = static_cast<uint32_t>(queue_size);
+    cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("points", queue);
+    info_sub_ = nh.subscribe("camera_info", 2, &DepthToCloudNodelet::onInfo, this);
+    image_sub_ = nh.subscribe("image", queue, &DepthToCloudNodelet::onImage, this);
+  }
+
+  void onInfo(const sensor_msgs::CameraInfo::ConstPtr& info) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    info_ = info;
+  }
+
+  void onImage(const sensor_msgs::Image::ConstPtr& image) {
+    sensor_msgs::CameraInfo::ConstPtr info;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      info = info_;
+    }
+    if (!info) {
+      NODELET_WARN_THROTTLE(5.0, "depth_to_cloud: no camera_info yet on %s; depth images wait",
+                            info_sub_.getTopic().c_str());
+      return;
+    }
+    if (cloud_pub_.getNumSubscribers() == 0) return;
+    auto cloud = boost::make_shared<sensor_msgs::PointCloud2>();
+    const std::string problem = depthImageToCloudMsg(*image, *info, *cloud);
+    if (!problem.empty()) {
+      NODELET_ERROR_THROTTLE(5.0, "depth_to_cloud: depth image at %.3f not converted: %s", image->header.stamp.toSec(),
+                             problem.c_str());
+      return;
+    }
+    cloud_pub_.publish(cloud);
+  }
+
+  std::mutex mutex_;
+  sensor_msgs::CameraInfo::ConstPtr info_;
+  ros::Publisher cloud_pub_;
+  ros::Subscriber info_sub_, image_sub_;
+};
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::DepthToCloudNodelet, nodelet::Nodelet)

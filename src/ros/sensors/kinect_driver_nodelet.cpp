@@ -1,0 +1,321 @@
+// A Kinect v1 depth driver over Debian's libfreenect (Debian 12 has no ROS Kinect driver):
+// <camera>/depth/image_raw (REP-118: 16UC1 mm or 32FC1 m) and <camera>/depth/camera_info (the
+// factory Kinect v1 depth intrinsics, or a calibration file), the static <camera>_link ->
+// optical frame transform, /diagnostics (device lost, frame rate). libfreenect's event loop
+// runs on a thread of its own; when the device goes silent or errors (unplugged) it is closed
+// and reopened every reconnect_interval. Images are stamped on arrival: a driver is where
+// stamps begin. Under fakenect (FAKENECT_PATH) the same code replays a recording.
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/image_encodings.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "wheelchair_nav/sensors/camera_calibration_yaml.hpp"
+#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/sensors/kinect_depth.hpp"
+#include "wheelchair_nav/sensors/kinect_stream_watchdog.hpp"
+#include "wheelchair_nav/simulation/simulated_kinect.hpp"
+#include "wheelchair_nav/sensors/kinect/freenect_depth_stream.hpp"
+#include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
+#include "wheelchair_nav/ros/common/param_reader.hpp"
+
+namespace wheelchair_nav {
+
+struct KinectDriverConfig {
+  std::string camera = "odom_camera";
+  int device_index = 0;
+  KinectDepthFormat depth_format = KinectDepthFormat::kMillimetres;
+  DepthImageEncoding encoding = DepthImageEncoding::kMillimetres16UC1;
+  std::string frame_id;    ///< default <camera>_depth_optical_frame
+  std::string link_frame;  ///< default <camera>_link; with publish_optical_tf
+  bool publish_optical_tf = true;
+  CameraCalibration calibration;  ///< the factory intrinsics, or camera_info_url's file
+  std::string calibration_source = "factory Kinect v1 depth intrinsics";
+  KinectDisparityModel disparity;
+  KinectWatchdogConfig watchdog;
+};
+
+class KinectDriverNodelet : public nodelet::Nodelet {
+ public:
+  ~KinectDriverNodelet() override {
+    stop_ = true;
+    if (events_.joinable()) events_.join();
+  }
+
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "kinect_driver", &readConfig);
+    converter_ = std::make_unique<KinectDepthConverter>(config_.disparity);
+    watchdog_ = std::make_unique<KinectStreamWatchdog>(config_.watchdog);
+    image_pub_ = nh.advertise<sensor_msgs::Image>(config_.camera + "/depth/image_raw", 2);
+    info_pub_ = nh.advertise<sensor_msgs::CameraInfo>(config_.camera + "/depth/camera_info", 2);
+    info_template_ = cameraInfo(config_);
+    if (config_.publish_optical_tf) {
+      geometry_msgs::TransformStamped t = tf2::eigenToTransform(linkToOptical());
+      t.header.frame_id = config_.link_frame;
+      t.child_frame_id = config_.frame_id;
+      static_broadcaster_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
+      static_broadcaster_->sendTransform(t);
+    }
+    diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
+    diagnostics_->add("Kinect " + config_.camera, [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    NODELET_INFO("kinect_driver: device %d -> %s (%s, %s from %s depth), %s", config_.device_index,
+                 image_pub_.getTopic().c_str(), config_.frame_id.c_str(),
+                 config_.encoding == DepthImageEncoding::kMillimetres16UC1 ? "16UC1 mm" : "32FC1 m",
+                 config_.depth_format == KinectDepthFormat::kMillimetres ? "the device's mm" : "11-bit",
+                 config_.calibration_source.c_str());
+    events_ = std::thread([this] { runEvents(); });
+  }
+
+  static KinectDriverConfig readConfig(const ParamReader& p) {
+    KinectDriverConfig c;
+    c.camera = p.nonEmpty("camera", c.camera);
+    c.device_index = p.get("device_index", c.device_index);
+    if (c.device_index < 0) p.fail("device_index", "must be >= 0, got " + std::to_string(c.device_index));
+    try {
+      c.depth_format = parseKinectDepthFormat(p.get<std::string>("depth_format", "mm"));
+    } catch (const std::invalid_argument& e) {
+      p.fail("depth_format", e.what());
+    }
+    // Debian 12's fakenect (libfreenect 0.5.3) aborts the process when asked for any depth
+    // mode but 11-bit.
+    if (c.depth_format == KinectDepthFormat::kMillimetres && std::getenv("FAKENECT_PATH"))
+      p.fail("depth_format", "must be '11bit' under fakenect (FAKENECT_PATH is set): its replay has no 'mm' mode");
+    try {
+      c.encoding = parseDepthImageEncoding(p.get<std::string>("encoding", "16UC1"));
+    } catch (const std::invalid_argument& e) {
+      p.fail("encoding", e.what());
+    }
+    c.frame_id = p.nonEmpty("frame_id", c.camera + "_depth_optical_frame");
+    c.publish_optical_tf = p.get("publish_optical_tf", c.publish_optical_tf);
+    c.link_frame = p.nonEmpty("link_frame", c.camera + "_link");
+    if (c.publish_optical_tf) ParamReader::requireUniqueFrames({{"link_frame", c.link_frame}, {"frame_id", c.frame_id}});
+    const std::string chair_file = p.get<std::string>("chair_file", "");
+    if (!chair_file.empty()) {
+      ChairProfile chair;
+      try {
+        chair = loadChairProfile(chair_file);
+      } catch (const std::exception& e) {
+        p.fail("chair_file", e.what());
+      }
+      // The chair profile names the cameras whose mounts (<camera>_link) it publishes.
+      if (!chair.camera(c.camera))
+        p.fail("camera", "'" + c.camera + "' is not one of the cameras of the chair profile " + chair_file);
+    }
+    c.calibration.intrinsics = kinectV1DepthIntrinsics();
+    std::string url = p.get<std::string>("camera_info_url", "");
+    if (url.rfind("file://", 0) == 0) url = url.substr(7);
+    if (!url.empty()) {
+      try {
+        c.calibration = loadCameraCalibrationYaml(url);
+      } catch (const std::exception& e) {
+        p.fail("camera_info_url", e.what());
+      }
+      const CameraIntrinsics factory = kinectV1DepthIntrinsics();
+      if (c.calibration.intrinsics.width != factory.width || c.calibration.intrinsics.height != factory.height)
+        p.fail("camera_info_url", "is a " + std::to_string(c.calibration.intrinsics.width) + " x " +
+                                      std::to_string(c.calibration.intrinsics.height) +
+                                      " calibration; the depth stream is 640 x 480");
+      c.calibration_source = url;
+    }
+    c.disparity.inverse_depth_scale = p.get("inverse_depth_scale", c.disparity.inverse_depth_scale);
+    c.disparity.inverse_depth_offset = p.get("inverse_depth_offset", c.disparity.inverse_depth_offset);
+    failOnProblem(p, c.disparity.validate());
+    c.watchdog.expected_rate = p.positive("expected_rate", c.watchdog.expected_rate);
+    c.watchdog.frame_timeout = p.positive("frame_timeout", c.watchdog.frame_timeout);
+    c.watchdog.reconnect_interval = p.positive("reconnect_interval", c.watchdog.reconnect_interval);
+    failOnProblem(p, c.watchdog.validate());
+    return c;
+  }
+
+  /// A core validate() result, "key: why", as the fatal error naming that parameter.
+  static void failOnProblem(const ParamReader& p, const std::string& problem) {
+    if (problem.empty()) return;
+    const size_t colon = problem.find(": ");
+    p.fail(problem.substr(0, colon), colon == std::string::npos ? problem : problem.substr(colon + 2));
+  }
+
+  static sensor_msgs::CameraInfo cameraInfo(const KinectDriverConfig& c) {
+    const CameraCalibration& cal = c.calibration;
+    const CameraIntrinsics& K = cal.intrinsics;
+    sensor_msgs::CameraInfo info;
+    info.header.frame_id = c.frame_id;
+    info.width = K.width;
+    info.height = K.height;
+    info.distortion_model = cal.distortion_model;
+    info.D = cal.distortion.empty() ? std::vector<double>(5, 0.0) : cal.distortion;
+    info.K = {K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1};
+    std::copy(cal.rectification.begin(), cal.rectification.end(), info.R.begin());
+    if (cal.has_projection) std::copy(cal.projection.begin(), cal.projection.end(), info.P.begin());
+    else info.P = {K.fx, 0, K.cx, 0, 0, K.fy, K.cy, 0, 0, 0, 1, 0};
+    return info;
+  }
+
+  static double steadyNow() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+
+  /// libfreenect's event loop, opening and reopening the device as the watchdog says.
+  void runEvents() {
+    while (!stop_ && ros::ok()) {
+      const double now = steadyNow();
+      if (!stream_) {
+        bool due;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          due = watchdog_->reconnectDue(now);
+        }
+        if (due) open(now);
+        else std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        continue;
+      }
+      if (!stream_->processEvents(0.1)) {
+        lose(steadyNow(), "libfreenect reported a USB error (unplugged?)");
+        continue;
+      }
+      bool stalled;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stalled = watchdog_->stalled(steadyNow());
+      }
+      if (stalled) {
+        char why[96];
+        std::snprintf(why, sizeof(why), "no depth frame for %.1f s (unplugged, or the USB bus saturated?)",
+                      config_.watchdog.frame_timeout);
+        lose(steadyNow(), why);
+      }
+    }
+    stream_.reset();
+  }
+
+  void open(double now) {
+    try {
+      stream_ = std::make_unique<FreenectDepthStream>(
+          config_.device_index, config_.depth_format,
+          [this](const uint16_t* pixels, size_t count, uint32_t) { onFrame(pixels, count); });
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      watchdog_->closed(now, e.what());
+      NODELET_ERROR_THROTTLE(10.0, "kinect_driver: %s; retrying every %.1f s", e.what(),
+                             config_.watchdog.reconnect_interval);
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    watchdog_->opened(now);
+    NODELET_INFO("kinect_driver: Kinect %d open, depth streaming (%s)", config_.device_index, config_.camera.c_str());
+  }
+
+  void lose(double now, const std::string& why) {
+    stream_.reset();
+    std::lock_guard<std::mutex> lock(mutex_);
+    const bool was_streaming = watchdog_->state() == KinectStreamWatchdog::State::kStreaming;
+    watchdog_->closed(now, why);
+    if (was_streaming)
+      NODELET_ERROR("kinect_driver: Kinect %d lost: %s; reopening every %.1f s", config_.device_index, why.c_str(),
+                    config_.watchdog.reconnect_interval);
+    else
+      NODELET_ERROR_THROTTLE(10.0, "kinect_driver: Kinect %d opened but sends nothing: %s; retrying every %.1f s",
+                             config_.device_index, why.c_str(), config_.watchdog.reconnect_interval);
+  }
+
+  void onFrame(const uint16_t* pixels, size_t count) {
+    const ros::Time stamp = ros::Time::now();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      watchdog_->frame(steadyNow());
+    }
+    if (image_pub_.getNumSubscribers() == 0 && info_pub_.getNumSubscribers() == 0) return;
+    const CameraIntrinsics& K = config_.calibration.intrinsics;
+    if (count != static_cast<size_t>(K.width) * K.height) {
+      NODELET_ERROR_THROTTLE(5.0, "kinect_driver: a %zu-pixel frame is not %d x %d; dropped", count, K.width, K.height);
+      return;
+    }
+    auto image = boost::make_shared<sensor_msgs::Image>();
+    image->header.stamp = stamp;
+    image->header.frame_id = config_.frame_id;
+    image->width = K.width;
+    image->height = K.height;
+    image->is_bigendian = 0;
+    if (config_.encoding == DepthImageEncoding::kMillimetres16UC1) {
+      image->encoding = sensor_msgs::image_encodings::TYPE_16UC1;
+      image->step = K.width * sizeof(uint16_t);
+      converter_->toMillimetres(config_.depth_format, pixels, count, mm_);
+      image->data.resize(count * sizeof(uint16_t));
+      std::memcpy(image->data.data(), mm_.data(), image->data.size());
+    } else {
+      image->encoding = sensor_msgs::image_encodings::TYPE_32FC1;
+      image->step = K.width * sizeof(float);
+      converter_->toMetres(config_.depth_format, pixels, count, metres_);
+      image->data.resize(count * sizeof(float));
+      std::memcpy(image->data.data(), metres_.data(), image->data.size());
+    }
+    auto info = boost::make_shared<sensor_msgs::CameraInfo>(info_template_);
+    info->header = image->header;
+    info_pub_.publish(info);
+    image_pub_.publish(image);
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double now = steadyNow();
+    const KinectStreamWatchdog& w = *watchdog_;
+    using diagnostic_msgs::DiagnosticStatus;
+    const double rate = w.frameRate(now);
+    switch (w.state()) {
+      case KinectStreamWatchdog::State::kClosed:
+        s.summaryf(DiagnosticStatus::ERROR, "%s: %s", w.losses() > 0 ? "device lost" : "no device",
+                   w.lastProblem().empty() ? "not opened yet" : w.lastProblem().c_str());
+        break;
+      case KinectStreamWatchdog::State::kWaiting:
+        s.summaryf(DiagnosticStatus::WARN, "opened, no depth frame yet (%.1f s)", w.silence(now));
+        break;
+      case KinectStreamWatchdog::State::kStreaming:
+        if (w.rateOff(now))
+          s.summaryf(DiagnosticStatus::WARN, "depth at %.1f Hz, expected %.0f Hz", rate, config_.watchdog.expected_rate);
+        else s.summary(DiagnosticStatus::OK, "streaming");
+        break;
+    }
+    s.add("device index", config_.device_index);
+    s.add("frame rate [Hz]", rate);
+    s.add("frames", w.frames());
+    s.add("times lost", w.losses());
+    s.add("open attempts", w.openAttempts());
+    s.add("last frame age [s]", w.silence(now));
+    s.add("last problem", w.lastProblem());
+    s.add("intrinsics", config_.calibration_source);
+  }
+
+  KinectDriverConfig config_;
+  std::unique_ptr<KinectDepthConverter> converter_;
+  std::mutex mutex_;  // watchdog_: the event thread and the diagnostics timer
+  std::unique_ptr<KinectStreamWatchdog> watchdog_;
+  std::unique_ptr<FreenectDepthStream> stream_;  // the event thread's only
+  std::vector<uint16_t> mm_;    // the event thread's conversion buffers
+  std::vector<float> metres_;
+  sensor_msgs::CameraInfo info_template_;
+  ros::Publisher image_pub_, info_pub_;
+  std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
+  std::unique_ptr<NodeletDiagnostics> diagnostics_;
+  std::atomic<bool> stop_{false};
+  std::thread events_;  // last: joined in the destructor before the members it uses go
+};
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::KinectDriverNodelet, nodelet::Nodelet)

@@ -1,0 +1,53 @@
+// obstacleDistanceAhead: what in the obstacle Kinect's view stops the chair.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "wheelchair_nav/control/obstacle_stop.hpp"
+
+namespace wheelchair_nav {
+namespace {
+
+/// A 20 x 20 patch of points of a wall facing the chair at x, spanning |y| <= 0.3, z 0.2-1.0.
+std::vector<Eigen::Vector3f> wallAt(float x, float y_offset = 0.0f) {
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) pts.emplace_back(x, y_offset - 0.3f + 0.03f * i, 0.2f + 0.04f * j);
+  return pts;
+}
+
+TEST(ObstacleStop, MeasuresFromTheFootprintFront) {
+  ObstacleStopConfig c;
+  EXPECT_NEAR(obstacleDistanceAhead(wallAt(0.75f), c), 0.30, 1e-6);
+  EXPECT_EQ(obstacleDistanceAhead(wallAt(1.5f), c), std::numeric_limits<double>::infinity());  // beyond stop_distance
+}
+
+TEST(ObstacleStop, IgnoresTheFloorThingsBesideTheCorridorAndStrayReturns) {
+  ObstacleStopConfig c;
+  std::vector<Eigen::Vector3f> floor;
+  for (int i = 0; i < 400; ++i) floor.emplace_back(0.5f + 0.001f * i, 0.0f, 0.02f);
+  EXPECT_TRUE(std::isinf(obstacleDistanceAhead(floor, c)));
+  EXPECT_TRUE(std::isinf(obstacleDistanceAhead(wallAt(0.7f, 1.2f), c)));  // beside the chair's path
+  std::vector<Eigen::Vector3f> stray(5, Eigen::Vector3f(0.6f, 0.0f, 0.5f));
+  stray.emplace_back(std::nanf(""), 0.0f, 0.5f);
+  EXPECT_TRUE(std::isinf(obstacleDistanceAhead(stray, c)));  // fewer than min_points
+}
+
+TEST(ObstacleStop, ValidatesItsParameters) {
+  ObstacleStopConfig c;
+  EXPECT_EQ(c.validate(), "");
+  c.stop_distance = -1.0;
+  EXPECT_NE(c.validate().find("stop_distance"), std::string::npos);
+  c = ObstacleStopConfig{};
+  c.height_max = 0.0;
+  EXPECT_NE(c.validate().find("height_max"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
