@@ -69,6 +69,8 @@ std::string IncrementEkfConfig::validate() const {
 IncrementEkf::IncrementEkf(const IncrementEkfConfig& config) : config_(config) {
   const std::string problem = config_.validate();
   if (!problem.empty()) throw std::invalid_argument("IncrementEkfConfig: " + problem);
+  full_rank_ = config_.fused_directions == FusedDirections::kPlanar ? 3 : 6;
+  chi2_median_ = chiSquareQuantile(0.5, full_rank_);
 }
 
 void IncrementEkf::reset() {
@@ -142,8 +144,8 @@ double IncrementEkf::noiseScale(MotionType motion) const {
   std::vector<double> sorted(d2.begin(), d2.end());
   const size_t mid = sorted.size() / 2;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(mid), sorted.end());
-  // The median of chi-square(6) is 5.348: a consistent filter has scale 1.
-  const double scale = sorted[mid] / 5.348120627;
+  // Over the chi-square median of the full rank: a consistent filter has scale 1.
+  const double scale = sorted[mid] / chi2_median_;
   return std::clamp(scale, 1.0 / config_.adaptive_max_scale, config_.adaptive_max_scale);
 }
 
@@ -176,21 +178,10 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
   const std::string v_problem = measurementCovariance(icp, predicted_motion_, &V);
   if (!v_problem.empty()) return rejected(v_problem);
 
-  // Degenerate geometry (a corridor, a wall): only the eigen-directions of the registration's
-  // information matrix that it constrains are measured, h(S) = U_c^T S; the prediction stands in
-  // the others (changed only through its correlation with the measured ones).
-  Eigen::MatrixXd U = Eigen::MatrixXd::Identity(6, 6);
-  if (icp.has_information) {
-    if (!icp.information.allFinite()) return rejected("non-finite information matrix");
-    const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(0.5 * (icp.information + icp.information.transpose()));
-    const double largest = eig.eigenvalues().maxCoeff();
-    if (!(largest > 0)) return rejected("degenerate: information matrix has no positive eigenvalue");
-    std::vector<int> constrained;
-    for (int k = 0; k < 6; ++k)
-      if (eig.eigenvalues()[k] > config_.degeneracy_threshold * largest) constrained.push_back(k);
-    U.resize(6, static_cast<Eigen::Index>(constrained.size()));
-    for (size_t c = 0; c < constrained.size(); ++c) U.col(static_cast<Eigen::Index>(c)) = eig.eigenvectors().col(constrained[c]);
-  }
+  Eigen::MatrixXd U;
+  const std::string subspace_problem =
+      measuredSubspace(icp.has_information, icp.information, config_.fused_directions, config_.degeneracy_threshold, &U);
+  if (!subspace_problem.empty()) return rejected(subspace_problem);
   const int m = static_cast<int>(U.cols());
   r.constrained_directions = m;
   r.constrained_fraction = (U * U.transpose()).diagonal();
@@ -214,7 +205,7 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
   // Covariance matching: the level of W and V from the recent innovations (this one included
   // only after it is used, so that it is judged against the past).
   const double scale = noiseScale(predicted_motion_);
-  if (config_.adaptive_noise && m == 6) {
+  if (config_.adaptive_noise && m == full_rank_) {
     std::deque<double>& d2 = recent_d2_[predicted_motion_ == MotionType::kRotation ? 1 : 0];
     d2.push_back(raw_d2);
     if (d2.size() > static_cast<size_t>(config_.adaptive_window)) d2.pop_front();

@@ -34,6 +34,9 @@ IncrementEkfConfig readIncrementEkfConfig(const Params& p, std::string* calibrat
   e.mahalanobis_gate = p.get("mahalanobis_gate", e.mahalanobis_gate);
   e.gate_probability = p.get("gate_probability", e.gate_probability);
   e.degeneracy_threshold = p.get("degeneracy_threshold", e.degeneracy_threshold);
+  const std::string fused = p.template get<std::string>("fused_directions", fusedDirectionsName(e.fused_directions));
+  if (!parseFusedDirections(fused, &e.fused_directions))
+    p.fail("fused_directions", "must be all or planar, got '" + fused + "'");
   e.covariance_interval_s = p.get("covariance_interval", e.covariance_interval_s);
   e.encoder_suspect_after = p.get("encoder_suspect_after", e.encoder_suspect_after);
   e.adaptive_noise = p.get("adaptive_noise", e.adaptive_noise);

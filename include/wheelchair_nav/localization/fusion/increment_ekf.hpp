@@ -10,6 +10,7 @@
 
 #include "wheelchair_nav/common/chi_square.hpp"
 #include "wheelchair_nav/common/increment.hpp"
+#include "wheelchair_nav/localization/fusion/measured_subspace.hpp"
 #include "wheelchair_nav/localization/fusion/motion_covariances.hpp"
 
 namespace wheelchair_nav {
@@ -42,6 +43,7 @@ struct IncrementEkfConfig {
   /// directions (translations [m] and rotations [rad] mix in one matrix, so this is a tuning
   /// value, not a physical one); 0 fuses every direction with a positive eigenvalue.
   double degeneracy_threshold = 1e-2;
+  FusedDirections fused_directions = FusedDirections::kAll;
   /// The interval [s] the encoder covariances W are for (one 30 Hz frame): an increment over
   /// a longer interval (frames dropped) gets W times its length in intervals, so that a gap
   /// does not make the encoders look more certain than they are.
@@ -54,8 +56,9 @@ struct IncrementEkfConfig {
   int encoder_suspect_after = 4;
   /// Covariance matching (Mehra): the calibrated W and V set the shape of the innovation
   /// covariance S, the innovations its level. Per motion type, the median squared Mahalanobis
-  /// distance of the last adaptive_window full-rank registrations that passed the quality gates
-  /// (whatever the Mahalanobis gate said), over the chi-square(6) median, scales W and V alike:
+  /// distance of the last adaptive_window full-rank registrations (all fused axes measured) that
+  /// passed the quality gates (whatever the Mahalanobis gate said), over the chi-square median
+  /// for that many dof, scales W and V alike:
   /// the gain is unchanged, the gate and the reported covariances become consistent.
   bool adaptive_noise = false;
   int adaptive_window = 300;
@@ -148,6 +151,8 @@ class IncrementEkf {
   /// Raw squared Mahalanobis distances of recent full-rank registrations, per motion type.
   std::deque<double> recent_d2_[2];
   double noiseScale(MotionType motion) const;
+  int full_rank_ = 6;               ///< fused axes: 6, or 3 when planar
+  double chi2_median_ = 5.348120627;  ///< chi-square median for full_rank_ dof
 };
 
 }  // namespace wheelchair_nav
