@@ -8,6 +8,7 @@ max_fitness: 2.5e-3          # m^2 (5 cm rms)
 mahalanobis_gate: true
 gate_probability: 0.999
 degeneracy_threshold: 1.0e-2
+fused_directions: all         # all | planar (x, y, yaw only; z, roll, pitch the registration's nuisance axes)
 encoder_suspect_after: 4     # registrations in a row beyond the gate: the encoders are suspect, ICP corrects them (0: never)
 adaptive_noise: true         # covariance matching: the recent innovations set the level of W and V (per motion type)
 adaptive_window: 300         # registrations (about 10 s) the level is the median over
