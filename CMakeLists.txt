@@ -28,6 +28,10 @@ find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 find_package(octomap REQUIRED)  # OCTOMAP_INCLUDE_DIRS, OCTOMAP_LIBRARIES
 find_package(ompl REQUIRED)     # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES (Debian's omplConfig.cmake)
 
+# The Python library the scripts and the Python tests share (setup.py: src/wheelchair_nav), first:
+# the generated wheelchair_nav.msg, .srv and .cfg modules then join it (catkin's order).
+catkin_python_setup()
+
 add_message_files(FILES WheelEncoders.msg TrajectoryEvaluation.msg ControllerState.msg IcpIncrement.msg IncrementFusion.msg)
 add_service_files(FILES SaveMap.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)

@@ -13,6 +13,8 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <!-- setup.py: the Python library src/wheelchair_nav (catkin_python_setup). -->
+  <buildtool_depend>python3-setuptools</buildtool_depend>
 
   <!-- The ROS packages here are CMakeLists.txt's ROS_COMPONENTS, which catkin_package() exports
        as CATKIN_DEPENDS: each must stay a run dependency here (catkin refuses one that is not).
@@ -57,7 +59,7 @@
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
   <!-- Launch files: rviz.launch (robot_state_publisher, rviz); the benchmark scripts start
-       experiments with `roslaunch` (scripts/wheelchair_bench.py, scripts/bench_soak.py). -->
+       experiments with `roslaunch` (src/wheelchair_nav/launch.py). -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>roslaunch</exec_depend>

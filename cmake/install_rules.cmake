@@ -5,8 +5,9 @@
 # source tree. test/install_space_check.py installs to a temporary prefix and runs the stack from it.
 #
 # Handled by catkin itself, nothing to add here: package.xml (catkin_package), the generated
-# message headers and Python modules (add_message_files / generate_messages), and the
-# dynamic_reconfigure headers and Python modules (generate_dynamic_reconfigure_options).
+# message headers and Python modules (add_message_files / generate_messages), the
+# dynamic_reconfigure headers and Python modules (generate_dynamic_reconfigure_options), and the
+# Python library src/wheelchair_nav (catkin_python_setup, setup.py).
 
 # Libraries: the core, the nodelet library and the Kinect driver's (nodelet_plugins.xml names
 # lib/libwheelchair_nav_nodelets and lib/libwheelchair_nav_kinect, relative to the package's prefix,
@@ -43,10 +44,11 @@ install(DIRECTORY launch config worlds urdf rviz cfg
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # Python scripts with a shebang, to lib/wheelchair_nav/ (rosrun wheelchair_nav <script>.py).
-# The bench and demo scripts import wheelchair_bench and demo_paper (modules, no shebang),
-# bench_square and bench_avoid from their own directory, so the modules go beside them; they
-# read the package's data through rospkg (wheelchair_bench.ROOT) and run its executables where
-# roslib finds them.
+# They import the package's Python library, src/wheelchair_nav (installed by catkin_python_setup
+# with the generated wheelchair_nav.msg to lib/python3/dist-packages/wheelchair_nav), and
+# demo_paper (a module, no shebang), bench_square and bench_avoid from their own directory, so
+# demo_paper goes beside them; they read the package's data through rospkg
+# (wheelchair_nav.launch.package_root) and run its executables where roslib finds them.
 catkin_install_python(PROGRAMS
   scripts/bench_avoid.py
   scripts/bench_faults.py
@@ -60,7 +62,7 @@ catkin_install_python(PROGRAMS
   scripts/plot_trajectories.py
   scripts/test_summary.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(FILES scripts/wheelchair_bench.py scripts/demo_paper.py
+install(FILES scripts/demo_paper.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # launch/rviz.launch runs "/usr/bin/python3 $(find wheelchair_nav)/scripts/chair_urdf.py": in an

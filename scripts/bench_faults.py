@@ -14,18 +14,21 @@ must have such a diagnostics status and such a log line.
 Writes results/faults.json: {"rows": [{"fault", "crashed", "nan_published",
 "fused_final_pos_err_m", "encoder_final_pos_err_m", ...}]} and prints the README's table.
 """
-import argparse
-import json
+import contextlib
 import os
 import pathlib
 import re
 import signal
-import subprocess
 import sys
+
+from wheelchair_nav.figures import fmt
+from wheelchair_nav.json_file import write_json
+from wheelchair_nav.launch import processes_died
+from wheelchair_nav.options import json_output, results_parser
+from wheelchair_nav.processes import process_group
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import bench_square  # noqa: E402
-import wheelchair_bench as wb  # noqa: E402
 
 START, LENGTH = 8.0, 5.0
 # name -> (launch args, what the fault is); faults: the simulator's schedule (FaultSchedule).
@@ -105,9 +108,9 @@ def reports(bag_path, window):
 
 
 def busy_core():
-    """A process spinning on core 0 (the 'other process' of the load fault)."""
-    return subprocess.Popen([sys.executable, "-c", "while True: pass"], start_new_session=True,
-                            preexec_fn=lambda: os.sched_setaffinity(0, {0}))
+    """A process spinning on core 0 (the 'other process' of the load fault) for the with block."""
+    return process_group([sys.executable, "-c", "while True: pass"], first_signal=signal.SIGKILL,
+                         preexec_fn=lambda: os.sched_setaffinity(0, {0}))
 
 
 def pattern(text):
@@ -127,15 +130,10 @@ def run_row(results, name, seed):
     tag = f"faults_{name}_seed{seed}"
     bag = (pathlib.Path(results) / tag).resolve() / "diagnostics.bag"  # run_square empties run_dir before it starts
     launch_args = dict(launch_args, diagnostics_bag=bag)
-    load = busy_core() if name == "cpu_load" else None
-    try:
+    with busy_core() if name == "cpu_load" else contextlib.nullcontext():
         figures, run_dir = bench_square.run_square(results, 1, seed, "ccw", mode="online", scheme="encoder",
                                                    tag=tag, plots=False, launch_args=launch_args)
-    finally:
-        if load:
-            os.killpg(load.pid, signal.SIGKILL)
-    log = (run_dir / "roslaunch.log").read_text(errors="replace")
-    died = [line for line in log.splitlines() if "process has died" in line]
+    died = processes_died(run_dir / "roslaunch.log")
     row = {"fault": name, "crashed": bool(died) or figures is None, "nan_published": None,
            "fused_final_pos_err_m": None, "encoder_final_pos_err_m": None}
     if figures:
@@ -176,8 +174,7 @@ def first(items, width=90):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--results", default="results")
+    parser = results_parser(__doc__)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--faults", default=",".join(ROWS), help="comma-separated subset of: " + ", ".join(ROWS))
     parser.add_argument("--json", help="default: results/faults.json")
@@ -196,21 +193,21 @@ def main():
             baseline = row
         fault_specific(row, baseline)
         rows.append(row)
-        print(f"{name}: {verdict(row)}; fused {wb.fmt(row['fused_final_pos_err_m'], 3)} m, "
-              f"encoder {wb.fmt(row['encoder_final_pos_err_m'], 3)} m", flush=True)
+        print(f"{name}: {verdict(row)}; fused {fmt(row['fused_final_pos_err_m'], 3)} m, "
+              f"encoder {fmt(row['encoder_final_pos_err_m'], 3)} m", flush=True)
         for text in row["diagnostics_fault_specific"][:3]:
             print(f"    diagnostics {text}")
         for text in row["log_fault_specific"][:3]:
             print(f"    log {text}")
-    out = pathlib.Path(a.json) if a.json else pathlib.Path(a.results) / "faults.json"
+    out = json_output(a, "faults.json")
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"seed": a.seed, "rows": rows}, indent=2) + "\n")
+    write_json(out, {"seed": a.seed, "rows": rows})
     print("\n| fault | injected | crashed | NaN published | ICP-updated final error | encoder-only final error | verdict |")
     print("|---|---|---|---|---|---|---|")
     for row in rows:
         print(f"| {row['fault']} | {ROWS[row['fault']][1]} | {'yes' if row['crashed'] else 'no'} | "
-              f"{'yes' if row['nan_published'] else 'no'} | {wb.fmt(row['fused_final_pos_err_m'], 3)} m | "
-              f"{wb.fmt(row['encoder_final_pos_err_m'], 3)} m | {verdict(row)} |")
+              f"{'yes' if row['nan_published'] else 'no'} | {fmt(row['fused_final_pos_err_m'], 3)} m | "
+              f"{fmt(row['encoder_final_pos_err_m'], 3)} m | {verdict(row)} |")
     print("\n| fault | first non-OK diagnostics status the baseline does not have | first such warning logged |")
     print("|---|---|---|")
     for row in rows:

@@ -11,18 +11,20 @@ per cell and overall against issue 12's targets, and writes the JSON (default
 results/matrix.json) after every run, so that an interrupted matrix keeps what it has.
 """
 import argparse
-import json
 import math
 import pathlib
 import re
-import statistics
 import sys
 
+from wheelchair_nav.figures import fmt, median
+from wheelchair_nav.json_file import write_json
+from wheelchair_nav.launch import package_root
+from wheelchair_nav.options import json_output, results_parser, seeds_arg
+
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import wheelchair_bench as wb  # noqa: E402
 from bench_square import run_square  # noqa: E402
 
-ROOT = wb.ROOT
+ROOT = package_root()
 WORLDS = {"mocap_lab": 2.0, "sparse_room": 2.0, "corridor_loop": 4.0, "cluttered_room": 2.0}  # loop side, m
 CHAIRS = {"paper": "platform_paper.yaml", "opposite_bias": "platform_opposite_bias.yaml",
           "low_camera": "platform_low_camera.yaml"}  # true platform; the profile is config/chairs/<name>.yaml
@@ -43,12 +45,6 @@ def dig(d, path):
     for k in path:
         d = d.get(k) if isinstance(d, dict) else None
     return d if isinstance(d, (int, float)) and math.isfinite(d) else None
-
-
-def median(values):
-    """The median of the values there are (as demo.py's and bench avoid's); None for none."""
-    values = [v for v in values if v is not None]
-    return statistics.median(values) if values else None
 
 
 def worst(values, how):
@@ -76,16 +72,8 @@ def cell_problems(cell):
         if cell[k] is None:
             why.append(f"no {k}")
         elif not ok(cell[k]):
-            why.append(f"{k} {wb.fmt(cell[k])} {miss}")
+            why.append(f"{k} {fmt(cell[k])} {miss}")
     return why
-
-
-def seeds_arg(text):
-    seeds = []
-    for part in text.split(","):
-        a, _, b = part.partition("-")
-        seeds += list(range(int(a), int(b or a) + 1))
-    return seeds
 
 
 def names_arg(known):
@@ -107,12 +95,11 @@ def print_table(cells, rows):
     heads = ["pos %", "heading %", "improv. pos", "improv. head", "frames", "NIS/dof"]
     print(f"{'world':<15} {'chair':<14} {'seeds':>5} " + " ".join(f"{h:>12}" for h in heads))
     for c in cells + rows:
-        print(f"{c['world']:<15} {c['chair']:<14} {c['seeds']:>5} " + " ".join(f"{wb.fmt(c[k], 3):>12}" for k in KEYS))
+        print(f"{c['world']:<15} {c['chair']:<14} {c['seeds']:>5} " + " ".join(f"{fmt(c[k], 3):>12}" for k in KEYS))
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--results", default="results")
+    parser = results_parser(__doc__)
     parser.add_argument("--scheme", choices=["fused", "encoder"], default="fused",
                         help="the pose the controller closes on (default fused: the chair drives the loop)")
     parser.add_argument("--seeds", type=seeds_arg, default=seeds_arg("1-2"), help="e.g. 1-3 or 1,4 (default 1-2)")
@@ -121,7 +108,7 @@ def main():
     parser.add_argument("--chairs", type=names_arg(CHAIRS), default=list(CHAIRS))
     parser.add_argument("--json", help="default: <results>/matrix.json")
     a = parser.parse_args()
-    json_path = pathlib.Path(a.json or pathlib.Path(a.results) / "matrix.json")
+    json_path = json_output(a, "matrix.json")
     json_path.parent.mkdir(parents=True, exist_ok=True)
     chair_arg = launch_has_arg("chair")
     if not chair_arg:
@@ -137,7 +124,7 @@ def main():
         done = [c for c in cells if c["runs"]]
         rows = {"worst": {k: worst([c[k] for c in done], how) for k, (_, how) in KEYS.items()},
                 "median": {k: median([c[k] for c in done]) for k in KEYS}}
-        json_path.write_text(json.dumps({"cells": cells, **rows}, indent=2) + "\n")
+        write_json(json_path, {"cells": cells, **rows})
         return rows
 
     for cell in cells:
@@ -165,7 +152,7 @@ def main():
         failed += bool(why)
         print(f"{'FAIL' if why else 'PASS'} {cell['world']} x {cell['chair']}" + (": " + "; ".join(why) if why else ""))
     med = rows["median"]
-    median_why = [f"median {k} {wb.fmt(med[k])} > {limit}" for k, limit in MEDIAN_MAX.items()
+    median_why = [f"median {k} {fmt(med[k])} > {limit}" for k, limit in MEDIAN_MAX.items()
                   if med[k] is None or med[k] > limit]
     ok = not failed and not median_why
     print(f"{'PASS' if ok else 'FAIL'} overall: {len(cells) - failed}/{len(cells)} cells pass"

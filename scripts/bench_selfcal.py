@@ -12,19 +12,20 @@ Prints the learned geometry against the true platform file's and the two encoder
 PASS/FAIL against issue 12's targets, and writes the JSON (default results/selfcal.json).
 Exit status 1 when a target is missed or nothing was saved (not converged).
 """
-import argparse
-import json
 import pathlib
 import shutil
 import sys
 
 import yaml
+from wheelchair_nav.figures import fmt
+from wheelchair_nav.json_file import write_json
+from wheelchair_nav.launch import package_root
+from wheelchair_nav.options import json_output, results_parser
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import wheelchair_bench as wb  # noqa: E402
 from bench_square import run_square  # noqa: E402
 
-ROOT = wb.ROOT
+ROOT = package_root()
 # Issue 12's targets.
 MAX_WHEELBASE_ERR = 0.01       # relative to the truth
 MAX_RADIUS_RATIO_ERR = 5e-4
@@ -65,8 +66,7 @@ def rel_err(value, truth):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--results", default="results")
+    parser = results_parser(__doc__)
     parser.add_argument("--platform", required=True, help="the simulated truth: platform YAML file "
                         "(e.g. config/platform_opposite_bias.yaml)")
     parser.add_argument("--chair", default=str(ROOT / "config" / "chairs" / "paper.yaml"),
@@ -77,7 +77,7 @@ def main():
     parser.add_argument("--json", help="default: <results>/selfcal.json")
     a = parser.parse_args()
     platform, chair = pathlib.Path(a.platform).resolve(), pathlib.Path(a.chair).resolve()
-    json_path = pathlib.Path(a.json or pathlib.Path(a.results) / "selfcal.json")
+    json_path = json_output(a, "selfcal.json")
     json_path.parent.mkdir(parents=True, exist_ok=True)
     name = f"selfcal/{platform.stem}_{chair.stem}_seed{a.seed}_loops{a.loops}"
     base = pathlib.Path(a.results) / name
@@ -90,7 +90,7 @@ def main():
               "loops": a.loops, "truth": truth_of(platform)}
 
     def write():
-        json_path.write_text(json.dumps(result, indent=2) + "\n")
+        write_json(json_path, result)
 
     print(f"selfcal: learning: {a.loops} online CCW loop(s), ICP + EKF, seed {a.seed}, chair {chair.name} ...",
           flush=True)
@@ -128,14 +128,14 @@ def main():
     t, l, f = result["truth"], result["learned"], (learning or {}).get("fused", {})
     print(f"{'':<16} {'learned':>10} {'sigma':>9} {'truth':>10} {'error %':>9}")
     for key in ("wheelbase_scale", "radius_ratio", "distance_scale"):
-        print(f"{key:<16} {l[key]:>10.5f} {wb.fmt(l[key + '_sigma'], 5):>9} {t[key]:>10.5f} "
+        print(f"{key:<16} {l[key]:>10.5f} {fmt(l[key + '_sigma'], 5):>9} {t[key]:>10.5f} "
               f"{100 * rel_err(l[key], t[key]):>9.3f}"
               + ("  (not fitted: the assumed scale)" if key == "distance_scale" and not l["distance_scale_fitted"] else ""))
     print(f"{'1 loop, encoder-only':<24} {'pos % of distance':>18} {'heading % of rotation':>22}")
     for label in ("nominal", "recalibrated"):
         r = result[label]
-        print(f"{label:<24} {wb.fmt(r['pos_err_pct']):>18} {wb.fmt(r['heading_err_pct']):>22}")
-    print(f"{'learning run, fused':<24} {wb.fmt(f.get('pos_err_pct')):>18} {wb.fmt(f.get('heading_err_pct')):>22}")
+        print(f"{label:<24} {fmt(r['pos_err_pct']):>18} {fmt(r['heading_err_pct']):>22}")
+    print(f"{'learning run, fused':<24} {fmt(f.get('pos_err_pct')):>18} {fmt(f.get('heading_err_pct')):>22}")
 
     rec = result["recalibrated"]
     checks = [("learned wheelbase scale within 1 % of the truth",

@@ -13,20 +13,18 @@ swings by megabytes from one sample to the next (malloc keeps freed blocks), and
 against another would measure that swing, not a leak. Every sample is in the JSON.
 --standalone runs every nodelet in a process of its own, to tell which one grows.
 """
-import argparse
-import json
 import os
 import pathlib
-import signal
-import subprocess
 import sys
 import threading
 import time
 
 import rospy
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from wheelchair_bench import percentile  # noqa: E402
+from wheelchair_nav.figures import percentile
+from wheelchair_nav.json_file import write_json
+from wheelchair_nav.launch import processes_died, roslaunch_command
+from wheelchair_nav.options import json_output, results_parser
+from wheelchair_nav.processes import process_group
 
 GROWTH_LIMIT_MB = 5.0
 
@@ -58,8 +56,7 @@ def rss_mb(pid):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--results", default="results")
+    parser = results_parser(__doc__)
     parser.add_argument("--minutes", type=float, default=30.0, help="sim minutes of driving")
     parser.add_argument("--warmup", type=float, default=5.0, help="sim minutes before memory is compared")
     parser.add_argument("--rate", type=float, default=1.0, help="real-time factor (the ICP keeps up at 1)")
@@ -67,20 +64,16 @@ def main():
     parser.add_argument("--standalone", action="store_true", help="every nodelet in a process of its own")
     parser.add_argument("--json", help="default: results/soak.json")
     a = parser.parse_args()
-    out = pathlib.Path(a.json) if a.json else pathlib.Path(a.results) / "soak.json"
+    out = json_output(a, "soak.json")
     out.parent.mkdir(parents=True, exist_ok=True)
     run_dir = pathlib.Path(a.results) / "soak"
     run_dir.mkdir(parents=True, exist_ok=True)
-    port = os.environ.get("ROS_PORT", "11311")
     loops = int(a.minutes * 60 / 45) + 2  # more than enough: the bench stops by time
-    log = open(run_dir / "roslaunch.log", "w")
-    launch = subprocess.Popen(["roslaunch", "-p", port, "wheelchair_nav", "bench_soak.launch", f"loops:={loops}",
-                               f"seed:={a.seed}", f"rate:={a.rate}",
-                               f"use_nodelets:={'false' if a.standalone else 'true'}"], stdout=log, stderr=subprocess.STDOUT,
-                              start_new_session=True)
+    launch_args = {"loops": loops, "seed": a.seed, "rate": a.rate, "use_nodelets": "false" if a.standalone else "true"}
     lock = threading.Lock()
     arrivals = []  # (sim time of arrival, latency s, converged)
-    try:
+    with open(run_dir / "roslaunch.log", "w") as log, \
+            process_group(roslaunch_command("bench_soak.launch", launch_args), log, timeout_s=30.0) as launch:
         time.sleep(5.0)
         rospy.init_node("soak_monitor", anonymous=True, disable_signals=True)
         from wheelchair_nav.msg import IcpIncrement  # noqa: E402 (needs the devel space)
@@ -102,15 +95,8 @@ def main():
             t_min = (rospy.get_time() - start) / 60.0
             samples.append((t_min, {name: rss_mb(pid) for name, pid in launched_processes().items()}))
             time.sleep(10.0 / max(a.rate, 0.1))
-    finally:
-        os.killpg(launch.pid, signal.SIGINT)
-        try:
-            launch.wait(timeout=30)
-        except subprocess.TimeoutExpired:
-            os.killpg(launch.pid, signal.SIGKILL)
-        log.close()
 
-    died = [line for line in (run_dir / "roslaunch.log").read_text(errors="replace").splitlines() if "process has died" in line]
+    died = processes_died(run_dir / "roslaunch.log")
     warm = [s for s in samples if s[0] >= a.warmup]
     growth = {}
     if warm:
@@ -153,7 +139,7 @@ def main():
         "icp_registered_per_s_min": min(rates, default=None),
         "icp_registered_per_s_max": max(rates, default=None),
     }
-    out.write_text(json.dumps(summary, indent=2) + "\n")
+    write_json(out, summary)
     print(f"soak: {summary['sim_minutes']} sim minutes at rate {a.rate}; processes died: {len(died)}")
     for name, g in growth.items():
         print(f"  {name}: {g['after_warmup_mb']} MB after warm-up, {g['end_mb']} MB at the end ({g['growth_mb']:+.2f} MB; "

@@ -5,13 +5,26 @@ Runs launch/bench_square.launch (simulator, encoder odometry, encoder-only contr
 evaluator, square driver), writes its figures as one JSON object (default
 results/square.json) plus TUM trajectories, error CSVs and Fig. 6/7-style plots beside it.
 """
-import argparse
 import pathlib
 import shutil
+import subprocess
 import sys
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import wheelchair_bench as wb  # noqa: E402
+from wheelchair_nav.figures import fmt
+from wheelchair_nav.json_file import read_json, write_json
+from wheelchair_nav.launch import path_args, run_launch
+from wheelchair_nav.options import results_parser
+
+PLOT = pathlib.Path(__file__).resolve().parent / "plot_trajectories.py"  # scripts/, or lib/wheelchair_nav/
+
+
+def plot(prefix_path, estimates, title):
+    """Fig. 6/7-style PNGs from the evaluator's TUM and CSV files."""
+    truth = f"{prefix_path}_truth.tum"
+    cmd = [sys.executable, str(PLOT), "--truth", truth, "--out-prefix", str(prefix_path), "--title", title]
+    for name in estimates:
+        cmd += ["--estimate", f"{name}={prefix_path}_{name}.tum", "--errors", f"{name}={prefix_path}_{name}_errors.csv"]
+    return subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
 
 
 def run_square(results, loops, seed, direction, world=None, platform=None, rate=None, json_path=None, tag=None,
@@ -39,27 +52,17 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
             "mode": mode, "output_dir": run_dir, "prefix": "square", "json": json_path.resolve()}
     if rate is not None:
         args["rate"] = rate
-    if calibration:
-        args["calibration"] = pathlib.Path(calibration).resolve()
-    if calibrate_to:
-        args["calibrate_to"] = pathlib.Path(calibrate_to).resolve()
-    if record:
-        args["record"] = pathlib.Path(record).resolve()
-    if world:
-        args["world"] = pathlib.Path(world).resolve()
-    if platform:
-        args["platform_file"] = pathlib.Path(platform).resolve()
-    if chair:
-        args["chair"] = pathlib.Path(chair).resolve()
+    args.update(path_args(calibration=calibration, calibrate_to=calibrate_to, record=record, world=world,
+                          platform_file=platform, chair=chair))
     args.update(launch_args or {})
     # Sim time per loop is about 50 s; allow generously for a loaded machine.
     # Offline runs in lockstep at about half real time on 2 cores.
     speed = rate if rate else (5.0 if not fused else (1.0 if mode == "online" else 0.4))
-    code, wall = wb.run_launch("bench_square.launch", args, run_dir / "roslaunch.log", 120 + 60 * loops / speed * 2)
+    code, wall = run_launch("bench_square.launch", args, run_dir / "roslaunch.log", 120 + 60 * loops / speed * 2)
     if not json_path.exists():
         print(f"square: run failed (roslaunch exit {code}); see {run_dir / 'roslaunch.log'}", file=sys.stderr)
         return None, run_dir
-    figures = wb.read_json(json_path)
+    figures = read_json(json_path)
     figures["wall_time_s"] = round(wall, 1)
     estimates = ["encoder"]
     if fused and "fused" in figures:
@@ -68,12 +71,12 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
         ratio = lambda a, b: (a / b) if (a is not None and b) else None  # noqa: E731
         figures["improvement"] = {"position": ratio(e["final_pos_err_m"], f["final_pos_err_m"]),
                                   "heading": ratio(e["heading_err_deg"], f["heading_err_deg"])}
-        json_path.write_text(__import__("json").dumps(figures, indent=2) + "\n")
+        write_json(json_path, figures)
     if json_path != run_dir / "square.json":  # the run directory keeps its own copy (demo --reuse)
-        (run_dir / "square.json").write_text(__import__("json").dumps(figures, indent=2) + "\n")
+        write_json(run_dir / "square.json", figures)
     if plots:
         what = "encoder-only odometry" if len(estimates) == 1 else f"encoder-only vs ICP-updated odometry ({scheme} control, {mode})"
-        done = wb.plot(run_dir / "square", estimates,
+        done = plot(run_dir / "square", estimates,
                        f"{loops} {direction.upper()} square loop(s), seed {seed}: {what} vs ground truth")
         if done.returncode != 0:
             print(f"square: plotting failed: {done.stderr.strip()}", file=sys.stderr)
@@ -81,8 +84,7 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--results", default="results")
+    parser = results_parser(__doc__)
     parser.add_argument("--loops", type=int, default=1)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--direction", choices=["cw", "ccw"], default="ccw")
@@ -109,19 +111,19 @@ def main():
     e = figures["encoder"]
     print(f"square: {a.loops} {a.direction.upper()} loop(s), seed {a.seed}: distance {figures['distance_m']:.2f} m, "
           f"rotation {figures['rotation_deg']:.0f} deg")
-    print(f"  encoder-only: final position error {e['final_pos_err_m']:.3f} m ({wb.fmt(e['pos_err_pct'])} % of distance), "
-          f"heading error {e['heading_err_deg']:.1f} deg ({wb.fmt(e['heading_err_pct'])} % of rotation), "
+    print(f"  encoder-only: final position error {e['final_pos_err_m']:.3f} m ({fmt(e['pos_err_pct'])} % of distance), "
+          f"heading error {e['heading_err_deg']:.1f} deg ({fmt(e['heading_err_pct'])} % of rotation), "
           f"ATE {e['ate_rmse_m']:.3f} m")
     if "fused" in figures:
         f = figures["fused"]
-        print(f"  ICP-updated:  final position error {f['final_pos_err_m']:.3f} m ({wb.fmt(f['pos_err_pct'])} % of distance), "
-              f"heading error {f['heading_err_deg']:.1f} deg ({wb.fmt(f['heading_err_pct'])} % of rotation), "
+        print(f"  ICP-updated:  final position error {f['final_pos_err_m']:.3f} m ({fmt(f['pos_err_pct'])} % of distance), "
+              f"heading error {f['heading_err_deg']:.1f} deg ({fmt(f['heading_err_pct'])} % of rotation), "
               f"ATE {f['ate_rmse_m']:.3f} m")
         imp = figures["improvement"]
-        print(f"  improvement: position x{wb.fmt(imp['position'], 1)}, heading x{wb.fmt(imp['heading'], 1)}; "
+        print(f"  improvement: position x{fmt(imp['position'], 1)}, heading x{fmt(imp['heading'], 1)}; "
               f"frames received {figures.get('frames_received')}, registered {figures.get('frames_registered')}, "
-              f"rejected {figures.get('frames_rejected')}; ICP {wb.fmt(figures['icp']['ms_p50'])} ms p50, "
-              f"{wb.fmt(figures['icp']['ms_p95'])} ms p95")
+              f"rejected {figures.get('frames_rejected')}; ICP {fmt(figures['icp']['ms_p50'])} ms p50, "
+              f"{fmt(figures['icp']['ms_p95'])} ms p95")
     print(f"  figures: {json_path}; trajectories and plots: {run_dir}")
     return 0
 

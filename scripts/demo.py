@@ -32,15 +32,16 @@ Exit status 0 when every check holds.
 
 ./wheelchair demo --full [ARGS] runs the paper's tables instead (about 90 min; --full --help).
 """
-import argparse
-import json
 import pathlib
 import shutil
 import sys
 import time
 
+from wheelchair_nav.figures import fmt
+from wheelchair_nav.json_file import write_json
+from wheelchair_nav.options import results_parser
+
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import wheelchair_bench as wb  # noqa: E402
 from bench_avoid import run_avoid  # noqa: E402
 from bench_square import run_square  # noqa: E402
 
@@ -112,14 +113,14 @@ def print_tables(square, avoid, checks, wall):
     if square["ok"]:
         for estimate, name in [("encoder", "encoder-only odometry"), ("fused", "ICP-updated odometry")]:
             e = square[estimate]
-            print(f"| {name} | {wb.fmt(e['final_pos_err_m'], 3)} m | {wb.fmt(e['heading_err_deg'], 2)} deg | "
-                  f"{wb.fmt(e['pos_err_pct'])} % / {wb.fmt(e['heading_err_pct'])} % |")
+            print(f"| {name} | {fmt(e['final_pos_err_m'], 3)} m | {fmt(e['heading_err_deg'], 2)} deg | "
+                  f"{fmt(e['pos_err_pct'])} % / {fmt(e['heading_err_pct'])} % |")
         imp = square["improvement"]
-        print(f"| **improvement** (target x{TARGETS['improvement_min']:.0f}) | **x{wb.fmt(imp['position'], 1)}** "
-              f"{mark(checks['square_position_improvement'])} | **x{wb.fmt(imp['heading'], 1)}** "
+        print(f"| **improvement** (target x{TARGETS['improvement_min']:.0f}) | **x{fmt(imp['position'], 1)}** "
+              f"{mark(checks['square_position_improvement'])} | **x{fmt(imp['heading'], 1)}** "
               f"{mark(checks['square_heading_improvement'])} | |")
         print(f"frames registered {square['frames_registered']} / {square['frames_received']}, "
-              f"ICP p95 {wb.fmt(square['icp_ms_p95'], 1)} ms, distance {wb.fmt(square['distance_m'])} m; "
+              f"ICP p95 {fmt(square['icp_ms_p95'], 1)} ms, distance {fmt(square['distance_m'])} m; "
               f"wall {square['wall_s']:.0f} s")
     else:
         print(f"| run FAILED (see {square['run_dir']}/roslaunch.log) | | | |")
@@ -129,12 +130,12 @@ def print_tables(square, avoid, checks, wall):
     if avoid["ok"]:
         print(f"| goal reached / collision | {'yes' if avoid['reached'] else 'NO'} / "
               f"{'YES' if avoid['collided'] else 'no'} | yes / no |")
-        print(f"| goal error | {wb.fmt(avoid['goal_err_m'], 3)} m {mark(checks['avoid_goal_error'])} | "
+        print(f"| goal error | {fmt(avoid['goal_err_m'], 3)} m {mark(checks['avoid_goal_error'])} | "
               f"<= {TARGETS['avoid_goal_err_max_m']:.2f} m |")
-        print(f"| obstacle map error | {wb.fmt(avoid['obstacle_map_err_m'], 3)} m {mark(checks['avoid_map_error'])} | "
+        print(f"| obstacle map error | {fmt(avoid['obstacle_map_err_m'], 3)} m {mark(checks['avoid_map_error'])} | "
               f"<= {TARGETS['avoid_map_err_max_m']:.2f} m |")
-        print(f"| least clearance to the obstacle | {wb.fmt(avoid['min_clearance_m'], 3)} m | > 0 |")
-        print(f"| replans / plan time | {avoid['replans']} / {wb.fmt(avoid['plan_ms'], 1)} ms | |")
+        print(f"| least clearance to the obstacle | {fmt(avoid['min_clearance_m'], 3)} m | > 0 |")
+        print(f"| replans / plan time | {avoid['replans']} / {fmt(avoid['plan_ms'], 1)} ms | |")
         print(f"wall {avoid['wall_s']:.0f} s")
     else:
         print(f"| run FAILED (see {avoid['run_dir']}/roslaunch.log) | | |")
@@ -147,9 +148,7 @@ def main(argv):
     if "--full" in argv:
         import demo_paper
         return demo_paper.main([a for a in argv if a != "--full"])
-    parser = argparse.ArgumentParser(prog="./wheelchair demo", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--results", default="results")
+    parser = results_parser(__doc__, prog="./wheelchair demo")
     parser.add_argument("--seed", type=int, default=1, help="the simulator's seed of both runs")
     parser.add_argument("--loops", type=int, default=1, help="square loops (each about a minute)")
     parser.add_argument("--full", action="store_true", help="the paper's tables instead (about 90 min)")
@@ -168,7 +167,7 @@ def main(argv):
     print_tables(square, avoid, checks, wall)
     summary = {"demo": "quick", "square": square, "avoid": avoid, "targets": TARGETS, "checks": checks,
                "wall_s": wall, "plots": square_plots + avoid_plots}
-    (results / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    write_json(results / "summary.json", summary)
     print(f"wrote {results / 'summary.json'}; plots: {', '.join(summary['plots']) or 'none'}")
     failed = [name for name, ok in checks.items() if not ok]
     if failed:

@@ -8,16 +8,17 @@
 3. The depth-rendering cost of the simulated Kinect.
 Writes results/summary.json, the per-run trajectories and Fig. 6/7-style plots under results/.
 """
-import argparse
-import json
 import pathlib
 import shutil
-import statistics
 import subprocess
 import sys
 
+from wheelchair_nav.figures import fmt, median
+from wheelchair_nav.json_file import read_json, write_json
+from wheelchair_nav.launch import program
+from wheelchair_nav.options import results_parser
+
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import wheelchair_bench as wb  # noqa: E402
 from bench_square import run_square  # noqa: E402
 
 PAPER = {"encoder": {"pos_err_pct": 10.0, "heading_err_pct": 7.5, "final_pos_err_m": 0.8, "heading_err_deg": 27.0},
@@ -27,8 +28,7 @@ KEYS = ["final_pos_err_m", "pos_err_pct", "heading_err_deg", "heading_err_pct", 
 
 
 def median_of(runs, estimate, key):
-    values = [r[estimate][key] for r in runs if r[estimate].get(key) is not None]
-    return statistics.median(values) if values else None
+    return median([r[estimate].get(key) for r in runs])
 
 
 def square(reuse, results, loops, seed, direction, **kwargs):
@@ -38,7 +38,7 @@ def square(reuse, results, loops, seed, direction, **kwargs):
     tag = f"square_{direction}_seed{seed}_loops{loops}" + (f"_encoder_{mode}" if mode else "")
     run_dir = pathlib.Path(results) / tag
     if reuse and (run_dir / "square.json").exists():
-        figures = wb.read_json(run_dir / "square.json")
+        figures = read_json(run_dir / "square.json")
         if not mode or "improvement" in figures:
             return figures, run_dir
     return run_square(results, loops, seed, direction, **kwargs)
@@ -64,15 +64,14 @@ def run_icp_updated(results, loops, seeds, modes, reuse=False):
             if seed == 1:
                 for png in run_dir.glob("*.png"):
                     shutil.copy(png, results / f"icp_{mode}_{png.name.replace('square_', '')}")
-        med = lambda values: statistics.median(values) if values else None  # noqa: E731
         out[mode] = {
             "runs": len(runs), "loops": loops, "seeds": [r["experiment"]["seed"] for r in runs],
             "median": {
                 "encoder": {k: median_of(runs, "encoder", k) for k in KEYS},
                 "fused": {k: median_of(runs, "fused", k) for k in KEYS},
-                "improvement": {k: med([r["improvement"][k] for r in runs]) for k in ["position", "heading"]},
-                "registered_ratio": med([r["frames_registered"] / r["frames_received"] for r in runs]),
-                "icp_ms_p95": med([r["icp"]["ms_p95"] for r in runs]),
+                "improvement": {k: median([r["improvement"][k] for r in runs]) for k in ["position", "heading"]},
+                "registered_ratio": median([r["frames_registered"] / r["frames_received"] for r in runs]),
+                "icp_ms_p95": median([r["icp"]["ms_p95"] for r in runs]),
             },
             "per_seed": [{"seed": r["experiment"]["seed"], "improvement": r["improvement"],
                           "registered_ratio": r["frames_registered"] / r["frames_received"]} for r in runs],
@@ -93,17 +92,15 @@ def print_icp_table(icp, loops):
             continue
         m = icp[mode]["median"]
         e, f = m["encoder"], m["fused"]
-        print(f"| this stack, {mode} | {wb.fmt(e['final_pos_err_m'])} m, {wb.fmt(e['heading_err_deg'], 1)} deg | "
-              f"{wb.fmt(f['final_pos_err_m'], 3)} m, {wb.fmt(f['heading_err_deg'], 2)} deg | "
-              f"x{wb.fmt(m['improvement']['position'], 1)} / x{wb.fmt(m['improvement']['heading'], 1)} "
-              f"(paper x{p['position']:.0f} / x{p['heading']:.0f}) | {wb.fmt(100 * m['registered_ratio'], 1)} % | "
-              f"{wb.fmt(m['icp_ms_p95'], 1)} |")
+        print(f"| this stack, {mode} | {fmt(e['final_pos_err_m'])} m, {fmt(e['heading_err_deg'], 1)} deg | "
+              f"{fmt(f['final_pos_err_m'], 3)} m, {fmt(f['heading_err_deg'], 2)} deg | "
+              f"x{fmt(m['improvement']['position'], 1)} / x{fmt(m['improvement']['heading'], 1)} "
+              f"(paper x{p['position']:.0f} / x{p['heading']:.0f}) | {fmt(100 * m['registered_ratio'], 1)} % | "
+              f"{fmt(m['icp_ms_p95'], 1)} |")
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="./wheelchair demo --full", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--results", default="results")
+    parser = results_parser(__doc__, prog="./wheelchair demo --full")
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--rate", type=float, default=5.0)
     parser.add_argument("--icp-loops", type=int, default=5, help="loops of the ICP-updated runs (0: skip them)")
@@ -126,8 +123,8 @@ def main(argv=None):
                 print(f"  {direction} seed {seed}: FAILED (see {run_dir}/roslaunch.log)")
                 continue
             e = figures["encoder"]
-            print(f"  {direction.upper():3s} seed {seed}: {e['final_pos_err_m']:.3f} m ({wb.fmt(e['pos_err_pct'])} %), "
-                  f"{e['heading_err_deg']:.1f} deg ({wb.fmt(e['heading_err_pct'])} %)")
+            print(f"  {direction.upper():3s} seed {seed}: {e['final_pos_err_m']:.3f} m ({fmt(e['pos_err_pct'])} %), "
+                  f"{e['heading_err_deg']:.1f} deg ({fmt(e['heading_err_pct'])} %)")
             runs.append(figures)
             if seed == 1:
                 for png in run_dir.glob("*.png"):
@@ -135,8 +132,8 @@ def main(argv=None):
         summary["square_loop"][direction] = {
             "runs": len(runs),
             "median": {"encoder": {k: median_of(runs, "encoder", k) for k in KEYS},
-                       "distance_m": statistics.median(r["distance_m"] for r in runs) if runs else None,
-                       "rotation_deg": statistics.median(r["rotation_deg"] for r in runs) if runs else None},
+                       "distance_m": median([r["distance_m"] for r in runs]),
+                       "rotation_deg": median([r["rotation_deg"] for r in runs])},
             "seeds": [r["experiment"]["seed"] for r in runs],
         }
 
@@ -144,10 +141,10 @@ def main(argv=None):
         summary["icp_updated"] = run_icp_updated(results, a.icp_loops, a.icp_seeds, a.modes.split(","), a.reuse)
 
     render_json = results / "render.json"
-    render = subprocess.run([wb.program("bench_render"),
+    render = subprocess.run([program("bench_render"),
                              "--frames", "200", "--json", str(render_json)], capture_output=True, text=True)
     if render.returncode == 0 and render_json.exists():
-        summary["render"] = wb.read_json(render_json)
+        summary["render"] = read_json(render_json)
 
     print()
     print("| square loop, encoder-only (median of seeds) | position error | % of distance | heading error | % of rotation |")
@@ -157,14 +154,14 @@ def main(argv=None):
           f"{p['heading_err_deg']:.0f} deg | {p['heading_err_pct']:.1f} % |")
     for direction in ["ccw", "cw"]:
         m = summary["square_loop"][direction]["median"]["encoder"]
-        print(f"| this simulator, {direction.upper()} | {wb.fmt(m['final_pos_err_m'])} m | {wb.fmt(m['pos_err_pct'], 1)} % | "
-              f"{wb.fmt(m['heading_err_deg'], 1)} deg | {wb.fmt(m['heading_err_pct'], 1)} % |")
+        print(f"| this simulator, {direction.upper()} | {fmt(m['final_pos_err_m'])} m | {fmt(m['pos_err_pct'], 1)} % | "
+              f"{fmt(m['heading_err_deg'], 1)} deg | {fmt(m['heading_err_pct'], 1)} % |")
     if "icp_updated" in summary:
         print_icp_table(summary["icp_updated"], a.icp_loops)
     if "render" in summary:
         r = summary["render"]
         print(f"\nKinect depth render + noise, 640 x 480: median {r['total_ms_p50']:.2f} ms, p95 {r['total_ms_p95']:.2f} ms")
-    (results / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    write_json(results / "summary.json", summary)
     print(f"\nwrote {results / 'summary.json'} and plots {results}/square_*_trajectory.png, square_*_errors.png")
     ok = all(summary["square_loop"][d]["runs"] == a.seeds for d in ["ccw", "cw"])
     ok = ok and all(m["runs"] == a.icp_seeds for m in summary.get("icp_updated", {}).values())

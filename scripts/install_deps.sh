@@ -8,6 +8,8 @@ PKGS=(
   # toolchain and catkin (buildtool_depend catkin; message_generation, message_runtime)
   build-essential cmake pkg-config
   ros-base-dev catkin python3-catkin-pkg python3-rospkg python3-empy
+  # buildtool_depend python3-setuptools: setup.py (catkin_python_setup, src/wheelchair_nav)
+  python3-setuptools
   ros-message-generation ros-message-runtime
   # <depend>: ROS C++ packages (Debian splits most into lib*-dev and python3-*)
   libroscpp-dev libnodelet-dev libnodeletlib-tools pluginlib-dev

@@ -2,13 +2,13 @@
 """Fig. 9-style plot of one avoidance run: truth, the controller's estimate, the commanded
 path, the mapped obstacle cells and the true obstacle. Usage: plot_avoid.py PREFIX JSON TITLE"""
 import csv
-import json
 import pathlib
 import sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from wheelchair_nav.json_file import read_json  # noqa: E402
 
 
 def read(path):
@@ -19,7 +19,7 @@ def read(path):
 
 def main():
     prefix, json_path, title = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3]
-    figures = json.loads(json_path.read_text()) if json_path.exists() else None
+    figures = read_json(json_path) if json_path.exists() else None
     fig, ax = plt.subplots(figsize=(6, 6))
     for name, style, label in [("truth", "k-", "ground truth"), ("estimate", "b--", "controller's pose"),
                                ("path", "g:", "commanded path")]:

@@ -26,6 +26,8 @@ except ImportError as exc:
                      "run it with /usr/bin/python3\n" % exc)
     sys.exit(2)
 
+from wheelchair_nav.tum import TumFormatError, read_tum  # noqa: E402 (needs the devel or install space)
+
 TRUTH_COLOUR = "tab:red"
 # Red is reserved for the ground truth, so estimates cycle through the other tab10 colours.
 ESTIMATE_COLOURS = ["tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:brown",
@@ -52,22 +54,10 @@ def require_file(path, what):
         raise InputError("%s file not found: %s" % (what, path))
 
 
-def read_tum(path, what):
+def read_xy(path, what):
     """Returns an (N, 2) array of x, y from a TUM trajectory file."""
     require_file(path, what)
-    rows = []
-    with open(path) as f:
-        for line_number, line in enumerate(f, 1):
-            line = line.split("#", 1)[0].split()
-            if not line:
-                continue
-            if len(line) != 8:
-                raise InputError("%s:%d: expected 8 fields 'timestamp tx ty tz qx qy qz qw', got %d"
-                                 % (path, line_number, len(line)))
-            try:
-                rows.append((float(line[1]), float(line[2])))
-            except ValueError:
-                raise InputError("%s:%d: non-numeric field" % (path, line_number))
+    rows = [(x, y) for _, x, y, _ in read_tum(path)]
     if not rows:
         raise InputError("%s file has no poses: %s" % (what, path))
     return np.array(rows)
@@ -161,10 +151,10 @@ def main(argv):
         for name, _ in named_estimates + named_errors:
             if name not in names:
                 names.append(name)
-        truth = read_tum(args.truth, "truth")
-        estimates = [(n, read_tum(p, "estimate '%s'" % n)) for n, p in named_estimates]
+        truth = read_xy(args.truth, "truth")
+        estimates = [(n, read_xy(p, "estimate '%s'" % n)) for n, p in named_estimates]
         series = [(n, read_error_series(p, "errors '%s'" % n)) for n, p in named_errors]
-    except (InputError, OSError) as exc:
+    except (InputError, TumFormatError, OSError) as exc:
         sys.stderr.write("plot_trajectories.py: error: %s\n" % exc)
         return 2
 

@@ -12,6 +12,8 @@ Test cases (one JUnit file, for catkin's run_tests and scripts/test_summary.py):
   package_found_in_prefix      rospack finds wheelchair_nav in <prefix>/share
   launch_references_installed  every $(find wheelchair_nav)/... and pkg="wheelchair_nav" type
                                in the installed launch files exists in the prefix
+  python_library_from_prefix   the installed scripts import the package's Python library
+                               (wheelchair_nav.*, beside the generated wheelchair_nav.msg) from the prefix
   stack_runs                   roslaunch keeps every process alive for the window
   icp_increments_arrive        the ICP odometry publishes increments (message module installed)
   nodelets_from_prefix         the nodelet manager mapped the installed libwheelchair_nav_*.so
@@ -28,7 +30,6 @@ import random
 import re
 import select
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
@@ -36,7 +37,9 @@ import time
 import traceback
 import xml.etree.ElementTree as ET
 
-PACKAGE = "wheelchair_nav"
+from wheelchair_nav.launch import PACKAGE, roslaunch_command
+from wheelchair_nav.processes import process_group
+
 MANAGER = "/wheelchair_nav_manager"
 # What "arrive" means: far fewer than the window's camera frames, more than a stray one.
 MIN_INCREMENTS = 5
@@ -139,6 +142,27 @@ def launch_problems(share):
     return problems
 
 
+def python_library_problem(env, prefix):
+    """What keeps the installed scripts from importing the package's Python library from the prefix."""
+    probe = subprocess.run(["/usr/bin/python3", "-c", "import wheelchair_nav.launch, wheelchair_nav.msg; "
+                            "print(wheelchair_nav.launch.__file__, wheelchair_nav.msg.__file__)"],
+                           env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
+    if probe.returncode != 0:
+        return f"importing wheelchair_nav.launch and wheelchair_nav.msg failed:\n{probe.stdout[-3000:]}"
+    outside = [f for f in probe.stdout.split() if not f.startswith(str(prefix) + os.sep)]
+    if outside:
+        return f"imported from outside {prefix}: {outside}"
+    # demo.py imports its sibling scripts (bench_square, bench_avoid); bench_matrix.py finds the
+    # package's data through rospkg as well.
+    for script in ("demo.py", "bench_matrix.py"):
+        path = prefix / "lib" / PACKAGE / script
+        run = subprocess.run(["/usr/bin/python3", str(path), "--help"], env=env, stdout=subprocess.PIPE,
+                             stderr=subprocess.STDOUT, text=True, timeout=60)
+        if run.returncode != 0:
+            return f"{path} --help exited with {run.returncode}:\n{run.stdout[-3000:]}"
+    return None
+
+
 def node_pid(env, node):
     out = subprocess.run(["rosnode", "info", node], env=env, stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, text=True, timeout=30).stdout
@@ -154,13 +178,12 @@ def mapped_package_libraries(pid):
 def default_chair_problem(env, share, timeout_s=30.0):
     """An encoder odometry started without a chair_file must read the default profile from the
     prefix (found at start-up through ROS_PACKAGE_PATH); it logs which file it read."""
-    proc = subprocess.Popen(["rosrun", "nodelet", "nodelet", "standalone", f"{PACKAGE}/encoder_odometry",
-                             "__name:=install_check_encoder_odometry", "__ns:=/install_check", "_publish_tf:=false"],
-                            env=dict(env, ROSCONSOLE_STDOUT_LINE_BUFFERED="1"), stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
     expected = share / "config" / "chairs" / "paper.yaml"
     seen = []
-    try:
+    with process_group(["rosrun", "nodelet", "nodelet", "standalone", f"{PACKAGE}/encoder_odometry",
+                        "__name:=install_check_encoder_odometry", "__ns:=/install_check", "_publish_tf:=false"],
+                       env=dict(env, ROSCONSOLE_STDOUT_LINE_BUFFERED="1"), stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, text=True) as proc:
         deadline = time.monotonic() + timeout_s
         while time.monotonic() < deadline:
             ready, _, _ = select.select([proc.stdout], [], [], 0.5)
@@ -175,23 +198,6 @@ def default_chair_problem(env, share, timeout_s=30.0):
                 return None if match.group(1) == str(expected) else \
                     f"the default chair profile was {match.group(1)}, not {expected}"
         return f"no 'encoder_odometry: chair' line within {timeout_s:.0f} s:\n" + "\n".join(seen[-30:])
-    finally:
-        stop_group(proc, timeout_s=10.0)
-
-
-def stop_group(proc, timeout_s=20.0):
-    """roslaunch shuts its processes down on SIGINT; whatever is left of its group is killed."""
-    if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGINT)
-        try:
-            proc.wait(timeout=timeout_s)
-        except subprocess.TimeoutExpired:
-            pass
-    try:
-        os.killpg(proc.pid, signal.SIGKILL)
-    except ProcessLookupError:
-        pass
-    proc.wait()
 
 
 def run_stack(report, env, prefix, work, seconds):
@@ -199,12 +205,9 @@ def run_stack(report, env, prefix, work, seconds):
     env = dict(env, ROS_MASTER_URI=f"http://localhost:{port}", ROS_PORT=str(port))
     launch_log = work / "roslaunch.log"
     started = time.monotonic()
-    with open(launch_log, "w") as log:
-        # Headless: the simulated lab, no rviz, no recording (the launch file's defaults, spelled out).
-        roslaunch = subprocess.Popen(["roslaunch", "-p", str(port), PACKAGE, "wheelchair_nav.launch", "sim:=true",
-                                      "rviz:=false", "record:=false"], env=env, stdout=log,
-                                     stderr=subprocess.STDOUT, start_new_session=True)
-    try:
+    # Headless: the simulated lab, no rviz, no recording (the launch file's defaults, spelled out).
+    command = roslaunch_command("wheelchair_nav.launch", {"sim": "true", "rviz": "false", "record": "false"}, port)
+    with open(launch_log, "w") as log, process_group(command, log, timeout_s=20.0, env=env) as roslaunch:
         listener = subprocess.run(["/usr/bin/python3", str(LISTENER), str(seconds)], env=env, stdout=subprocess.PIPE,
                                   stderr=subprocess.STDOUT, text=True, timeout=seconds + 60)
         alive = roslaunch.poll() is None
@@ -248,8 +251,6 @@ def run_stack(report, env, prefix, work, seconds):
 
         started = time.monotonic()
         report.add("default_files_from_prefix", started, default_chair_problem(env, prefix / "share" / PACKAGE))
-    finally:
-        stop_group(roslaunch)
 
 
 def check(a, report, work):
@@ -279,6 +280,9 @@ def check(a, report, work):
     started = time.monotonic()
     problems = launch_problems(share)
     report.add("launch_references_installed", started, "\n".join(problems) if problems else None)
+
+    started = time.monotonic()
+    report.add("python_library_from_prefix", started, python_library_problem(env, prefix))
 
     run_stack(report, env, prefix, work, a.seconds)
 

@@ -11,17 +11,17 @@ ICP-updated estimate's relative error per metre below the encoders'), and replay
 encoder_input:=joint_states: the replayed encoder odometry is the live one, the ICP runs on
 the mount from /tf, and the bag's own odom -> base_link does not collide with the replayed one).
 """
-import json
 import math
 import subprocess
-import time
 import unittest
 
 import rosbag
 import rospy
 import rostest
-from nav_msgs.msg import Odometry, Path
-from rostest_helpers import ControllerWatchingTest, Recording, difference, read_tum, run_replay, waypoint_path, yaw_of
+from nav_msgs.msg import Odometry
+from rostest_helpers import ControllerWatchingTest, difference, run_replay, yaw_of
+from wheelchair_nav.json_file import read_json
+from wheelchair_nav.tum import read_tum
 
 ENCODER_RATE_HZ, CAMERA_RATE_HZ = 100.0, 30.0  # the simulator's
 MOUNT = ("base_link", "odom_camera_link")
@@ -36,26 +36,12 @@ class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
         self.start_recording_test()
         self.live_encoder = []
         rospy.Subscriber("odom", Odometry, self.on_odom, queue_size=200)
-        self.waypoints = rospy.Publisher("waypoints", Path, queue_size=1, latch=True)
 
     def on_odom(self, msg):
         p = msg.pose.pose
         with self.lock:
             if self.recording_live:
                 self.live_encoder.append((msg.header.stamp.to_sec(), p.position.x, p.position.y, yaw_of(p.orientation)))
-
-    def drive_and_record(self):
-        self.wait(lambda: self.state is not None and not self.state.pose_stale, 120,
-                  "a fresh pose for the controller (the encoder odometry on joint_states)")
-        recording = Recording(self.bag)
-        self.wait(recording.started, 60, f"the recording to start ({recording.active})")
-        time.sleep(1.0)  # standing still at the bag's start
-        self.waypoints.publish(waypoint_path("odom", ((1.0, 0.0), (1.0, 1.0))))
-        self.wait(lambda: self.state.phase not in ("idle", "done"), 30, "the controller to take the path")
-        self.wait(lambda: self.state.phase == "done", 120, f"the path to be driven (phase {self.state.phase})")
-        self.wait(recording.finished, self.duration / self.rate + 60, "the recording to end")
-        with self.lock:
-            self.recording_live = False
 
     def check_bag(self):
         with rosbag.Bag(str(self.bag)) as bag:
@@ -92,7 +78,7 @@ class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
                                  stdout=f, stderr=subprocess.STDOUT, timeout=300)
         print(log.read_text(), flush=True)
         self.assertEqual(rc, 0, f"calibrate_from_bag failed (log: {log})")
-        r = json.loads(out.read_text())
+        r = read_json(out)
         ratio = r["registered"] / r["frames"]
         print(f"calibrate_from_bag: {r['frames']} frames, {r['registered']} registered ({ratio:.3f}); final error "
               f"encoder {r['encoder']['final_pos_err_m']:.4f} m {r['encoder']['heading_err_deg']:.3f} deg, ICP-updated "
@@ -109,7 +95,7 @@ class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
 
     def replay(self, live_encoder):
         out_dir = self.work / "replay"
-        run_replay(self.bag, out_dir, self.rate, self.duration / self.rate + 120, ["encoder_input:=joint_states"])
+        run_replay(self.bag, out_dir, self.rate, self.duration / self.rate + 120, {"encoder_input": "joint_states"})
         log = out_dir.with_suffix(".log")
         for name in ("replay_encoder.tum", "replay_fused.tum", "replay.json"):
             self.assertTrue((out_dir / name).exists(), f"the replay wrote no {name} (log: {log})")
@@ -123,7 +109,7 @@ class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
         self.assertLess(pos, ENCODER_TOLERANCE_M)
         self.assertLess(head, 0.05)
         fused = read_tum(out_dir / "replay_fused.tum")
-        r = json.loads((out_dir / "replay.json").read_text())
+        r = read_json(out_dir / "replay.json")
         print(f"replay, ICP-updated: {len(fused)} poses; final error encoder {r['encoder']['final_pos_err_m']:.4f} m "
               f"{r['encoder']['heading_err_deg']:.3f} deg, ICP-updated {r['fused']['final_pos_err_m']:.4f} m "
               f"{r['fused']['heading_err_deg']:.3f} deg", flush=True)
@@ -132,7 +118,8 @@ class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
         self.assertLess(r["fused"]["final_pos_err_m"], r["encoder"]["final_pos_err_m"])
 
     def test_records_joint_states_and_a_tf_mount_then_calibrates_and_replays(self):
-        self.drive_and_record()
+        self.drive_while_recording("a fresh pose for the controller (the encoder odometry on joint_states)",
+                                   rest_s=1.0, drive_wall_s=120)
         with self.lock:
             live = list(self.live_encoder)
         travelled = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(live, live[1:]))

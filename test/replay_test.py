@@ -9,13 +9,13 @@ it during the second pass, and checks that the second pass repeats the live traj
 every node started over when time jumped back instead of carrying the first pass's state.
 """
 import math
-import time
 import unittest
 
 import rospy
 import rostest
-from nav_msgs.msg import Odometry, Path
-from rostest_helpers import ControllerWatchingTest, Recording, difference, read_tum, run_replay, waypoint_path, yaw_of
+from nav_msgs.msg import Odometry
+from rostest_helpers import ControllerWatchingTest, difference, run_replay, yaw_of
+from wheelchair_nav.tum import read_tum
 
 # Same encoder messages, same arithmetic: the replayed encoder odometry is the live one.
 ENCODER_TOLERANCE_M = 1e-3
@@ -32,7 +32,6 @@ class ReplayTest(ControllerWatchingTest, unittest.TestCase):
         self.live = {"encoder": [], "fused": []}
         rospy.Subscriber("odom", Odometry, self.on_odom, ("encoder",), queue_size=200)
         rospy.Subscriber("odom_corrected", Odometry, self.on_odom, ("fused",), queue_size=200)
-        self.waypoints = rospy.Publisher("waypoints", Path, queue_size=1, latch=True)
 
     def on_odom(self, msg, args):
         p = msg.pose.pose
@@ -40,24 +39,10 @@ class ReplayTest(ControllerWatchingTest, unittest.TestCase):
             if self.recording_live:
                 self.live[args[0]].append((msg.header.stamp.to_sec(), p.position.x, p.position.y, yaw_of(p.orientation)))
 
-    def drive(self):
-        """1 m ahead, a 90 deg turn, 1 m to the left, facing the start heading at the end."""
-        self.wait(lambda: self.state is not None and not self.state.pose_stale, 120, "a fresh pose for the controller")
-        recording = Recording(self.bag)
-        self.wait(recording.started, 60, f"the recording to start ({recording.active})")
-        time.sleep(2.0)  # standing still at the bag's start: both runs start from rest
-        self.waypoints.publish(waypoint_path("odom", ((1.0, 0.0), (1.0, 1.0))))
-        self.wait(lambda: self.state.phase not in ("idle", "done"), 30, "the controller to take the path")
-        self.wait(lambda: self.state.phase == "done", 240, f"the path to be driven (phase {self.state.phase})")
-        # The recorder stops itself after `duration` s and renames the bag.
-        self.wait(recording.finished, self.duration / self.rate + 60, "the recording to end")
-        with self.lock:
-            self.recording_live = False
-
     def replay(self, out_dir, loop):
         """replay.launch on a master of its own; with loop, stopped (Ctrl-C) in the second pass."""
         running = run_replay(self.bag, out_dir, self.rate, self.duration / self.rate + 120,
-                             [f"loop:={'true' if loop else 'false'}"],
+                             {"loop": "true" if loop else "false"},
                              # start-up, a pass, and most of the next
                              stop_after_s=10.0 + 1.6 * self.duration / self.rate if loop else None)
         if loop:
@@ -75,7 +60,8 @@ class ReplayTest(ControllerWatchingTest, unittest.TestCase):
         self.assertLess(head, tolerance_deg, label)
 
     def test_replay_matches_live_and_a_loop_starts_over(self):
-        self.drive()
+        # Standing still 2 s at the bag's start: both runs start from rest.
+        self.drive_while_recording("a fresh pose for the controller", rest_s=2.0, drive_wall_s=240)
         with self.lock:
             live = {k: list(v) for k, v in self.live.items()}
         travelled = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(live["encoder"], live["encoder"][1:]))

@@ -7,14 +7,15 @@ import pathlib
 import shutil
 import signal
 import socket
-import subprocess
 import threading
 import time
 
 import rospy
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
+from wheelchair_nav.launch import roslaunch_command
 from wheelchair_nav.msg import ControllerState
+from wheelchair_nav.processes import process_group
 
 
 class ControllerWatchingTest:
@@ -31,7 +32,7 @@ class ControllerWatchingTest:
 
     def start_recording_test(self):
         """The recording tests' common set-up: ~bag, ~duration and ~rate, a fresh work directory
-        beside the bag, the lock, and the controller watched."""
+        beside the bag, the lock, the controller watched, and the waypoints publisher."""
         self.bag = pathlib.Path(rospy.get_param("~bag"))
         self.duration = float(rospy.get_param("~duration"))
         self.rate = float(rospy.get_param("~rate"))
@@ -41,6 +42,23 @@ class ControllerWatchingTest:
         self.lock = threading.Lock()
         self.recording_live = True
         self.watch_controller()
+        self.waypoints = rospy.Publisher("waypoints", Path, queue_size=1, latch=True)
+
+    def drive_while_recording(self, fresh_pose, rest_s, drive_wall_s):
+        """The recording tests' drive: once the controller has a fresh pose (fresh_pose: what the
+        failure says it waited for) and the recording has started, rest_s standing still, then 1 m
+        ahead, a 90 deg turn and 1 m to the left (odom); waits for the recorder to stop itself
+        after ~duration and rename the bag, and stops keeping the live samples."""
+        self.wait(lambda: self.state is not None and not self.state.pose_stale, 120, fresh_pose)
+        recording = Recording(self.bag)
+        self.wait(recording.started, 60, f"the recording to start ({recording.active})")
+        time.sleep(rest_s)
+        self.waypoints.publish(waypoint_path("odom", ((1.0, 0.0), (1.0, 1.0))))
+        self.wait(lambda: self.state.phase not in ("idle", "done"), 30, "the controller to take the path")
+        self.wait(lambda: self.state.phase == "done", drive_wall_s, f"the path to be driven (phase {self.state.phase})")
+        self.wait(recording.finished, self.duration / self.rate + 60, "the recording to end")
+        with self.lock:
+            self.recording_live = False
 
     def wait(self, done, wall_s, what, poll_s=0.05):
         """Polls done() until it is true; fails the test after wall_s seconds of wall time."""
@@ -49,18 +67,6 @@ class ControllerWatchingTest:
             if rospy.is_shutdown() or time.monotonic() > deadline:
                 self.fail(f"timed out ({wall_s:.0f} s) waiting for {what}")
             time.sleep(poll_s)
-
-
-def stop_group(proc, first_signal, timeout_s=10.0):
-    """Ends proc's process group: first_signal, then SIGKILL if it is still running after timeout_s."""
-    if proc.poll() is not None:
-        return
-    os.killpg(proc.pid, first_signal)
-    try:
-        proc.wait(timeout=timeout_s)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
 
 
 def compose(a, b):
@@ -83,16 +89,20 @@ def yaw_of(q):
     return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
-def waypoint_path(frame, points):
-    """A nav_msgs/Path through the (x, y) points in frame, each facing the frame's x axis."""
+def waypoint_path(frame, points, yaws=None):
+    """A nav_msgs/Path through the (x, y) points in frame, each facing the frame's x axis, or
+    with yaws the yaw [rad] of each (None: an all-zero quaternion, no heading goal there)."""
     path = Path()
     path.header.frame_id = frame
     path.header.stamp = rospy.Time.now()
-    for x, y in points:
+    for (x, y), yaw in zip(points, yaws or [0.0] * len(points)):
         wp = PoseStamped()
         wp.header = path.header
         wp.pose.position.x, wp.pose.position.y = x, y
-        wp.pose.orientation.w = 1.0
+        if yaw is None:
+            wp.pose.orientation.w = 0.0
+        else:
+            wp.pose.orientation.z, wp.pose.orientation.w = math.sin(yaw / 2.0), math.cos(yaw / 2.0)
         path.poses.append(wp)
     return path
 
@@ -109,17 +119,6 @@ class Recording:
 
     def finished(self):
         return self.bag.exists() and not self.active.exists()
-
-
-def read_tum(path):
-    """The (t, x, y, yaw) rows of a TUM trajectory file (the evaluator's)."""
-    rows = []
-    for line in pathlib.Path(path).read_text().splitlines():
-        if not line or line.startswith("#"):
-            continue
-        t, x, y, _z, _qx, _qy, qz, qw = (float(v) for v in line.split())
-        rows.append((t, x, y, 2.0 * math.atan2(qz, qw)))
-    return rows
 
 
 def difference(replayed, live, max_dt=0.002):
@@ -151,24 +150,22 @@ def free_port():
         return s.getsockname()[1]
 
 
-def run_replay(bag, out_dir, rate, timeout_s, extra_args=(), stop_after_s=None):
+def run_replay(bag, out_dir, rate, timeout_s, launch_args=None, stop_after_s=None):
     """launch/replay.launch on bag, on a master of its own (the replay has its own clock), writing
-    into out_dir, its output into out_dir.log. With stop_after_s it is stopped as by Ctrl-C after
-    that many wall seconds; returns whether it was still running then (None without)."""
+    into out_dir, its output into out_dir.log; launch_args: more replay.launch arguments. With
+    stop_after_s it is stopped as by Ctrl-C after that many wall seconds; returns whether it was
+    still running then (None without)."""
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}")
-    cmd = ["roslaunch", "-p", str(port), "wheelchair_nav", "replay.launch", f"bag:={bag}", f"output_dir:={out_dir}",
-           f"rate:={rate}", *extra_args]
+    cmd = roslaunch_command("replay.launch", {"bag": bag, "output_dir": out_dir, "rate": rate, **(launch_args or {})},
+                            port)
     running = None
-    with open(pathlib.Path(out_dir).with_suffix(".log"), "w") as log:
-        proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-        try:
-            if stop_after_s is not None:
-                time.sleep(stop_after_s)
-                running = proc.poll() is None
-                if running:
-                    os.killpg(proc.pid, signal.SIGINT)
-            proc.wait(timeout=timeout_s)
-        finally:
-            stop_group(proc, signal.SIGKILL)
+    with open(pathlib.Path(out_dir).with_suffix(".log"), "w") as log, \
+            process_group(cmd, log, first_signal=signal.SIGKILL, env=env) as proc:
+        if stop_after_s is not None:
+            time.sleep(stop_after_s)
+            running = proc.poll() is None
+            if running:
+                os.killpg(proc.pid, signal.SIGINT)
+        proc.wait(timeout=timeout_s)
     return running

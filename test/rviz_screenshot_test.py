@@ -11,7 +11,6 @@ import math
 import os
 import pathlib
 import signal
-import subprocess
 import threading
 import time
 import unittest
@@ -21,7 +20,8 @@ import rostest
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from PIL import ImageGrab
-from rostest_helpers import ControllerWatchingTest, stop_group
+from rostest_helpers import ControllerWatchingTest
+from wheelchair_nav.processes import start_group, stop_group
 
 GOAL = (-2.5, 2.5)  # the paper's goal, worlds/paper_avoidance.yaml
 GOAL_TOLERANCE_M = 0.25  # `bench avoid` reaches it within about 0.1 m: this checks it was driven
@@ -65,8 +65,8 @@ class RvizScreenshotTest(ControllerWatchingTest, unittest.TestCase):
     def start_display(self, log_path):
         read_fd, write_fd = os.pipe()
         with open(log_path, "w") as log:
-            xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
-                                    pass_fds=(write_fd,), stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+            xvfb = start_group(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
+                               log, pass_fds=(write_fd,))
         self.procs.append(xvfb)
         os.close(write_fd)
         with os.fdopen(read_fd) as f:
@@ -92,8 +92,7 @@ class RvizScreenshotTest(ControllerWatchingTest, unittest.TestCase):
         display = self.start_display(out.with_suffix(".xvfb.log"))
         env = dict(os.environ, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
         log = open(out.with_suffix(".rviz.log"), "w")
-        self.procs.append(subprocess.Popen(["rosrun", "rviz", "rviz", "-d", rospy.get_param("~rviz_config")], env=env,
-                                           stdout=log, stderr=subprocess.STDOUT, start_new_session=True))
+        self.procs.append(start_group(["rosrun", "rviz", "rviz", "-d", rospy.get_param("~rviz_config")], log, env=env))
         rviz = self.procs[-1]
         # rviz is up when its window covers most of the (black) screen.
         def rviz_shows():

@@ -13,7 +13,6 @@ truth: the recalibrated one must be at least 3x smaller in heading and in positi
 import math
 import pathlib
 import signal
-import subprocess
 import threading
 import unittest
 
@@ -22,10 +21,10 @@ import rospy
 import rostest
 import tf2_ros
 import yaml
-from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path
-from rostest_helpers import ControllerWatchingTest, compose, inverse, stop_group, wrap
+from rostest_helpers import ControllerWatchingTest, compose, inverse, waypoint_path, wrap, yaw_of
 from std_srvs.srv import Trigger
+from wheelchair_nav.processes import start_group, stop_group
 
 WHEELBASE_TOLERANCE = 0.01      # relative: within 1 % of the truth
 # The radius ratio is printed, not asserted: on this chair the truth (0.9996) is within 0.05 % of
@@ -36,10 +35,6 @@ MIN_IMPROVEMENT = 3.0           # recalibrated drift at least 3x smaller than no
 SIDE_M = 2.0
 MANAGER = "/wheelchair_nav_manager"
 RECALIBRATED = "encoder_odometry_recalibrated"
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
 def pose_of(msg):
@@ -129,10 +124,8 @@ class SelfCalibrationTest(ControllerWatchingTest, unittest.TestCase):
         params = dict(self.encoder_config, chair_file=str(self.output), publish_tf=False)
         rospy.set_param("/" + RECALIBRATED, params)
         log = open(self.output.with_suffix(".loader.log"), "w")
-        self.loader = subprocess.Popen(
-            ["rosrun", "nodelet", "nodelet", "load", "wheelchair_nav/encoder_odometry", MANAGER,
-             f"__name:={RECALIBRATED}", "odom:=odom_recalibrated"],
-            stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        self.loader = start_group(["rosrun", "nodelet", "nodelet", "load", "wheelchair_nav/encoder_odometry", MANAGER,
+                                   f"__name:={RECALIBRATED}", "odom:=odom_recalibrated"], log)
         self.wait(lambda: "odom_recalibrated" in self.poses() or self.loader.poll() is not None, 60,
                   "the recalibrated encoder odometry's first message")
         self.assertIsNone(self.loader.poll(), f"nodelet load exited ({self.loader.returncode}): the saved profile "
@@ -143,18 +136,9 @@ class SelfCalibrationTest(ControllerWatchingTest, unittest.TestCase):
         start = self.tf.lookup_transform("map", "base_link", rospy.Time(0), rospy.Duration(10.0))
         x0, y0 = start.transform.translation.x, start.transform.translation.y
         yaw0 = yaw_of(start.transform.rotation)
-        path = Path()
-        path.header.frame_id = "map"
-        path.header.stamp = rospy.Time.now()
-        for lx, ly in ((SIDE_M, 0.0), (SIDE_M, SIDE_M), (0.0, SIDE_M), (0.0, 0.0)):
-            x, y, _ = compose((x0, y0, yaw0), (lx, ly, 0.0))
-            wp = PoseStamped()
-            wp.header = path.header
-            wp.pose.position.x, wp.pose.position.y = x, y
-            wp.pose.orientation.w = 0.0  # all-zero quaternion: no heading goal at this corner
-            path.poses.append(wp)
-        last = path.poses[-1].pose.orientation
-        last.z, last.w = math.sin(yaw0 / 2.0), math.cos(yaw0 / 2.0)
+        corners = [compose((x0, y0, yaw0), (lx, ly, 0.0))[:2]
+                   for lx, ly in ((SIDE_M, 0.0), (SIDE_M, SIDE_M), (0.0, SIDE_M), (0.0, 0.0))]
+        path = waypoint_path("map", corners, yaws=[None, None, None, yaw0])  # a heading goal at the end only
         goal = self.state.goal_id
         self.wait(lambda: self.waypoints.get_num_connections() > 0, 30, "the controller to subscribe to waypoints")
         self.waypoints.publish(path)
