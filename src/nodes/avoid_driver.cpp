@@ -22,9 +22,11 @@
 #include <mutex>
 
 #include "wheelchair_nav/ControllerState.h"
+#include "wheelchair_nav/common/json_writer.hpp"
 #include "wheelchair_nav/evaluation/circle_fit.hpp"
 #include "wheelchair_nav/simulation/world.hpp"
 #include "wheelchair_nav/simulation/world_footprints.hpp"
+#include "wheelchair_nav/ros/common/driver_node.hpp"
 
 namespace wheelchair_nav {
 
@@ -161,14 +163,28 @@ class AvoidDriver {
     const bool have_truth = !truth_.empty();
     const double goal_err = have_truth ? std::hypot(truth_.back()[1] - goal_.x(), truth_.back()[2] - goal_.y()) : std::nan("");
     double plan_ms = plan_ms_.empty() ? std::nan("") : plan_ms_.front();
-    const auto num = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string("null"); };
-    std::ofstream j(json_path_);
-    j << "{\"reached\": " << (reached ? "true" : "false") << ", \"goal_err_m\": " << num(goal_err)
-      << ", \"min_clearance_m\": " << num(min_clearance_) << ", \"collided\": " << (min_clearance_ <= 0.0 ? "true" : "false")
-      << ", \"obstacle_map_err_m\": " << num(map_err) << ", \"mapped_obstacle\": [" << num(fitted.x()) << ", " << num(fitted.y())
-      << "], \"obstacle_cells\": " << cells.size() << ", \"plan_ms\": " << num(plan_ms) << ", \"replans\": " << replans_
-      << ", \"time_s\": " << num(elapsed) << ", \"goal\": [" << goal_.x() << ", " << goal_.y() << "]"
-      << ", \"obstacle\": [" << obstacle_.x() << ", " << obstacle_.y() << ", " << obstacle_radius_ << "]}\n";
+    const auto fixed = [](double v) { return JsonValue::fixed(v, 6); };  // as std::to_string, null when not finite
+    JsonObject json;
+    json.add("reached", reached)
+        .add("goal_err_m", fixed(goal_err))
+        .add("min_clearance_m", fixed(min_clearance_))
+        .add("collided", min_clearance_ <= 0.0)
+        .add("obstacle_map_err_m", fixed(map_err))
+        .add("mapped_obstacle", JsonValue::array({fixed(fitted.x()), fixed(fitted.y())}))
+        .add("obstacle_cells", cells.size())
+        .add("plan_ms", fixed(plan_ms))
+        .add("replans", replans_)
+        .add("time_s", fixed(elapsed))
+        .add("goal", JsonValue::array({JsonValue::number(goal_.x()), JsonValue::number(goal_.y())}))
+        .add("obstacle", JsonValue::array({JsonValue::number(obstacle_.x()), JsonValue::number(obstacle_.y()),
+                                           JsonValue::number(obstacle_radius_)}));
+    bool written = true;
+    try {
+      writeJsonFile(json_path_, json);
+    } catch (const std::exception& e) {
+      ROS_ERROR("avoid_driver: %s", e.what());
+      written = false;
+    }
     if (!prefix_.empty()) {
       writeCsv(prefix_ + "_truth.csv", truth_);
       writeCsv(prefix_ + "_estimate.csv", estimate_);
@@ -181,7 +197,7 @@ class AvoidDriver {
     }
     ROS_INFO("avoid_driver: %s; goal error %.3f m, min clearance %.3f m, obstacle map error %.3f m", reached ? "reached" : "NOT reached",
              goal_err, min_clearance_, map_err);
-    return j ? 0 : 1;
+    return written ? 0 : 1;
   }
 
   static void writeCsv(const std::string& path, const std::vector<std::array<double, 4>>& rows) {
@@ -212,15 +228,5 @@ class AvoidDriver {
 }  // namespace wheelchair_nav
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "avoid_driver");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  try {
-    wheelchair_nav::AvoidDriver driver;
-    const int code = driver.run();
-    ros::shutdown();
-    return code;
-  } catch (const std::exception&) {
-    return 2;
-  }
+  return wheelchair_nav::runDriverNode<wheelchair_nav::AvoidDriver>(argc, argv, "avoid_driver", 2);
 }

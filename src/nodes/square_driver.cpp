@@ -13,6 +13,7 @@
 
 #include "wheelchair_nav/ControllerState.h"
 #include "wheelchair_nav/common/pose2d.hpp"
+#include "wheelchair_nav/ros/common/driver_node.hpp"
 
 namespace wheelchair_nav {
 
@@ -137,13 +138,5 @@ class SquareDriver {
 }  // namespace wheelchair_nav
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "square_driver");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  try {
-    wheelchair_nav::SquareDriver driver;
-    return driver.run();
-  } catch (const std::invalid_argument&) {
-    return 2;
-  }
+  return wheelchair_nav::runDriverNode<wheelchair_nav::SquareDriver>(argc, argv, "square_driver", 1);
 }

@@ -27,14 +27,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <ctime>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "wheelchair_nav/common/command_line.hpp"
+#include "wheelchair_nav/common/json_writer.hpp"
 #include "wheelchair_nav/common/percentile.hpp"
+#include "wheelchair_nav/common/thread_cpu_time.hpp"
+#include "wheelchair_nav/evaluation/square_loop_path.hpp"
 #include "wheelchair_nav/mapping/obstacle_mapper.hpp"
 #include "wheelchair_nav/mapping/octomap_grid_projector.hpp"
 #include "wheelchair_nav/simulation/platform_model.hpp"
@@ -48,7 +49,6 @@ using namespace wheelchair_nav;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTurnCostMetresPerRad = 0.5;  // how turns in place share the frames with driving
 constexpr double kTargetMedianMs = 30.0;
 
@@ -65,86 +65,25 @@ struct Options {
   std::string json_path = "results/map.json";
 };
 
-[[noreturn]] void usage(const char* message) {
-  if (message) std::cerr << "bench_map: " << message << "\n";
-  std::cerr << "usage: bench_map [--world F] [--platform F] [--frames N] [--stride S] [--discretize 0|1]\n"
-               "                 [--incremental 0|1] [--max-range M] [--resolution R] [--json F]\n";
-  std::exit(message ? 2 : 0);
-}
-
-double parseNumber(const std::string& arg, const std::string& value, double lo, double hi) {
-  char* end = nullptr;
-  const double x = std::strtod(value.c_str(), &end);
-  if (*end != '\0' || !(x >= lo && x <= hi)) usage((arg + " needs a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]").c_str());
-  return x;
-}
-
 Options parseOptions(int argc, char** argv) {
   Options options;
   const std::string package = packageDirectoryOrExit("bench_map");
   options.world_path = package + "/worlds/mocap_lab.yaml";
   options.platform_path = package + "/config/platform_paper.yaml";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") usage(nullptr);
-    if (i + 1 >= argc) usage(("missing value after " + arg).c_str());
-    const std::string value = argv[++i];
-    if (arg == "--world") options.world_path = value;
-    else if (arg == "--platform") options.platform_path = value;
-    else if (arg == "--json") options.json_path = value;
-    else if (arg == "--frames") options.frames = static_cast<int>(parseNumber(arg, value, 1, 100000));
-    else if (arg == "--stride") options.stride = static_cast<int>(parseNumber(arg, value, 1, 32));
-    else if (arg == "--discretize") options.discretize = parseNumber(arg, value, 0, 1) != 0.0;
-    else if (arg == "--incremental") options.incremental = parseNumber(arg, value, 0, 1) != 0.0;
-    else if (arg == "--max-range") options.max_range = parseNumber(arg, value, 0.5, 100.0);
-    else if (arg == "--resolution") options.resolution = parseNumber(arg, value, 0.01, 1.0);
-    else usage(("unknown option " + arg).c_str());
-  }
+  CommandLine("bench_map",
+              "usage: bench_map [--world F] [--platform F] [--frames N] [--stride S] [--discretize 0|1]\n"
+              "                 [--incremental 0|1] [--max-range M] [--resolution R] [--json F]\n")
+      .option("--world", options.world_path)
+      .option("--platform", options.platform_path)
+      .option("--json", options.json_path)
+      .number("--frames", 1, 100000, options.frames)
+      .number("--stride", 1, 32, options.stride)
+      .number("--discretize", 0, 1, options.discretize)
+      .number("--incremental", 0, 1, options.incremental)
+      .number("--max-range", 0.5, 100.0, options.max_range)
+      .number("--resolution", 0.01, 1.0, options.resolution)
+      .parseOrExit(argc, argv);
   return options;
-}
-
-/// x, y, yaw keyframes of both square loops, starting at the origin facing +x.
-std::vector<Eigen::Vector3d> squareLoopKeyframes() {
-  std::vector<Eigen::Vector3d> keys;
-  for (double turn : {-1.0, 1.0}) {  // -1: clockwise (right turns), +1: counter-clockwise
-    Eigen::Vector3d pose(0.0, 0.0, 0.0);
-    keys.push_back(pose);
-    for (int side = 0; side < 4; ++side) {
-      pose.x() = std::round(pose.x() + 2.0 * std::cos(pose.z()));
-      pose.y() = std::round(pose.y() + 2.0 * std::sin(pose.z()));
-      keys.push_back(pose);
-      pose.z() += turn * 0.5 * kPi;
-      keys.push_back(pose);
-    }
-  }
-  return keys;
-}
-
-/// Base poses spread evenly (by driving distance plus weighted turning) over the keyframes.
-std::vector<Pose2D> samplePath(const std::vector<Eigen::Vector3d>& keys, int count) {
-  std::vector<double> cost{0.0};
-  for (size_t i = 1; i < keys.size(); ++i) {
-    const Eigen::Vector3d d = keys[i] - keys[i - 1];
-    cost.push_back(cost.back() + std::hypot(d.x(), d.y()) + kTurnCostMetresPerRad * std::abs(d.z()));
-  }
-  std::vector<Pose2D> poses;
-  size_t segment = 1;
-  for (int i = 0; i < count; ++i) {
-    const double s = cost.back() * i / count;
-    while (segment + 1 < keys.size() && cost[segment] < s) ++segment;
-    const double span = cost[segment] - cost[segment - 1];
-    const double f = span > 0.0 ? (s - cost[segment - 1]) / span : 0.0;
-    const Eigen::Vector3d p = keys[segment - 1] + f * (keys[segment] - keys[segment - 1]);
-    poses.push_back(Pose2D{p.x(), p.y(), p.z()});
-  }
-  return poses;
-}
-
-/// CPU time of this thread [ms]: what the work costs on one core, whatever else the machine runs.
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
 
 /// Every stride-th pixel of every stride-th row with a return, in the map frame.
@@ -203,7 +142,7 @@ int main(int argc, char** argv) {
   points.reserve(static_cast<size_t>(k.width) * k.height);
   double points_sum = 0.0;
   ProjectedGrids grids;
-  for (const Pose2D& p : samplePath(squareLoopKeyframes(), options.frames)) {
+  for (const Pose2D& p : sampleKeyframePath(bothSquareLoopsKeyframes(), options.frames, kTurnCostMetresPerRad)) {
     const Pose2D base = start * p;
     const std::vector<uint16_t>& depth = kinect.capture(base);
     const Eigen::Isometry3d T_map_optical = planarToIsometry(base) * kinect.baseToOptical();
@@ -286,30 +225,29 @@ int main(int argc, char** argv) {
               incremental_exact ? "equals" : "DIFFERS from");
 
   if (!options.json_path.empty()) {
-    std::ofstream json(options.json_path);
-    if (!json) {
-      std::cerr << "bench_map: cannot write " << options.json_path << "\n";
-      return 1;
-    }
-    char buffer[512];
-    std::snprintf(buffer, sizeof(buffer),
-                  "{\"frames\": %d, \"stride\": %d, \"discretize\": %s, \"incremental\": %s, \"max_range_m\": %.2f, "
-                  "\"resolution_m\": %.3f, \"points_per_cloud\": %.0f, ",
-                  n, options.stride, options.discretize ? "true" : "false", options.incremental ? "true" : "false",
-                  options.max_range, options.resolution, mean_points);
-    json << buffer;
+    JsonObject json;
+    json.add("frames", n)
+        .add("stride", options.stride)
+        .add("discretize", options.discretize)
+        .add("incremental", options.incremental)
+        .add("max_range_m", JsonValue::fixed(options.max_range, 2))
+        .add("resolution_m", JsonValue::fixed(options.resolution, 3))
+        .add("points_per_cloud", JsonValue::fixed(mean_points, 0));
     for (const Figure& f : figures) {
-      std::snprintf(buffer, sizeof(buffer),
-                    "\"%s\": {\"ms_p50\": %.3f, \"ms_p95\": %.3f, \"cpu_ms_p50\": %.3f, \"cpu_ms_p95\": %.3f}, ", f.name,
-                    percentile(f.wall, 0.5), percentile(f.wall, 0.95), percentile(f.cpu, 0.5), percentile(f.cpu, 0.95));
-      json << buffer;
+      JsonObject figure;
+      figure.add("ms_p50", JsonValue::fixed(percentile(f.wall, 0.5), 3))
+          .add("ms_p95", JsonValue::fixed(percentile(f.wall, 0.95), 3))
+          .add("cpu_ms_p50", JsonValue::fixed(percentile(f.cpu, 0.5), 3))
+          .add("cpu_ms_p95", JsonValue::fixed(percentile(f.cpu, 0.95), 3));
+      json.add(f.name, figure);
     }
-    std::snprintf(buffer, sizeof(buffer),
-                  "\"target_ms_p50\": %.1f, \"target_met\": %s, \"incremental_equals_full\": %s, "
-                  "\"grid\": {\"occupied\": %d, \"free\": %d, \"unknown\": %d, \"false_occupied\": %d}}\n",
-                  kTargetMedianMs, total_cpu_p50 <= kTargetMedianMs ? "true" : "false", incremental_exact ? "true" : "false",
-                  occupied, free_cells, unknown, false_occupied);
-    json << buffer;
+    JsonObject grid;
+    grid.add("occupied", occupied).add("free", free_cells).add("unknown", unknown).add("false_occupied", false_occupied);
+    json.add("target_ms_p50", JsonValue::fixed(kTargetMedianMs, 1))
+        .add("target_met", total_cpu_p50 <= kTargetMedianMs)
+        .add("incremental_equals_full", incremental_exact)
+        .add("grid", grid);
+    if (!writeJsonFileOrReport("bench_map", options.json_path, json)) return 1;
   }
   return 0;
 }

@@ -21,16 +21,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <ctime>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "wheelchair_nav/common/command_line.hpp"
+#include "wheelchair_nav/common/json_writer.hpp"
 #include "wheelchair_nav/common/percentile.hpp"
+#include "wheelchair_nav/common/thread_cpu_time.hpp"
 #include "wheelchair_nav/planning/astar_planner.hpp"
 #include "wheelchair_nav/mapping/grid2d.hpp"
 #include "wheelchair_nav/mapping/grid_inflator.hpp"
@@ -60,47 +61,23 @@ struct Options {
   std::string json_path = "results/plan.json";
 };
 
-[[noreturn]] void usage(const char* message) {
-  if (message) std::cerr << "bench_plan: " << message << "\n";
-  std::cerr << "usage: bench_plan [--seed S] [--pairs N] [--rrt-time T] [--inflation R] [--boxes B]\n"
-               "                  [--cylinders C] [--min-distance D] [--detour-pairs 0|1] [--spacing W] [--json F]\n";
-  std::exit(message ? 2 : 0);
-}
-
-double parseNumber(const std::string& arg, const std::string& value, double lo, double hi) {
-  char* end = nullptr;
-  const double x = std::strtod(value.c_str(), &end);
-  if (*end != '\0' || !(x >= lo && x <= hi))
-    usage((arg + " needs a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]").c_str());
-  return x;
-}
-
 Options parseOptions(int argc, char** argv) {
   Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") usage(nullptr);
-    if (i + 1 >= argc) usage(("missing value after " + arg).c_str());
-    const std::string value = argv[++i];
-    if (arg == "--json") options.json_path = value;
-    else if (arg == "--seed") options.seed = static_cast<uint64_t>(parseNumber(arg, value, 0, 1e9));
-    else if (arg == "--pairs") options.pairs = static_cast<int>(parseNumber(arg, value, 1, 100000));
-    else if (arg == "--rrt-time") options.rrt_time = parseNumber(arg, value, 0.001, 60.0);
-    else if (arg == "--inflation") options.inflation = parseNumber(arg, value, 0.0, 2.0);
-    else if (arg == "--boxes") options.boxes = static_cast<int>(parseNumber(arg, value, 0, 1000));
-    else if (arg == "--cylinders") options.cylinders = static_cast<int>(parseNumber(arg, value, 0, 1000));
-    else if (arg == "--min-distance") options.min_distance = parseNumber(arg, value, 0.0, 14.0);
-    else if (arg == "--detour-pairs") options.detour_pairs = parseNumber(arg, value, 0, 1) != 0.0;
-    else if (arg == "--spacing") options.spacing = parseNumber(arg, value, 0.0, 10.0);
-    else usage(("unknown option " + arg).c_str());
-  }
+  CommandLine("bench_plan",
+              "usage: bench_plan [--seed S] [--pairs N] [--rrt-time T] [--inflation R] [--boxes B]\n"
+              "                  [--cylinders C] [--min-distance D] [--detour-pairs 0|1] [--spacing W] [--json F]\n")
+      .option("--json", options.json_path)
+      .number("--seed", 0, 1e9, options.seed)
+      .number("--pairs", 1, 100000, options.pairs)
+      .number("--rrt-time", 0.001, 60.0, options.rrt_time)
+      .number("--inflation", 0.0, 2.0, options.inflation)
+      .number("--boxes", 0, 1000, options.boxes)
+      .number("--cylinders", 0, 1000, options.cylinders)
+      .number("--min-distance", 0.0, 14.0, options.min_distance)
+      .number("--detour-pairs", 0, 1, options.detour_pairs)
+      .number("--spacing", 0.0, 10.0, options.spacing)
+      .parseOrExit(argc, argv);
   return options;
-}
-
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
 
 double nowMs() {
@@ -128,16 +105,20 @@ struct Figures {
   std::vector<double> wall_ms, cpu_ms, length_m, clearance_m, waypoints;
 };
 
-/// "name": {...} with the common figures.
-std::string json(const char* name, const Figures& f, const std::string& extra = "") {
-  char buffer[768];
-  std::snprintf(buffer, sizeof(buffer),
-                "\"%s\": {\"success\": %d, \"ms_p50\": %.4f, \"ms_p95\": %.4f, \"cpu_ms_p50\": %.4f, \"cpu_ms_p95\": %.4f, "
-                "\"length_m\": %.4f, \"min_clearance_m\": %.4f, \"clearance_p50_m\": %.4f, \"waypoints_p50\": %.0f%s}",
-                name, f.success, percentile(f.wall_ms, 0.5), percentile(f.wall_ms, 0.95), percentile(f.cpu_ms, 0.5),
-                percentile(f.cpu_ms, 0.95), percentile(f.length_m, 0.5), minimum(f.clearance_m),
-                percentile(f.clearance_m, 0.5), percentile(f.waypoints, 0.5), extra.c_str());
-  return buffer;
+/// The common figures, then `extra`'s members.
+JsonObject json(const Figures& f, const std::vector<std::pair<std::string, JsonValue>>& extra) {
+  JsonObject o;
+  o.add("success", f.success)
+      .add("ms_p50", JsonValue::fixed(percentile(f.wall_ms, 0.5), 4))
+      .add("ms_p95", JsonValue::fixed(percentile(f.wall_ms, 0.95), 4))
+      .add("cpu_ms_p50", JsonValue::fixed(percentile(f.cpu_ms, 0.5), 4))
+      .add("cpu_ms_p95", JsonValue::fixed(percentile(f.cpu_ms, 0.95), 4))
+      .add("length_m", JsonValue::fixed(percentile(f.length_m, 0.5), 4))
+      .add("min_clearance_m", JsonValue::fixed(minimum(f.clearance_m), 4))
+      .add("clearance_p50_m", JsonValue::fixed(percentile(f.clearance_m, 0.5), 4))
+      .add("waypoints_p50", JsonValue::fixed(percentile(f.waypoints, 0.5), 0));
+  for (const auto& [key, value] : extra) o.add(key, value);
+  return o;
 }
 
 void print(const char* name, const Figures& f, int pairs) {
@@ -269,29 +250,30 @@ int main(int argc, char** argv) {
               smoothed_p50 <= kTargetMs ? "met" : "NOT met", smoothed_p50);
 
   if (!options.json_path.empty()) {
-    std::ofstream out(options.json_path);
-    if (!out) {
-      std::cerr << "bench_plan: cannot write " << options.json_path << "\n";
-      return 1;
-    }
-    char buffer[512];
-    std::snprintf(buffer, sizeof(buffer),
-                  "{\"seed\": %llu, \"pairs\": %d, \"success\": {\"astar\": %d, \"astar_smoothed\": %d, \"rrt_star\": %d}, "
-                  "\"no_path\": %d, \"inflation_m\": %.3f, \"free_fraction\": %.4f, \"rrt_time_limit_s\": %.3f, "
-                  "\"target_ms_p50\": %.1f, \"target_met\": %s, \"clearance_floor_m\": %.4f,\n",
-                  static_cast<unsigned long long>(options.seed), n, astar_figures.success, smoothed_figures.success,
-                  rrt_figures.success, no_path, options.inflation, static_cast<double>(free_cells) / grid.size(),
-                  options.rrt_time, kTargetMs, smoothed_p50 <= kTargetMs ? "true" : "false", clearance_floor);
-    out << buffer;
-    std::snprintf(buffer, sizeof(buffer), ", \"expanded_p50\": %.0f", percentile(expanded, 0.5));
-    out << " " << json("astar", astar_figures, buffer) << ",\n";
-    std::snprintf(buffer, sizeof(buffer),
-                  ", \"smoothing_cpu_ms_p50\": %.4f, \"stage_bspline\": %d, \"stage_shortcut\": %d, \"stage_input\": %d",
-                  percentile(smooth_only.cpu_ms, 0.5), stages[0], stages[1], stages[2]);
-    out << " " << json("astar_smoothed", smoothed_figures, buffer) << ",\n";
-    std::snprintf(buffer, sizeof(buffer), ", \"first_solution_ms_p50\": %.3f, \"length_over_astar_smoothed_p50\": %.4f",
-                  percentile(first_solution_ms, 0.5), percentile(rrt_over_smoothed, 0.5));
-    out << " " << json("rrt_star", rrt_figures, buffer) << "\n}\n";
+    JsonObject success;
+    success.add("astar", astar_figures.success)
+        .add("astar_smoothed", smoothed_figures.success)
+        .add("rrt_star", rrt_figures.success);
+    JsonObject out;
+    out.add("seed", options.seed)
+        .add("pairs", n)
+        .add("success", success)
+        .add("no_path", no_path)
+        .add("inflation_m", JsonValue::fixed(options.inflation, 3))
+        .add("free_fraction", JsonValue::fixed(static_cast<double>(free_cells) / grid.size(), 4))
+        .add("rrt_time_limit_s", JsonValue::fixed(options.rrt_time, 3))
+        .add("target_ms_p50", JsonValue::fixed(kTargetMs, 1))
+        .add("target_met", smoothed_p50 <= kTargetMs)
+        .add("clearance_floor_m", JsonValue::fixed(clearance_floor, 4))
+        .add("astar", json(astar_figures, {{"expanded_p50", JsonValue::fixed(percentile(expanded, 0.5), 0)}}))
+        .add("astar_smoothed", json(smoothed_figures, {{"smoothing_cpu_ms_p50", JsonValue::fixed(percentile(smooth_only.cpu_ms, 0.5), 4)},
+                                                       {"stage_bspline", stages[0]},
+                                                       {"stage_shortcut", stages[1]},
+                                                       {"stage_input", stages[2]}}))
+        .add("rrt_star", json(rrt_figures, {{"first_solution_ms_p50", JsonValue::fixed(percentile(first_solution_ms, 0.5), 3)},
+                                            {"length_over_astar_smoothed_p50",
+                                             JsonValue::fixed(percentile(rrt_over_smoothed, 0.5), 4)}}));
+    if (!writeJsonFileOrReport("bench_plan", options.json_path, out, true)) return 1;
   }
   return 0;
 }

@@ -10,14 +10,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "wheelchair_nav/common/command_line.hpp"
+#include "wheelchair_nav/common/json_writer.hpp"
 #include "wheelchair_nav/common/percentile.hpp"
+#include "wheelchair_nav/evaluation/square_loop_path.hpp"
 #include "wheelchair_nav/simulation/depth_renderer.hpp"
 #include "wheelchair_nav/sensors/kinect_noise_model.hpp"
 #include "wheelchair_nav/simulation/triangle_mesh.hpp"
@@ -28,7 +30,6 @@ using namespace wheelchair_nav;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kCameraHeight = 1.0;
 constexpr double kTurnCostMetresPerRad = 0.5;  // how turns in place share the frames with driving
 
@@ -38,72 +39,20 @@ struct Options {
   std::string json_path;
 };
 
-[[noreturn]] void usage(const char* message) {
-  if (message) std::cerr << "bench_render: " << message << "\n";
-  std::cerr << "usage: bench_render [--world F] [--frames N] [--json F]\n";
-  std::exit(message ? 2 : 0);
-}
-
 Options parseOptions(int argc, char** argv) {
   Options options;
   options.world_path = packageDirectoryOrExit("bench_render") + "/worlds/mocap_lab.yaml";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") usage(nullptr);
-    if (i + 1 >= argc) usage(("missing value after " + arg).c_str());
-    const std::string value = argv[++i];
-    if (arg == "--world") {
-      options.world_path = value;
-    } else if (arg == "--json") {
-      options.json_path = value;
-    } else if (arg == "--frames") {
-      char* end = nullptr;
-      const long n = std::strtol(value.c_str(), &end, 10);
-      if (*end != '\0' || n < 1 || n > 1000000) usage("--frames needs a positive integer");
-      options.frames = static_cast<int>(n);
-    } else {
-      usage(("unknown option " + arg).c_str());
-    }
-  }
+  CommandLine("bench_render", "usage: bench_render [--world F] [--frames N] [--json F]\n")
+      .option("--world", options.world_path)
+      .option("--json", options.json_path)
+      .option("--frames",
+              [&](const std::string& value) {
+                const std::optional<long> n = parseLong(value);
+                if (!n || *n < 1 || *n > 1000000) throw UsageError("--frames needs a positive integer");
+                options.frames = static_cast<int>(*n);
+              })
+      .parseOrExit(argc, argv);
   return options;
-}
-
-/// x, y, yaw keyframes of both square loops, starting at the origin facing +x.
-std::vector<Eigen::Vector3d> squareLoopKeyframes() {
-  std::vector<Eigen::Vector3d> keys;
-  for (double turn : {-1.0, 1.0}) {  // -1: clockwise (right turns), +1: counter-clockwise
-    Eigen::Vector3d pose(0.0, 0.0, 0.0);
-    keys.push_back(pose);
-    for (int side = 0; side < 4; ++side) {
-      pose.x() += 2.0 * std::cos(pose.z());
-      pose.y() += 2.0 * std::sin(pose.z());
-      pose.x() = std::round(pose.x());
-      pose.y() = std::round(pose.y());
-      keys.push_back(pose);
-      pose.z() += turn * 0.5 * kPi;
-      keys.push_back(pose);
-    }
-  }
-  return keys;
-}
-
-/// Base poses spread evenly (by driving distance plus weighted turning) over the keyframes.
-std::vector<Eigen::Vector3d> samplePath(const std::vector<Eigen::Vector3d>& keys, int count) {
-  std::vector<double> cost{0.0};
-  for (size_t i = 1; i < keys.size(); ++i) {
-    const Eigen::Vector3d d = keys[i] - keys[i - 1];
-    cost.push_back(cost.back() + std::hypot(d.x(), d.y()) + kTurnCostMetresPerRad * std::abs(d.z()));
-  }
-  std::vector<Eigen::Vector3d> poses;
-  size_t segment = 1;
-  for (int i = 0; i < count; ++i) {
-    const double s = cost.back() * i / count;
-    while (segment + 1 < keys.size() && cost[segment] < s) ++segment;
-    const double span = cost[segment] - cost[segment - 1];
-    const double f = span > 0.0 ? (s - cost[segment - 1]) / span : 0.0;
-    poses.push_back(keys[segment - 1] + f * (keys[segment] - keys[segment - 1]));
-  }
-  return poses;
 }
 
 /// Optical frame (z forward, x right, y down) of a forward camera on the base at `base`.
@@ -139,8 +88,8 @@ int main(int argc, char** argv) {
   KinectNoiseModel noise(KinectNoiseParams{}, 42);
 
   std::vector<Eigen::Isometry3d> cameras;
-  for (const Eigen::Vector3d& p : samplePath(squareLoopKeyframes(), options.frames))
-    cameras.push_back(forwardCameraPose(compose(world.start_pose, p), world.floor_z));
+  for (const Pose2D& p : sampleKeyframePath(bothSquareLoopsKeyframes(), options.frames, kTurnCostMetresPerRad))
+    cameras.push_back(forwardCameraPose(compose(world.start_pose, Eigen::Vector3d(p.x, p.y, p.yaw)), world.floor_z));
 
   DepthFrame frame;
   std::vector<uint16_t> depth_mm;
@@ -175,17 +124,13 @@ int main(int argc, char** argv) {
               100.0 * ideal_valid / n, renderer.maxRenderRange(), 100.0 * output_valid / n);
 
   if (!options.json_path.empty()) {
-    std::ofstream json(options.json_path);
-    if (!json) {
-      std::cerr << "bench_render: cannot write " << options.json_path << "\n";
-      return 1;
-    }
-    char buffer[256];
-    std::snprintf(buffer, sizeof(buffer),
-                  "{\"render_ms_p50\": %.4f, \"render_ms_p95\": %.4f, \"total_ms_p50\": %.4f, "
-                  "\"total_ms_p95\": %.4f, \"frames\": %d}\n",
-                  render_p50, render_p95, total_p50, total_p95, n);
-    json << buffer;
+    JsonObject json;
+    json.add("render_ms_p50", JsonValue::fixed(render_p50, 4))
+        .add("render_ms_p95", JsonValue::fixed(render_p95, 4))
+        .add("total_ms_p50", JsonValue::fixed(total_p50, 4))
+        .add("total_ms_p95", JsonValue::fixed(total_p95, 4))
+        .add("frames", n);
+    if (!writeJsonFileOrReport("bench_render", options.json_path, json)) return 1;
   }
   return 0;
 }

@@ -30,20 +30,22 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
-#include <functional>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/common/percentile.hpp"
 #include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/common/command_line.hpp"
+#include "wheelchair_nav/common/json_writer.hpp"
+#include "wheelchair_nav/common/percentile.hpp"
 #include "wheelchair_nav/localization/fusion/covariance_calibration.hpp"
 #include "wheelchair_nav/localization/fusion/ekf_config_reader.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"
 #include "wheelchair_nav/localization/icp/icp_config_reader.hpp"
+#include "wheelchair_nav/localization/icp_parameter_search.hpp"
 #include "wheelchair_nav/localization/offline_odometry.hpp"
+#include "wheelchair_nav/localization/offline_steps_csv.hpp"
+#include "wheelchair_nav/localization/self_calibration_report.hpp"
 #include "wheelchair_nav/common/yaml_param_reader.hpp"
 #include "wheelchair_nav/ros/evaluation/bag_run_reader.hpp"
 #include "wheelchair_nav/ros/common/package_directory.hpp"
@@ -70,17 +72,6 @@ struct Options {
   std::string output_covariances, output_icp, json_path, steps_csv;
 };
 
-[[noreturn]] void usage(const char* message) {
-  if (message) std::cerr << "calibrate_from_bag: " << message << "\n";
-  std::cerr << "usage: calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F|\"\"] [--ekf-params F] [--encoder-params F]\n"
-               "         [--encoder-input wheel_encoders|joint_states]\n"
-               "         [--calibration F] [--search] [--search-frames N] [--budget-ms MS] [--window N] [--min-samples N]\n"
-               "         [--output-covariances F] [--output-icp F] [--json F]\n"
-               "       calibrate_from_bag BAG --self-calibrate [--chair F] [--output-chair F] [--json F] [--truth-topic T] [--steps-csv F]\n"
-               "         (the encoder calibration learned without ground truth; compared with motion capture when the bag has it)\n";
-  std::exit(message ? 2 : 0);
-}
-
 Options parseOptions(int argc, char** argv) {
   Options o;
   const std::string config = packageDirectoryOrExit("calibrate_from_bag") + "/config/";
@@ -90,146 +81,48 @@ Options parseOptions(int argc, char** argv) {
   o.chair = config + "chairs/paper.yaml";
   o.icp_calibrated = config + "icp_calibrated.yaml";
   o.calibration = config + "covariances_calibrated.yaml";
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") usage(nullptr);
-    if (arg == "--search") {
-      o.search = true;
-      continue;
-    }
-    if (arg == "--self-calibrate") {
-      o.self_calibrate = true;
-      continue;
-    }
-    if (arg.rfind("--", 0) != 0) {
-      if (!o.bag.empty()) usage("one bag only");
-      o.bag = arg;
-      continue;
-    }
-    if (i + 1 >= argc) usage(("missing value after " + arg).c_str());
-    const std::string value = argv[++i];
-    if (arg == "--icp-params") o.icp_params = value;
-    else if (arg == "--icp-calibrated") o.icp_calibrated = value;
-    else if (arg == "--ekf-params") o.ekf_params = value;
-    else if (arg == "--encoder-params") o.encoder_params = value;
-    else if (arg == "--chair") o.chair = value;
-    else if (arg == "--calibration") o.calibration = value;
-    else if (arg == "--search-frames") o.search_frames = std::stoul(value);
-    else if (arg == "--budget-ms") o.budget_ms = std::stod(value);
-    else if (arg == "--window") o.window = std::stoi(value);
-    else if (arg == "--min-samples") o.min_samples = std::stoi(value);
-    else if (arg == "--output-covariances") o.output_covariances = value;
-    else if (arg == "--output-icp") o.output_icp = value;
-    else if (arg == "--json") o.json_path = value;
-    else if (arg == "--steps-csv") o.steps_csv = value;
-    else if (arg == "--output-chair") o.output_chair = value;
-    else if (arg == "--truth-topic") o.truth_topic = value;
-    else if (arg == "--encoder-input") o.encoder_input = value;
-    else usage(("unknown option " + arg).c_str());
-  }
-  if (o.bag.empty()) usage("no bag given");
-  if (o.window < 1) usage("--window must be >= 1");
-  if (!(o.budget_ms > 0.0)) usage("--budget-ms must be > 0");
+  CommandLine line(
+      "calibrate_from_bag",
+      "usage: calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F|\"\"] [--ekf-params F] [--encoder-params F]\n"
+      "         [--encoder-input wheel_encoders|joint_states]\n"
+      "         [--calibration F] [--search] [--search-frames N] [--budget-ms MS] [--window N] [--min-samples N]\n"
+      "         [--output-covariances F] [--output-icp F] [--json F]\n"
+      "       calibrate_from_bag BAG --self-calibrate [--chair F] [--output-chair F] [--json F] [--truth-topic T] [--steps-csv F]\n"
+      "         (the encoder calibration learned without ground truth; compared with motion capture when the bag has it)\n");
+  line.flag("--search", o.search)
+      .flag("--self-calibrate", o.self_calibrate)
+      .positional([&o](const std::string& bag) {
+        if (!o.bag.empty()) throw UsageError("one bag only");
+        o.bag = bag;
+      })
+      .option("--icp-params", o.icp_params)
+      .option("--icp-calibrated", o.icp_calibrated)
+      .option("--ekf-params", o.ekf_params)
+      .option("--encoder-params", o.encoder_params)
+      .option("--chair", o.chair)
+      .option("--calibration", o.calibration)
+      .option("--search-frames", [&o](const std::string& v) { o.search_frames = std::stoul(v); })
+      .option("--budget-ms", [&o](const std::string& v) { o.budget_ms = std::stod(v); })
+      .option("--window", [&o](const std::string& v) { o.window = std::stoi(v); })
+      .option("--min-samples", [&o](const std::string& v) { o.min_samples = std::stoi(v); })
+      .option("--output-covariances", o.output_covariances)
+      .option("--output-icp", o.output_icp)
+      .option("--json", o.json_path)
+      .option("--steps-csv", o.steps_csv)
+      .option("--output-chair", o.output_chair)
+      .option("--truth-topic", o.truth_topic)
+      .option("--encoder-input", o.encoder_input)
+      .parseOrExit(argc, argv);
+  if (o.bag.empty()) line.fail("no bag given");
+  if (o.window < 1) line.fail("--window must be >= 1");
+  if (!(o.budget_ms > 0.0)) line.fail("--budget-ms must be > 0");
   if (!o.encoder_input.empty() && o.encoder_input != "wheel_encoders" && o.encoder_input != "joint_states")
-    usage("--encoder-input must be wheel_encoders or joint_states");
+    line.fail("--encoder-input must be wheel_encoders or joint_states");
   if (o.self_calibrate && (o.search || !o.output_covariances.empty() || !o.output_icp.empty()))
-    usage("--self-calibrate does not search ICP or estimate covariances (those need ground truth): "
-          "drop --search, --output-covariances and --output-icp");
-  if (!o.output_chair.empty() && !o.self_calibrate) usage("--output-chair needs --self-calibrate");
+    line.fail("--self-calibrate does not search ICP or estimate covariances (those need ground truth): "
+              "drop --search, --output-covariances and --output-icp");
+  if (!o.output_chair.empty() && !o.self_calibrate) line.fail("--output-chair needs --self-calibrate");
   return o;
-}
-
-/// One candidate of the search: its score and cost.
-struct Trial {
-  double score = INFINITY;  ///< ICP-only relative errors / the encoders' (translation + rotation)
-  double ms_p95 = NAN;
-  double rpe_trans = NAN, rpe_rot = NAN;
-};
-
-Trial evaluateIcp(const RecordedRun& run, const EncoderOdometryConfig& enc, const IcpConfig& icp,
-                  const IncrementEkfConfig& ekf, size_t frames) {
-  Trial t;
-  OfflineOdometryOptions options;
-  options.max_frames = frames;
-  const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, options);
-  t.ms_p95 = percentile(r.icp_ms, 0.95);
-  const OfflineEvaluation e = evaluateOffline(run, r);
-  t.rpe_trans = e.icp_only.rpe_trans_per_m;
-  t.rpe_rot = e.icp_only.rpe_rot_deg_per_m;
-  t.score = e.icp_only.rpe_trans_per_m / e.encoder.rpe_trans_per_m + e.icp_only.rpe_rot_deg_per_m / e.encoder.rpe_rot_deg_per_m;
-  if (!std::isfinite(t.score)) t.score = INFINITY;
-  return t;
-}
-
-/// One searched parameter: its name in icp_odometry.yaml, the values tried, and how to set it.
-struct Dimension {
-  std::string name;
-  std::vector<double> values;
-  std::function<void(IcpConfig&, double)> set;
-  std::function<double(const IcpConfig&)> get;
-};
-
-std::vector<Dimension> searchDimensions() {
-  return {
-      {"stride", {2, 3, 4, 6}, [](IcpConfig& c, double v) { c.preprocess.stride = static_cast<int>(v); },
-       [](const IcpConfig& c) { return double(c.preprocess.stride); }},
-      {"max_correspondence_distance", {0.05, 0.1, 0.2}, [](IcpConfig& c, double v) { c.max_correspondence_distance_m = v; },
-       [](const IcpConfig& c) { return c.max_correspondence_distance_m; }},
-      {"max_iterations", {8, 15, 25}, [](IcpConfig& c, double v) { c.max_iterations = static_cast<int>(v); },
-       [](const IcpConfig& c) { return double(c.max_iterations); }},
-      {"convergence_translation", {1e-5, 1e-4, 1e-3}, [](IcpConfig& c, double v) { c.convergence_translation_m = v; c.convergence_rotation_rad = v; },
-       [](const IcpConfig& c) { return c.convergence_translation_m; }},
-      {"keyframe_distance", {0.1, 0.15, 0.3}, [](IcpConfig& c, double v) { c.keyframe_distance_m = v; },
-       [](const IcpConfig& c) { return c.keyframe_distance_m; }},
-      {"keyframe_angle_deg", {5, 8, 15}, [](IcpConfig& c, double v) { c.keyframe_angle_deg = v; },
-       [](const IcpConfig& c) { return c.keyframe_angle_deg; }},
-  };
-}
-
-IcpConfig searchIcp(const RecordedRun& run, const EncoderOdometryConfig& enc, IcpConfig best,
-                    const IncrementEkfConfig& ekf, const Options& o, std::ostream& log) {
-  Trial best_trial = evaluateIcp(run, enc, best, ekf, o.search_frames);
-  log << "search on " << std::min(o.search_frames, run.frames.size()) << " frames, budget p95 <= " << o.budget_ms
-      << " ms; start: score " << best_trial.score << ", p95 " << best_trial.ms_p95 << " ms\n";
-  for (const Dimension& d : searchDimensions()) {
-    const double current = d.get(best);
-    for (double v : d.values) {
-      if (v == current) continue;
-      IcpConfig candidate = best;
-      d.set(candidate, v);
-      if (!candidate.validate().empty()) continue;
-      const Trial t = evaluateIcp(run, enc, candidate, ekf, o.search_frames);
-      const bool within = t.ms_p95 <= o.budget_ms;
-      const bool better = within && t.score < best_trial.score;
-      char line[200];
-      std::snprintf(line, sizeof line, "  %-28s %-8g score %.4f (rpe %.4f m/m, %.3f deg/m), p95 %5.1f ms%s\n",
-                    d.name.c_str(), v, t.score, t.rpe_trans, t.rpe_rot, t.ms_p95,
-                    better ? "  <- best" : (within ? "" : "  (over budget)"));
-      log << line;
-      if (better) {
-        best = candidate;
-        best_trial = t;
-      }
-    }
-  }
-  return best;
-}
-
-void writeIcpYaml(const std::string& path, const IcpConfig& c, const std::string& source) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
-  f << "# ICP odometry parameters from calibrate_from_bag (" << source << ").\n"
-    << "# Loaded after config/icp_odometry.yaml (icp_odometry.launch arg calibrated), overriding its keys.\n"
-    << "method: " << toString(c.method) << "\n"
-    << "min_range: " << c.preprocess.min_range_m << "\nmax_range: " << c.preprocess.max_range_m << "\n"
-    << "downsample: " << toString(c.preprocess.downsample) << "\nstride: " << c.preprocess.stride << "\n"
-    << "voxel_size: " << c.preprocess.voxel_size_m << "\ncompute_normals: " << (c.preprocess.compute_normals ? "true" : "false") << "\n"
-    << "max_iterations: " << c.max_iterations << "\nmax_correspondence_distance: " << c.max_correspondence_distance_m << "\n"
-    << "transformation_epsilon: " << c.transformation_epsilon << "\n"
-    << "convergence_translation: " << c.convergence_translation_m << "\nconvergence_rotation: " << c.convergence_rotation_rad << "\n"
-    << "min_inlier_ratio: " << c.min_inlier_ratio << "\nmin_correspondences: " << c.min_correspondences << "\n"
-    << "target: " << toString(c.target) << "\nkeyframe_distance: " << c.keyframe_distance_m << "\n"
-    << "keyframe_angle_deg: " << c.keyframe_angle_deg << "\n";
 }
 
 std::string describe(const char* name, const TrajectoryErrors& e) {
@@ -240,52 +133,13 @@ std::string describe(const char* name, const TrajectoryErrors& e) {
   return line;
 }
 
-std::string errorsJson(const TrajectoryErrors& e) {
-  std::ostringstream j;
-  j << "{\"final_pos_err_m\": " << e.final_pos_err_m << ", \"heading_err_deg\": " << e.heading_err_deg
-    << ", \"rpe_trans_per_m\": " << e.rpe_trans_per_m << ", \"rpe_rot_deg_per_m\": " << e.rpe_rot_deg_per_m << "}";
-  return j.str();
-}
-
-/// "1.1144 +- 0.0012" with `digits` decimals.
-std::string withSigma(double value, double sigma, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f +- %.*f", digits, value, digits, sigma);
-  return text;
-}
-
-std::string calibrationJson(const OfflineSelfCalibrationStats& st) {
-  const EncoderCalibration& c = st.estimate;
-  std::ostringstream j;
-  j.precision(8);
-  j << "{\"converged\": " << (st.converged ? "true" : "false") << ", \"wheelbase_scale\": " << c.wheelbase_scale
-    << ", \"wheelbase_scale_sigma\": " << c.wheelbase_scale_sigma << ", \"radius_ratio\": " << c.radiusRatio()
-    << ", \"radius_ratio_sigma\": " << c.radius_ratio_sigma << ", \"distance_scale\": " << c.distanceScale()
-    << ", \"distance_scale_sigma\": " << c.distance_scale_sigma << ", \"distance_fitted\": "
-    << (st.distance_fitted ? "true" : "false") << ", \"left_radius_scale\": " << c.left_radius_scale
-    << ", \"right_radius_scale\": " << c.right_radius_scale << ", \"observations\": " << st.observations
-    << ", \"distance_observations\": " << st.distance_observations << ", \"outliers\": " << st.outliers
-    << ", \"turning_rad\": " << st.turning_rad << ", \"straight_m\": " << st.straight_m << "}";
-  return j.str();
-}
-
-/// --steps-csv: one row per increment (what the registration constrained, what the filter and
-/// the learning made of it, the truth when the bag has it), to see where a room starves ICP.
-void writeStepsCsv(const std::string& path, const OfflineOdometryResult& r) {
-  std::ofstream out(path);
-  out << "t0,t1,registered,icp_used,learned,constrained_directions,fraction_x,fraction_yaw,encoder_x,encoder_yaw,"
-         "icp_x,icp_yaw,fused_x,fused_yaw,truth_x,truth_yaw,wheelbase_scale_in_use,mahalanobis2,noise_scale\n";
-  out.precision(9);
-  for (const OfflineStepTrace& s : r.steps) {
-    out << s.t0 << ',' << s.t1 << ',' << s.registered << ',' << s.icp_used << ',' << s.learned << ','
-        << s.constrained_directions << ',' << s.constrained_fraction[kIncX] << ',' << s.constrained_fraction[kIncYaw]
-        << ',' << s.encoder[kIncX] << ',' << s.encoder[kIncYaw] << ',' << s.icp[kIncX] << ',' << s.icp[kIncYaw] << ','
-        << s.fused[kIncX] << ',' << s.fused[kIncYaw] << ',';
-    if (s.truth) out << (*s.truth)[kIncX] << ',' << (*s.truth)[kIncYaw];
-    else out << ',';
-    out << ',' << s.wheelbase_scale_in_use << ',' << s.mahalanobis2 << ',' << s.noise_scale << '\n';
-  }
-  if (!out) throw std::runtime_error("cannot write " + path);
+JsonObject errorsJson(const TrajectoryErrors& e) {
+  JsonObject j;
+  j.add("final_pos_err_m", JsonValue::number(e.final_pos_err_m))
+      .add("heading_err_deg", JsonValue::number(e.heading_err_deg))
+      .add("rpe_trans_per_m", JsonValue::number(e.rpe_trans_per_m))
+      .add("rpe_rot_deg_per_m", JsonValue::number(e.rpe_rot_deg_per_m));
+  return j;
 }
 
 /// --self-calibrate: the learning over the bag, without ground truth; the motion-capture fit
@@ -309,7 +163,7 @@ int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& 
             << "\n";
 
   const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, options);
-  if (!o.steps_csv.empty()) writeStepsCsv(o.steps_csv, r);
+  if (!o.steps_csv.empty()) writeOfflineStepsCsv(o.steps_csv, r);
   std::cout << "all " << r.frames << " frames, " << r.registered << " registered, " << r.fused_icp << " fused\n";
   const OfflineSelfCalibrationStats& learned = r.self_calibration_stats;
   size_t refused = 0;
@@ -326,35 +180,18 @@ int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& 
     const OfflineEvaluation e = evaluateOffline(run, r);
     std::cout << describe("encoder", e.encoder) << describe("ICP+learning", e.fused);
   }
-  const auto column = [](const OfflineSelfCalibrationStats& st, int row) -> std::string {
-    const EncoderCalibration& c = st.estimate;
-    switch (row) {
-      case 0: return withSigma(c.wheelbase_scale, c.wheelbase_scale_sigma, 4);
-      case 1: return withSigma(c.radiusRatio(), c.radius_ratio_sigma, 5);
-      case 2: return withSigma(c.distanceScale(), c.distance_scale_sigma, 4) + (st.distance_fitted ? "" : " (assumed)");
-      case 3: return std::to_string(st.observations) + " / " + std::to_string(st.distance_observations) + " / " +
-                     std::to_string(st.outliers);
-      case 4: {
-        char text[64];
-        std::snprintf(text, sizeof text, "%.1f rad / %.1f m", st.turning_rad, st.straight_m);
-        return text;
-      }
-      default: return st.converged ? "yes" : "no";
-    }
-  };
-  const char* rows[] = {"wheelbase scale", "radius ratio (R/L)", "distance scale", "obs turn/dist/outl",
-                        "turning / straight", "converged"};
-  std::printf("  %-20s %-28s %s\n", "", "self-calibration (ICP)", have_truth ? "motion capture (truth)" : "");
-  for (int row = 0; row < 6; ++row)
-    std::printf("  %-20s %-28s %s\n", rows[row], column(learned, row).c_str(), have_truth ? column(mocap, row).c_str() : "");
+  std::fputs(selfCalibrationTable(learned, have_truth ? &mocap : nullptr).c_str(), stdout);
   std::fflush(stdout);
 
   if (!o.json_path.empty()) {
-    std::ofstream j(o.json_path);
-    j << "{\"mode\": \"self_calibrate\", \"frames\": " << r.frames << ", \"registered\": " << r.registered
-      << ", \"fused\": " << r.fused_icp << ", \"self_calibration\": " << calibrationJson(learned)
-      << ", \"motion_capture\": " << (have_truth ? calibrationJson(mocap) : std::string("null")) << "}\n";
-    if (!j) throw std::runtime_error("cannot write " + o.json_path);
+    JsonObject j;
+    j.add("mode", "self_calibrate")
+        .add("frames", r.frames)
+        .add("registered", r.registered)
+        .add("fused", r.fused_icp)
+        .add("self_calibration", selfCalibrationJson(learned))
+        .add("motion_capture", have_truth ? JsonValue(selfCalibrationJson(mocap)) : JsonValue::null());
+    writeJsonFile(o.json_path, j);
   }
   if (!r.self_calibration) {
     std::cerr << "calibrate_from_bag: the self-calibration did not converge on this bag (too little turning or "
@@ -363,21 +200,7 @@ int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& 
     return 1;
   }
   if (!o.output_chair.empty()) {
-    if (o.output_chair != o.chair) {
-      // A new profile: --chair's lines, then the calibration block.
-      std::ifstream in(o.chair, std::ios::binary);
-      std::ofstream out(o.output_chair, std::ios::binary);
-      out << in.rdbuf();
-      if (!in || !out) throw std::runtime_error("cannot copy " + o.chair + " to " + o.output_chair);
-    }
-    char date[32];
-    const std::time_t now = std::time(nullptr);
-    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S", std::gmtime(&now));
-    saveChairCalibration(o.output_chair, *r.self_calibration,
-                         {{"source", "calibrate_from_bag --self-calibrate"}, {"bag", o.bag}, {"date", date},
-                          {"observations", std::to_string(learned.observations)},
-                          {"distance_observations", std::to_string(learned.distance_observations)},
-                          {"outliers", std::to_string(learned.outliers)}});
+    saveSelfCalibratedChair(o.chair, o.output_chair, *r.self_calibration, learned, o.bag);
     std::cout << "wrote " << o.output_chair << "\n";
   }
   return 0;
@@ -413,7 +236,7 @@ int main(int argc, char** argv) {
     if (run.truth.size() < 2)
       throw std::runtime_error(o.bag + ": no ground truth: nothing to calibrate against (--self-calibrate needs none)");
 
-    if (o.search) icp = searchIcp(run, enc, icp, ekf, o, std::cout);
+    if (o.search) icp = searchIcpParameters(run, enc, icp, ekf, o.search_frames, o.budget_ms, std::cout);
 
     const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf);
     const OfflineEvaluation e = evaluateOffline(run, r);
@@ -448,15 +271,22 @@ int main(int argc, char** argv) {
       std::cout << "wrote " << o.output_covariances << "\n";
     }
     if (!o.output_icp.empty()) {
-      writeIcpYaml(o.output_icp, icp, source);
+      writeIcpCalibrationYaml(o.output_icp, icp, source);
       std::cout << "wrote " << o.output_icp << "\n";
     }
     if (!o.json_path.empty()) {
-      std::ofstream j(o.json_path);
-      j << "{\"frames\": " << r.frames << ", \"registered\": " << r.registered << ", \"fused\": " << r.fused_icp
-        << ", \"icp\": {\"ms_p50\": " << percentile(r.icp_ms, 0.5) << ", \"ms_p95\": " << percentile(r.icp_ms, 0.95) << "}"
-        << ", \"encoder\": " << errorsJson(e.encoder) << ", \"icp_only\": " << errorsJson(e.icp_only)
-        << ", \"fused\": " << errorsJson(e.fused) << "}\n";
+      JsonObject icp_times;
+      icp_times.add("ms_p50", JsonValue::number(percentile(r.icp_ms, 0.5)))
+          .add("ms_p95", JsonValue::number(percentile(r.icp_ms, 0.95)));
+      JsonObject j;
+      j.add("frames", r.frames)
+          .add("registered", r.registered)
+          .add("fused", r.fused_icp)
+          .add("icp", icp_times)
+          .add("encoder", errorsJson(e.encoder))
+          .add("icp_only", errorsJson(e.icp_only))
+          .add("fused", errorsJson(e.fused));
+      writeJsonFile(o.json_path, j);
     }
   } catch (const std::exception& ex) {
     std::cerr << "calibrate_from_bag: " << ex.what() << "\n";

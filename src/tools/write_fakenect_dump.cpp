@@ -11,13 +11,13 @@
 // each frame (TUM format, recording times). Prints the frame count and the total motion.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/common/command_line.hpp"
 #include "wheelchair_nav/simulation/simulated_fakenect_recording.hpp"
 #include "wheelchair_nav/evaluation/tum_io.hpp"
 #include "wheelchair_nav/simulation/world.hpp"
@@ -38,19 +38,11 @@ struct Options {
   long seed = 1;
 };
 
-[[noreturn]] void usage(const char* message) {
-  if (message) std::cerr << "write_fakenect_dump: " << message << "\n";
-  std::cerr << "usage: write_fakenect_dump --out DIR [--world F] [--chair F] [--camera NAME] [--start X,Y,YAW]\n"
-               "                           [--still S] [--linear V] [--angular W] [--drive S] [--rate HZ] [--seed N]\n"
-               "                           [--truth F]\n";
-  std::exit(message ? 2 : 0);
-}
-
+/// A finite number; otherwise UsageError "<option> needs a number".
 double number(const std::string& option, const std::string& value) {
-  char* end = nullptr;
-  const double v = std::strtod(value.c_str(), &end);
-  if (*end != '\0' || !std::isfinite(v)) usage((option + " needs a number").c_str());
-  return v;
+  const std::optional<double> v = parseDouble(value);
+  if (!v || !std::isfinite(*v)) throw UsageError(option + " needs a number");
+  return *v;
 }
 
 Pose2D pose(const std::string& option, const std::string& value) {
@@ -58,38 +50,40 @@ Pose2D pose(const std::string& option, const std::string& value) {
   char tail = 0;
   if (std::sscanf(value.c_str(), "%lf,%lf,%lf%c", &p.x, &p.y, &p.yaw, &tail) != 3 || !std::isfinite(p.x) ||
       !std::isfinite(p.y) || !std::isfinite(p.yaw))
-    usage((option + " needs X,Y,YAW").c_str());
+    throw UsageError(option + " needs X,Y,YAW");
   return p;
 }
 
 Options parseOptions(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") usage(nullptr);
-    if (i + 1 >= argc) usage(("missing value after " + arg).c_str());
-    const std::string value = argv[++i];
-    if (arg == "--out") o.out = value;
-    else if (arg == "--world") o.world = value;
-    else if (arg == "--chair") o.chair = value;
-    else if (arg == "--camera") o.camera = value;
-    else if (arg == "--truth") o.truth = value;
-    else if (arg == "--start") o.start = pose(arg, value);
-    else if (arg == "--still") o.still = number(arg, value);
-    else if (arg == "--linear") o.linear = number(arg, value);
-    else if (arg == "--angular") o.angular = number(arg, value);
-    else if (arg == "--drive") o.drive = number(arg, value);
-    else if (arg == "--rate") o.rate = number(arg, value);
-    else if (arg == "--seed") o.seed = static_cast<long>(number(arg, value));
-    else usage(("unknown option " + arg).c_str());
-  }
-  if (o.out.empty()) usage("--out is required");
+  const auto numberInto = [](const char* name, double& target) {
+    return [name, &target](const std::string& value) { target = number(name, value); };
+  };
+  CommandLine line(
+      "write_fakenect_dump",
+      "usage: write_fakenect_dump --out DIR [--world F] [--chair F] [--camera NAME] [--start X,Y,YAW]\n"
+      "                           [--still S] [--linear V] [--angular W] [--drive S] [--rate HZ] [--seed N]\n"
+      "                           [--truth F]\n");
+  line.option("--out", o.out)
+      .option("--world", o.world)
+      .option("--chair", o.chair)
+      .option("--camera", o.camera)
+      .option("--truth", o.truth)
+      .option("--start", [&o](const std::string& value) { o.start = pose("--start", value); })
+      .option("--still", numberInto("--still", o.still))
+      .option("--linear", numberInto("--linear", o.linear))
+      .option("--angular", numberInto("--angular", o.angular))
+      .option("--drive", numberInto("--drive", o.drive))
+      .option("--rate", numberInto("--rate", o.rate))
+      .option("--seed", [&o](const std::string& value) { o.seed = static_cast<long>(number("--seed", value)); })
+      .parseOrExit(argc, argv);
+  if (o.out.empty()) line.fail("--out is required");
   if (o.world.empty() || o.chair.empty()) {
     const std::string package = packageDirectoryOrExit("write_fakenect_dump");
     if (o.world.empty()) o.world = package + "/worlds/mocap_lab.yaml";
     if (o.chair.empty()) o.chair = package + "/config/chairs/paper.yaml";
   }
-  if (o.still < 0.0 || o.drive <= 0.0 || o.rate <= 0.0) usage("--still must be >= 0, --drive and --rate > 0");
+  if (o.still < 0.0 || o.drive <= 0.0 || o.rate <= 0.0) line.fail("--still must be >= 0, --drive and --rate > 0");
   return o;
 }
 
