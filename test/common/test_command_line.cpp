@@ -101,3 +101,8 @@ TEST(CommandLineDeathTest, ExitsWithTwoAndTheMessageOnAnError) {
 
 }  // namespace
 }  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

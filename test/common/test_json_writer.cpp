@@ -93,3 +93,8 @@ TEST(JsonWriter, AToolReportsWhatItCannotWrite) {
 
 }  // namespace
 }  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

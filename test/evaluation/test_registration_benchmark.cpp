@@ -43,3 +43,8 @@ TEST(RegistrationBenchmark, TooFewTumFramesAreRefused) {
 
 }  // namespace
 }  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

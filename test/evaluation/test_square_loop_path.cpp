@@ -49,3 +49,8 @@ TEST(SquareLoopPath, SamplesSpreadEvenlyByCost) {
 
 }  // namespace
 }  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

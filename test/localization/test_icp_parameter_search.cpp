@@ -84,3 +84,8 @@ TEST(OfflineStepsCsv, OneRowPerStepTruthEmptyWhereMissing) {
 
 }  // namespace
 }  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
