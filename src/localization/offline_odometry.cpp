@@ -8,7 +8,8 @@
 
 #include "wheelchair_nav/localization/icp/base_frame_icp_odometry.hpp"
 #include "wheelchair_nav/localization/fusion/odometry_corrector.hpp"
-#include "wheelchair_nav/sensors/tum_rgbd_sequence.hpp"
+#include "wheelchair_nav/sensors/depth_decoding.hpp"
+#include "wheelchair_nav/sensors/frozen_frame_gate.hpp"
 #include "wheelchair_nav/localization/encoder/turn_onset.hpp"
 
 namespace wheelchair_nav {
@@ -92,13 +93,19 @@ OfflineOdometryResult runOfflineOdometry(const RecordedRun& run, const EncoderOd
   OfflineOdometryResult out;
   std::map<std::string, size_t> refusals;
   Eigen::Isometry3d icp_pose = Eigen::Isometry3d::Identity();
+  FrozenFrameGate frozen_gate;
   const size_t end = options.max_frames == 0 ? run.frames.size()
                                              : std::min(run.frames.size(), options.first_frame + options.max_frames);
   for (size_t i = options.first_frame; i < end; ++i) {
     const RecordedDepthFrame& frame = run.frames[i];
     const std::optional<Eigen::Isometry3d> T_odom_base = odom(frame.t);
     const auto start = std::chrono::steady_clock::now();
-    const BaseIncrement inc = icp.process(frame.t, depthImageToCloud(frame.depth, run.intrinsics), run.T_base_camera, T_odom_base);
+    const pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = depthImageToCloud(frame.depth, run.intrinsics);
+    if (frozen_gate.repeatsPrevious(frame.depth, *cloud)) {  // as the nodelet: not registered, the encoders stand in
+      ++out.frozen_frames;
+      continue;
+    }
+    const BaseIncrement inc = icp.process(frame.t, cloud, run.T_base_camera, T_odom_base);
     out.icp_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     ++out.frames;
     if (out.encoder.empty()) {

@@ -6,9 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include "wheelchair_nav/sensors/depth_decoding.hpp"
 
 namespace wheelchair_nav {
 
@@ -112,50 +113,10 @@ DepthImage TumRgbdSequence::loadDepth(size_t i) const {
   if (image.empty()) throw std::runtime_error("cannot read depth image " + path);
   if (image.type() != CV_16UC1) throw std::runtime_error(path + ": not a single-channel 16-bit image");
   DepthImage depth;
-  depth.width = image.cols;
-  depth.height = image.rows;
-  depth.units_per_metre = kTumDepthUnitsPerMetre;
-  depth.values.resize(static_cast<size_t>(image.cols) * image.rows);
-  for (int v = 0; v < image.rows; ++v) {
-    const uint16_t* row = image.ptr<uint16_t>(v);
-    std::copy(row, row + image.cols, depth.values.begin() + static_cast<size_t>(v) * image.cols);
-  }
+  const std::string problem = decodeDepthImage(image.data, image.step[0] * image.rows, image.step[0], image.cols, image.rows,
+                                               DepthPixelType::kUnsigned16, depth, kTumDepthUnitsPerMetre);
+  if (!problem.empty()) throw std::runtime_error(path + ": " + problem);
   return depth;
-}
-
-pcl::PointCloud<pcl::PointXYZ>::Ptr depthImageToCloud(const DepthImage& depth, const CameraIntrinsics& k) {
-  if (depth.width != k.width || depth.height != k.height ||
-      depth.values.size() != static_cast<size_t>(depth.width) * depth.height)
-    throw std::invalid_argument("depthImageToCloud: image is " + std::to_string(depth.width) + "x" +
-                                std::to_string(depth.height) + " (" + std::to_string(depth.values.size()) +
-                                " values), intrinsics are for " + std::to_string(k.width) + "x" + std::to_string(k.height));
-  if (!(depth.units_per_metre > 0.0)) throw std::invalid_argument("depthImageToCloud: units_per_metre must be > 0");
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->width = static_cast<uint32_t>(k.width);
-  cloud->height = static_cast<uint32_t>(k.height);
-  cloud->is_dense = false;
-  cloud->points.resize(depth.values.size());
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const float metres_per_unit = static_cast<float>(1.0 / depth.units_per_metre);
-  const float inverse_fx = static_cast<float>(1.0 / k.fx), inverse_fy = static_cast<float>(1.0 / k.fy);
-  const float cx = static_cast<float>(k.cx), cy = static_cast<float>(k.cy);
-  for (int v = 0; v < k.height; ++v) {
-    const float ray_y = (static_cast<float>(v) - cy) * inverse_fy;
-    for (int u = 0; u < k.width; ++u) {
-      const size_t i = static_cast<size_t>(v) * k.width + u;
-      pcl::PointXYZ& p = cloud->points[i];
-      const uint16_t value = depth.values[i];
-      if (value == 0) {
-        p.x = p.y = p.z = nan;
-        continue;
-      }
-      const float z = value * metres_per_unit;
-      p.x = z * (static_cast<float>(u) - cx) * inverse_fx;
-      p.y = z * ray_y;
-      p.z = z;
-    }
-  }
-  return cloud;
 }
 
 }  // namespace wheelchair_nav

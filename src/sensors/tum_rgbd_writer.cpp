@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "wheelchair_nav/sensors/depth_decoding.hpp"
 #include "wheelchair_nav/sensors/tum_rgbd_sequence.hpp"
 
 namespace wheelchair_nav {
@@ -25,19 +26,18 @@ TumRgbdWriter::TumRgbdWriter(const std::string& directory) : directory_(director
 }
 
 void TumRgbdWriter::addFrame(double stamp, const DepthImage& depth, const Eigen::Isometry3d& T_world_camera) {
-  if (depth.width < 1 || depth.height < 1 || depth.values.size() != static_cast<size_t>(depth.width) * depth.height ||
-      !(depth.units_per_metre > 0.0))
-    throw std::invalid_argument("TumRgbdWriter::addFrame: inconsistent depth image");
+  if (depth.width < 1 || depth.height < 1) throw std::invalid_argument("TumRgbdWriter::addFrame: empty depth image");
   if (!std::isfinite(stamp) || (frames_ > 0 && !(stamp > last_stamp_)))
     throw std::invalid_argument("TumRgbdWriter::addFrame: stamps must be finite and increase");
   if (!T_world_camera.matrix().allFinite()) throw std::invalid_argument("TumRgbdWriter::addFrame: non-finite pose");
 
+  const DepthMetres metres(depth);  // std::invalid_argument for an inconsistent image
   cv::Mat image(depth.height, depth.width, CV_16UC1);
-  const double scale = kTumDepthUnitsPerMetre / depth.units_per_metre;
   for (int v = 0; v < depth.height; ++v) {
     uint16_t* row = image.ptr<uint16_t>(v);
     for (int u = 0; u < depth.width; ++u) {
-      const double value = std::round(depth.values[static_cast<size_t>(v) * depth.width + u] * scale);
+      const float z = metres[static_cast<size_t>(v) * depth.width + u];
+      const double value = std::isnan(z) ? 0.0 : std::round(z * kTumDepthUnitsPerMetre);
       row[u] = value <= 65535.0 ? static_cast<uint16_t>(value) : 0;  // beyond 13.1 m: no return
     }
   }

@@ -240,6 +240,12 @@ std::string describe(const char* name, const TrajectoryErrors& e) {
   return line;
 }
 
+/// " (N frozen: ...)" when the frozen-frame gate refused frames, else "".
+std::string frozenNote(const OfflineOdometryResult& r) {
+  if (r.frozen_frames == 0) return "";
+  return " (and " + std::to_string(r.frozen_frames) + " refused as identical to the previous frame: a frozen camera?)";
+}
+
 std::string errorsJson(const TrajectoryErrors& e) {
   std::ostringstream j;
   j << "{\"final_pos_err_m\": " << e.final_pos_err_m << ", \"heading_err_deg\": " << e.heading_err_deg
@@ -310,7 +316,8 @@ int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& 
 
   const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, options);
   if (!o.steps_csv.empty()) writeStepsCsv(o.steps_csv, r);
-  std::cout << "all " << r.frames << " frames, " << r.registered << " registered, " << r.fused_icp << " fused\n";
+  std::cout << "all " << r.frames << " frames" << frozenNote(r) << ", " << r.registered << " registered, " << r.fused_icp
+            << " fused\n";
   const OfflineSelfCalibrationStats& learned = r.self_calibration_stats;
   size_t refused = 0;
   for (const auto& [why, count] : learned.refusals) refused += count;
@@ -417,7 +424,7 @@ int main(int argc, char** argv) {
 
     const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf);
     const OfflineEvaluation e = evaluateOffline(run, r);
-    std::cout << "all " << r.frames << " frames, " << r.registered << " registered, " << r.fused_icp
+    std::cout << "all " << r.frames << " frames" << frozenNote(r) << ", " << r.registered << " registered, " << r.fused_icp
               << " fused; ICP p50 " << percentile(r.icp_ms, 0.5) << " ms, p95 " << percentile(r.icp_ms, 0.95) << " ms\n"
               << describe("encoder", e.encoder) << describe("ICP alone", e.icp_only) << describe("ICP-updated", e.fused);
 

@@ -88,7 +88,7 @@ class OfflineOdometryTest : public ::testing::Test {
 
 TEST_F(OfflineOdometryTest, IcpUpdatedPoseBeatsTheEncodersOnThePaperPlatform) {
   const OfflineOdometryResult r = runOfflineOdometry(*run_, encoder_, icp_, ekf_);
-  ASSERT_EQ(r.frames, static_cast<int>(run_->frames.size()));
+  ASSERT_EQ(r.frames, static_cast<int>(run_->frames.size()));  // none refused as frozen: real frames differ
   EXPECT_GE(r.registered, 0.9 * (r.frames - 1));
   const OfflineEvaluation e = evaluateOffline(*run_, r);
   std::cout << "encoder " << e.encoder.final_pos_err_m << " m " << e.encoder.heading_err_deg << " deg; ICP alone "
@@ -98,6 +98,20 @@ TEST_F(OfflineOdometryTest, IcpUpdatedPoseBeatsTheEncodersOnThePaperPlatform) {
   // The platform under-rotates by its wheelbase error (about 8 % of the 90 deg turn).
   EXPECT_GT(e.encoder.heading_err_deg, 3.0);
   EXPECT_LT(e.fused.heading_err_deg, e.encoder.heading_err_deg / 5.0);
+  EXPECT_LT(e.fused.final_pos_err_m, e.encoder.final_pos_err_m / 3.0);
+}
+
+TEST_F(OfflineOdometryTest, AFrozenCameraIsRefusedAsOnline) {
+  // A third of a second of the drive (frames 61-70 of 300) repeats frame 60, as a camera that
+  // keeps sending its last frame: registered, they would say "standing still" with confidence.
+  RecordedRun frozen = *run_;
+  for (size_t k = 61; k <= 70; ++k) frozen.frames.at(k).depth = frozen.frames.at(60).depth;
+  const OfflineOdometryResult r = runOfflineOdometry(frozen, encoder_, icp_, ekf_);
+  EXPECT_EQ(r.frozen_frames, 10);
+  EXPECT_EQ(r.frames, static_cast<int>(frozen.frames.size()) - 10);
+  for (const OfflineStepTrace& step : r.steps)
+    EXPECT_FALSE(step.t1 > frozen.frames[60].t && step.t1 <= frozen.frames[70].t) << "an increment ends on a frozen frame";
+  const OfflineEvaluation e = evaluateOffline(frozen, r);
   EXPECT_LT(e.fused.final_pos_err_m, e.encoder.final_pos_err_m / 3.0);
 }
 

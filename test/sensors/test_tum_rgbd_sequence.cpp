@@ -12,6 +12,7 @@
 
 #include "wheelchair_nav/simulation/simulated_kinect.hpp"
 #include "wheelchair_nav/simulation/triangle_mesh.hpp"
+#include "wheelchair_nav/sensors/depth_decoding.hpp"
 #include "wheelchair_nav/sensors/tum_rgbd_sequence.hpp"
 #include "wheelchair_nav/sensors/tum_rgbd_writer.hpp"
 #include "wheelchair_nav/simulation/world.hpp"

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "wheelchair_nav/sensors/depth_image.hpp"
-#include "wheelchair_nav/simulation/depth_renderer.hpp"
+#include "wheelchair_nav/sensors/camera_intrinsics.hpp"
 #include "wheelchair_nav/common/pose2d.hpp"
 
 namespace wheelchair_nav {

@@ -67,6 +67,7 @@ struct OfflineOdometryResult {
   std::vector<CalibrationSample> samples;
   std::vector<OfflineStepTrace> steps;  ///< one per increment placed
   int frames = 0;      ///< frames processed
+  int frozen_frames = 0;  ///< frames refused as identical to the previous one (FrozenFrameGate), not processed
   int registered = 0;  ///< converged registrations
   int fused_icp = 0;   ///< increments the EKF used (not rejected by a gate)
   std::vector<double> icp_ms;  ///< per frame: depth to cloud, preprocessing and registration

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/simulation/depth_renderer.hpp"
+#include "wheelchair_nav/sensors/camera_intrinsics.hpp"
 
 namespace wheelchair_nav {
 

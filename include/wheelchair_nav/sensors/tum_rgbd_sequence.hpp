@@ -7,11 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-
 #include "wheelchair_nav/sensors/depth_image.hpp"
-#include "wheelchair_nav/simulation/depth_renderer.hpp"
 
 namespace wheelchair_nav {
 
@@ -38,18 +34,13 @@ class TumRgbdSequence {
   const TumRgbdFrame& frame(size_t i) const { return frames_.at(i); }
   const std::vector<TumRgbdFrame>& frames() const { return frames_; }
 
-  /// The depth PNG of frame i (units_per_metre = 5000). Throws std::runtime_error if the
-  /// file is missing or not a single-channel 16-bit image.
+  /// The depth PNG of frame i (values, units_per_metre = 5000), decoded by decodeDepthImage.
+  /// Throws std::runtime_error if the file is missing or not a single-channel 16-bit image.
   DepthImage loadDepth(size_t i) const;
 
  private:
   std::string directory_;
   std::vector<TumRgbdFrame> frames_;
 };
-
-/// Organised cloud (optical frame) of a depth image: pixel (u, v) with depth z becomes
-/// (z (u - cx) / fx, z (v - cy) / fy, z), missing pixels NaN. The intrinsics' width and
-/// height must match the image (std::invalid_argument otherwise).
-pcl::PointCloud<pcl::PointXYZ>::Ptr depthImageToCloud(const DepthImage& depth, const CameraIntrinsics& intrinsics);
 
 }  // namespace wheelchair_nav

@@ -4,19 +4,10 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "wheelchair_nav/sensors/camera_intrinsics.hpp"
 #include "wheelchair_nav/simulation/triangle_mesh.hpp"
 
 namespace wheelchair_nav {
-
-/// Pinhole intrinsics; the defaults are the usual Kinect v1 depth camera values.
-struct CameraIntrinsics {
-  int width = 640;
-  int height = 480;
-  double fx = 525.0;
-  double fy = 525.0;
-  double cx = 319.5;
-  double cy = 239.5;
-};
 
 /// One depth image, row-major, width * height pixels.
 struct DepthFrame {

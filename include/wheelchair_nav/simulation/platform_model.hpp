@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/simulation/depth_renderer.hpp"
+#include "wheelchair_nav/sensors/camera_intrinsics.hpp"
 #include "wheelchair_nav/sensors/kinect_noise_model.hpp"
 
 namespace wheelchair_nav {

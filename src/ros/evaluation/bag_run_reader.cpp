@@ -6,55 +6,21 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
-#include <sensor_msgs/image_encodings.h>
 #include <tf2/utils.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include <cmath>
-#include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "wheelchair_nav/WheelEncoders.h"
 #include "wheelchair_nav/ros/sensors/camera_mount_chain.hpp"
+#include "wheelchair_nav/ros/sensors/depth_cloud.hpp"
 #include "wheelchair_nav/ros/localization/wheel_joints.hpp"
 
 namespace wheelchair_nav {
 namespace {
 
 std::string bare(const std::string& topic) { return !topic.empty() && topic[0] == '/' ? topic.substr(1) : topic; }
-
-/// Driver depth images: 16UC1 in millimetres or 32FC1 in metres (NaN = no return).
-DepthImage toDepthImage(const sensor_msgs::Image& msg) {
-  DepthImage d;
-  d.width = static_cast<int>(msg.width);
-  d.height = static_cast<int>(msg.height);
-  d.units_per_metre = 1000.0;
-  d.values.resize(static_cast<size_t>(d.width) * d.height);
-  const bool millimetres =
-      msg.encoding == sensor_msgs::image_encodings::TYPE_16UC1 || msg.encoding == sensor_msgs::image_encodings::MONO16;
-  const size_t pixel_bytes = millimetres ? sizeof(uint16_t) : sizeof(float);
-  if (msg.step < static_cast<size_t>(d.width) * pixel_bytes || msg.data.size() < static_cast<size_t>(msg.step) * d.height)
-    throw std::runtime_error("depth image " + std::to_string(msg.width) + "x" + std::to_string(msg.height) + " step " +
-                             std::to_string(msg.step) + " does not fit its " + std::to_string(msg.data.size()) + " bytes");
-  if (millimetres) {
-    for (int v = 0; v < d.height; ++v)
-      std::memcpy(&d.values[static_cast<size_t>(v) * d.width], &msg.data[static_cast<size_t>(v) * msg.step],
-                  d.width * sizeof(uint16_t));
-  } else if (msg.encoding == sensor_msgs::image_encodings::TYPE_32FC1) {
-    for (int v = 0; v < d.height; ++v) {
-      const uint8_t* row = &msg.data[static_cast<size_t>(v) * msg.step];
-      for (int u = 0; u < d.width; ++u) {
-        float z;  // memcpy: a row need not be float-aligned
-        std::memcpy(&z, row + static_cast<size_t>(u) * sizeof(float), sizeof z);
-        d.values[static_cast<size_t>(v) * d.width + u] =
-            std::isfinite(z) && z > 0.0f && z < 65.0f ? static_cast<uint16_t>(std::lround(z * 1000.0f)) : 0;
-      }
-    }
-  } else {
-    throw std::runtime_error("depth encoding '" + msg.encoding + "' is not supported (16UC1 mm or 32FC1 m)");
-  }
-  return d;
-}
 
 }  // namespace
 
@@ -99,17 +65,16 @@ RecordedRun readBagRun(const std::string& path, const BagRunTopics& topics) {
       }
     } else if (topic == bare(topics.depth)) {
       if (auto img = m.instantiate<sensor_msgs::Image>()) {
-        run.frames.push_back({img->header.stamp.toSec(), toDepthImage(*img)});
+        RecordedDepthFrame frame{img->header.stamp.toSec(), {}};
+        if (const std::string problem = depthImageFromMsg(*img, frame.depth); !problem.empty())
+          throw std::runtime_error(path + ": depth image at " + std::to_string(frame.t) + " on '" + topics.depth +
+                                   "': " + problem);
+        run.frames.push_back(std::move(frame));
         depth_frame = img->header.frame_id;
       }
     } else if (topic == bare(topics.camera_info) && !have_info) {
       if (auto info = m.instantiate<sensor_msgs::CameraInfo>()) {
-        run.intrinsics.width = static_cast<int>(info->width);
-        run.intrinsics.height = static_cast<int>(info->height);
-        run.intrinsics.fx = info->K[0];
-        run.intrinsics.fy = info->K[4];
-        run.intrinsics.cx = info->K[2];
-        run.intrinsics.cy = info->K[5];
+        run.intrinsics = intrinsicsFromCameraInfo(*info);
         have_info = info->K[0] > 0.0;
       }
     } else if (topic == bare(topics.truth)) {

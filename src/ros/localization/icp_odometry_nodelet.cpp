@@ -15,9 +15,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -26,7 +24,7 @@
 #include "wheelchair_nav/IcpOdometryConfig.h"
 #include "wheelchair_nav/localization/icp/icp_config_reader.hpp"
 #include "wheelchair_nav/localization/icp/base_frame_icp_odometry.hpp"
-#include "wheelchair_nav/sensors/frame_fingerprint.hpp"
+#include "wheelchair_nav/sensors/frozen_frame_gate.hpp"
 #include "wheelchair_nav/common/rolling_window.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_validation.hpp"
 #include "wheelchair_nav/ros/sensors/filtered_cloud_subscriber.hpp"
@@ -190,16 +188,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
 
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     cloudFromMsg(*msg, *cloud);
-    // A camera that keeps sending its last frame would register as "no motion" with full
-    // confidence, and the EKF would believe it (bench faults: 2.7 m off after 5 s frozen).
-    // Real depth frames always differ by their noise: an identical frame is refused.
-    const uint64_t fingerprint = frameFingerprint(msg->data);
-    // (Frames with no return at all are alike too: they go on to fail as empty, not as frozen.)
-    const bool frozen = have_fingerprint_ && fingerprint == last_fingerprint_ &&
-                        std::any_of(cloud->begin(), cloud->end(), [](const pcl::PointXYZ& p) { return std::isfinite(p.z); });
-    last_fingerprint_ = fingerprint;
-    have_fingerprint_ = true;
-    if (frozen) {
+    if (frozen_gate_.repeatsPrevious(msg->data.data(), msg->data.size(), *cloud)) {
       ++stats_.failed;
       stats_.last_failure = "frame identical to the previous one (a frozen camera?)";
       NODELET_ERROR_THROTTLE(2.0, "icp_odometry: cloud at %.3f is identical to the previous one (a frozen camera?): not "
@@ -295,8 +284,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
 
   IcpOdometryNodeConfig config_;
   std::mutex mutex_;
-  uint64_t last_fingerprint_ = 0;
-  bool have_fingerprint_ = false;
+  FrozenFrameGate frozen_gate_;  // a camera repeating its last frame
   struct Stats {
     size_t clouds = 0, registered = 0, failed = 0, restarts = 0;
     ros::Time last_cloud;  // arrival (sim) time

@@ -16,7 +16,7 @@
 #include "wheelchair_nav/localization/icp/icp_odometry.hpp"
 #include "wheelchair_nav/simulation/simulated_kinect.hpp"
 #include "wheelchair_nav/simulation/triangle_mesh.hpp"
-#include "wheelchair_nav/sensors/tum_rgbd_sequence.hpp"
+#include "wheelchair_nav/sensors/depth_decoding.hpp"
 #include "wheelchair_nav/simulation/world.hpp"
 
 using namespace wheelchair_nav;

@@ -19,6 +19,7 @@
 
 #include "wheelchair_nav/WheelEncoders.h"
 #include "wheelchair_nav/ros/evaluation/bag_run_reader.hpp"
+#include "wheelchair_nav/sensors/depth_decoding.hpp"
 
 namespace wheelchair_nav {
 namespace {
@@ -109,7 +110,7 @@ std::string writeBag(const BagContents& c) {
   img.height = 1;
   img.encoding = c.encoding;
   if (c.encoding == sensor_msgs::image_encodings::TYPE_32FC1) {
-    const float values[2] = {1.234f, std::numeric_limits<float>::quiet_NaN()};
+    const float values[2] = {1.2344f, std::numeric_limits<float>::quiet_NaN()};  // sub-millimetre
     img.step = 8;
     img.data.resize(8);
     std::memcpy(img.data.data(), values, 8);
@@ -152,8 +153,14 @@ TEST(BagRunReader, ConvertsFloatDepthInMetres) {
   c.encoding = sensor_msgs::image_encodings::TYPE_32FC1;
   const std::string path = writeBag(c);
   const RecordedRun run = readBagRun(path);
-  EXPECT_EQ(run.frames.at(0).depth.values[0], 1234);
-  EXPECT_EQ(run.frames.at(0).depth.values[1], 0);  // NaN: no return
+  // Kept in metres as the nodelets see them: not rounded to whole millimetres.
+  const DepthImage& depth = run.frames.at(0).depth;
+  EXPECT_TRUE(depth.values.empty());
+  ASSERT_EQ(depth.metres.size(), 2u);
+  EXPECT_EQ(depth.metres[0], 1.2344f);
+  const DepthMetres metres(depth);
+  EXPECT_EQ(metres[0], 1.2344f);
+  EXPECT_TRUE(std::isnan(metres[1]));  // NaN: no return
   std::remove(path.c_str());
 }
 

@@ -1,5 +1,6 @@
-// depthImageToCloudMsg: the pinhole back-projection depth_image_proc's point_cloud_xyz does,
-// for 16UC1 (mm) and 32FC1 (m) images, NaN where there is no return, and a clear refusal of
+// depthImageFromMsg / depthImageToCloudMsg: sensor_msgs images into the core's DepthImage
+// (16UC1 and mono16 in mm, 32FC1 in m as sent) and the pinhole back-projection
+// depth_image_proc's point_cloud_xyz does, NaN where there is no return, and a clear refusal of
 // images it cannot convert. It agrees with the core's depthImageToCloud (the offline path).
 #include <gtest/gtest.h>
 #include <sensor_msgs/image_encodings.h>
@@ -8,7 +9,7 @@
 #include <cstring>
 #include <random>
 
-#include "wheelchair_nav/sensors/tum_rgbd_sequence.hpp"
+#include "wheelchair_nav/sensors/depth_decoding.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_points.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_validation.hpp"
 #include "wheelchair_nav/ros/sensors/depth_cloud.hpp"
@@ -96,6 +97,33 @@ TEST(DepthCloud, RefusesWhatItCannotConvert) {
   EXPECT_EQ(cloud.width * cloud.height, 0u);
 }
 
+TEST(DepthCloud, ReadsImagesIntoTheCoresDepthImage) {
+  sensor_msgs::Image im = image16(2, 1, {1234, 0});
+  im.encoding = sensor_msgs::image_encodings::MONO16;
+  DepthImage depth;
+  ASSERT_EQ(depthImageFromMsg(im, depth), "");
+  EXPECT_EQ(depth.values, (std::vector<uint16_t>{1234, 0}));
+  EXPECT_EQ(depth.units_per_metre, 1000.0);
+  im.encoding = sensor_msgs::image_encodings::TYPE_32FC1;  // the same 4 bytes: one float
+  im.width = 1;
+  ASSERT_EQ(depthImageFromMsg(im, depth), "");
+  float z;
+  std::memcpy(&z, im.data.data(), 4);
+  ASSERT_EQ(depth.metres.size(), 1u);
+  EXPECT_TRUE(depth.values.empty());
+  EXPECT_EQ(std::memcmp(&depth.metres[0], &z, 4), 0);  // the bits as sent
+  im.is_bigendian = 1;
+  EXPECT_NE(depthImageFromMsg(im, depth).find("big-endian"), std::string::npos);
+  EXPECT_EQ(depth.metres.size(), 1u);  // left alone
+  const CameraIntrinsics k = intrinsicsFromCameraInfo(info(4, 3, 2.0, 1.5, 1.0));
+  EXPECT_EQ(k.width, 4);
+  EXPECT_EQ(k.height, 3);
+  EXPECT_EQ(k.fx, 2.0);
+  EXPECT_EQ(k.fy, 2.0);
+  EXPECT_EQ(k.cx, 1.5);
+  EXPECT_EQ(k.cy, 1.0);
+}
+
 TEST(DepthCloud, AgreesWithTheOfflinePath) {
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> value(0, 6000);
@@ -121,9 +149,9 @@ TEST(DepthCloud, AgreesWithTheOfflinePath) {
         EXPECT_TRUE(std::isnan(a.z()));
         continue;
       }
-      EXPECT_NEAR(a.x(), b.x, 1e-5);
-      EXPECT_NEAR(a.y(), b.y, 1e-5);
-      EXPECT_NEAR(a.z(), b.z, 1e-5);
+      EXPECT_EQ(a.x(), b.x);  // one decoding: the same floats
+      EXPECT_EQ(a.y(), b.y);
+      EXPECT_EQ(a.z(), b.z);
     }
 }
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "wheelchair_nav/simulation/depth_renderer.hpp"
+#include "wheelchair_nav/sensors/camera_intrinsics.hpp"
 
 namespace wheelchair_nav {
 

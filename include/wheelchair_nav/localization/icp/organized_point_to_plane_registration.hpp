@@ -8,7 +8,7 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/registration.h>
 
-#include "wheelchair_nav/simulation/depth_renderer.hpp"
+#include "wheelchair_nav/sensors/camera_intrinsics.hpp"
 #include "wheelchair_nav/localization/icp/registration_hessian.hpp"
 #include "wheelchair_nav/localization/icp/residual_noise_model.hpp"
 

@@ -5,7 +5,7 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/correspondence_estimation.h>
 
-#include "wheelchair_nav/simulation/depth_renderer.hpp"
+#include "wheelchair_nav/sensors/camera_intrinsics.hpp"
 
 namespace wheelchair_nav {
 

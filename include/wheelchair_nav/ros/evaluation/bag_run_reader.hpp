@@ -28,9 +28,11 @@ struct BagRunTopics {
   std::string base_frame = "base_link";
 };
 
-/// Topics match with or without a leading '/'. Throws std::runtime_error naming what is
-/// missing (no encoder readings, no depth, no camera_info, no extrinsic base_frame -> depth
-/// frame in /tf_static or /tf, see CameraMountChain) or unreadable (an unsupported depth encoding).
+/// Topics match with or without a leading '/'. Depth images are decoded as the nodelets decode
+/// them (depthImageFromMsg: 16UC1 millimetres, 32FC1 metres kept as they are). Throws
+/// std::runtime_error naming what is missing (no encoder readings, no depth, no camera_info, no
+/// extrinsic base_frame -> depth frame in /tf_static or /tf, see CameraMountChain) or unreadable
+/// (a depth image's encoding, byte order or size).
 RecordedRun readBagRun(const std::string& path, const BagRunTopics& topics = {});
 
 }  // namespace wheelchair_nav
