@@ -1,7 +1,6 @@
 // Offline calibration from a recorded bag (paper V-A/B): searches the ICP parameters for the
 // lowest drift against ground truth, then estimates the EKF's four covariance matrices from
 // the encoder and ICP increment errors, and writes both as YAML the nodelets load.
-//
 //   calibrate_from_bag BAG [--chair F] [--icp-params F] [--icp-calibrated F] [--ekf-params F]
 //                      [--encoder-params F] [--encoder-input wheel_encoders|joint_states] [--calibration F]
 //                      [--search] [--search-frames N] [--budget-ms MS]
@@ -133,6 +132,10 @@ std::string describe(const char* name, const TrajectoryErrors& e) {
   return line;
 }
 
+std::string frozenNote(const OfflineOdometryResult& r) {  // the frozen-frame gate's refusals, if any
+  return r.frozen_frames == 0 ? "" : " (and " + std::to_string(r.frozen_frames) + " refused as identical to the previous frame: a frozen camera?)";
+}
+
 JsonObject errorsJson(const TrajectoryErrors& e) {
   JsonObject j;
   j.add("final_pos_err_m", JsonValue::number(e.final_pos_err_m))
@@ -164,7 +167,8 @@ int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& 
 
   const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, options);
   if (!o.steps_csv.empty()) writeOfflineStepsCsv(o.steps_csv, r);
-  std::cout << "all " << r.frames << " frames, " << r.registered << " registered, " << r.fused_icp << " fused\n";
+  std::cout << "all " << r.frames << " frames" << frozenNote(r) << ", " << r.registered << " registered, " << r.fused_icp
+            << " fused\n";
   const OfflineSelfCalibrationStats& learned = r.self_calibration_stats;
   size_t refused = 0;
   for (const auto& [why, count] : learned.refusals) refused += count;
@@ -240,7 +244,7 @@ int main(int argc, char** argv) {
 
     const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf);
     const OfflineEvaluation e = evaluateOffline(run, r);
-    std::cout << "all " << r.frames << " frames, " << r.registered << " registered, " << r.fused_icp
+    std::cout << "all " << r.frames << " frames" << frozenNote(r) << ", " << r.registered << " registered, " << r.fused_icp
               << " fused; ICP p50 " << percentile(r.icp_ms, 0.5) << " ms, p95 " << percentile(r.icp_ms, 0.95) << " ms\n"
               << describe("encoder", e.encoder) << describe("ICP alone", e.icp_only) << describe("ICP-updated", e.fused);
 

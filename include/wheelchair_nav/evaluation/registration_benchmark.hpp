@@ -11,7 +11,7 @@
 
 #include "wheelchair_nav/localization/icp/icp_config.hpp"
 #include "wheelchair_nav/sensors/depth_image.hpp"
-#include "wheelchair_nav/simulation/depth_renderer.hpp"  // CameraIntrinsics
+#include "wheelchair_nav/sensors/camera_intrinsics.hpp"
 
 namespace wheelchair_nav {
 
