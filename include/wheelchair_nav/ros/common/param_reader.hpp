@@ -3,10 +3,11 @@
 // config struct, and a bad one stops the nodelet with a fatal error that names it.
 #include <ros/ros.h>
 
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "wheelchair_nav/common/param_checks.hpp"
 
 namespace wheelchair_nav {
 
@@ -25,20 +26,10 @@ class ParamReader {
     nh_.param<T>(name, value, fallback);
     return value;
   }
-  double positive(const std::string& name, double fallback) const {
-    const double v = get(name, fallback);
-    if (!(v > 0.0) || !std::isfinite(v)) fail(name, "must be finite and > 0, got " + std::to_string(v));
-    return v;
-  }
-  double nonNegative(const std::string& name, double fallback) const {
-    const double v = get(name, fallback);
-    if (!(v >= 0.0) || !std::isfinite(v)) fail(name, "must be finite and >= 0, got " + std::to_string(v));
-    return v;
-  }
+  double positive(const std::string& name, double fallback) const { return positiveParam(*this, name, fallback); }
+  double nonNegative(const std::string& name, double fallback) const { return nonNegativeParam(*this, name, fallback); }
   std::string nonEmpty(const std::string& name, const std::string& fallback) const {
-    const std::string v = get(name, fallback);
-    if (v.empty()) fail(name, "must not be empty");
-    return v;
+    return nonEmptyParam(*this, name, fallback);
   }
   /// A list of "name:topic" entries (e.g. the evaluator's estimates), split; a malformed entry
   /// fails naming the parameter.
@@ -69,13 +60,9 @@ class ParamReader {
     return out;
   }
   /// Throws unless the named frames are pairwise different (REP-105 needs distinct frames).
-  static void requireUniqueFrames(const std::vector<std::pair<std::string, std::string>>& named_frames) {
-    std::set<std::string> seen;
-    for (const auto& [name, frame] : named_frames) {
-      if (frame.empty()) throw ParameterError("parameter '" + name + "' must not be empty");
-      if (!seen.insert(frame).second)
-        throw ParameterError("parameter '" + name + "' = '" + frame + "' is the same frame as another *_frame parameter");
-    }
+  static void requireUniqueFrames(const NamedFrames& named_frames) {
+    const auto [name, why] = frameClash(named_frames);
+    if (!name.empty()) throw ParameterError("parameter '" + name + "' " + why);
   }
   /// Throws a ParameterError naming the parameter in this node's namespace.
   [[noreturn]] void fail(const std::string& name, const std::string& why) const {

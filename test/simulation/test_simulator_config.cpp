@@ -1,0 +1,93 @@
+// The simulator's parameters read by readSimulatorConfig (here through YamlParamReader): the
+// defaults are launch/sim.launch's (the simulator has no YAML of its own) and every bad value
+// fails naming its parameter.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "wheelchair_nav/common/yaml_param_reader.hpp"
+#include "wheelchair_nav/simulation/simulator_config_reader.hpp"
+
+namespace wheelchair_nav {
+namespace {
+
+const std::string kPackage = WHEELCHAIR_NAV_SOURCE_DIR;
+
+SimulatorConfig readYaml(const std::string& yaml) {
+  const std::string path = testing::TempDir() + "/simulator_params.yaml";
+  std::ofstream(path) << yaml;
+  return readSimulatorConfig(YamlParamReader(path), kPackage);
+}
+
+void expectFailureNaming(const std::string& yaml, const std::string& parameter) {
+  try {
+    readYaml(yaml);
+    FAIL() << "accepted: " << yaml;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter '" + parameter + "'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SimulatorConfig, DefaultsAreTheLaunchFilesDefaults) {
+  const SimulatorConfig c = readSimulatorConfig(YamlParamReader(std::vector<std::string>{}), kPackage);
+  // launch/sim.launch: world mocap_lab, platform paper, chair paper, seed 1, rate 1, cameras on,
+  // 32-bit counters from 0, wheel_encoders, no glitch, no faults, no lockstep (1 s timeout).
+  EXPECT_EQ(c.world_file, kPackage + "/worlds/mocap_lab.yaml");
+  EXPECT_EQ(c.platform_file, kPackage + "/config/platform_paper.yaml");
+  EXPECT_EQ(c.chair_file, kPackage + "/config/chairs/paper.yaml");
+  EXPECT_EQ(c.seed, 1u);
+  EXPECT_EQ(c.real_time_factor, 1.0);
+  EXPECT_TRUE(c.cameras_enabled);
+  EXPECT_EQ(c.encoder_counter_bits, 32);
+  EXPECT_EQ(c.encoder_initial_ticks, 0);
+  EXPECT_TRUE(c.publish_wheel_encoders);
+  EXPECT_FALSE(c.publish_joint_states);
+  EXPECT_TRUE(c.extrinsics_on_tf.empty());
+  EXPECT_LT(c.glitch_time, 0.0);
+  EXPECT_TRUE(c.faults.empty());
+  EXPECT_FALSE(c.lockstep);
+  EXPECT_EQ(c.lockstep_timeout, 1.0);
+  EXPECT_EQ(c.rates.physics, 600.0);
+  EXPECT_EQ(c.rates.camera, 30.0);
+  EXPECT_EQ(c.platform.cameras.size(), 2u);  // the paper platform's two Kinects, both in the chair profile
+  for (const CameraMount& mount : c.platform.cameras) EXPECT_NE(c.chair.camera(mount.name), nullptr) << mount.name;
+}
+
+TEST(SimulatorConfig, ReadsTheGivenValues) {
+  const SimulatorConfig c = readYaml(
+      "seed: 7\nrate: 0\nencoder_output: both\nencoder_counter_bits: 16\nextrinsics_on_tf: [odom_camera]\n"
+      "faults: ['clock_pause:3:2', 'depth_nan:1:0.5']\nlockstep: true\nlockstep_topics: [a/b]\n");
+  EXPECT_EQ(c.seed, 7u);
+  EXPECT_EQ(c.real_time_factor, 0.0);
+  EXPECT_TRUE(c.publish_wheel_encoders && c.publish_joint_states);
+  EXPECT_EQ(c.encoder_counter_bits, 16);
+  EXPECT_TRUE(c.extrinsicsOnTf("odom_camera"));
+  EXPECT_FALSE(c.extrinsicsOnTf("obstacle_camera"));
+  ASSERT_EQ(c.faults.faults().size(), 2u);
+  EXPECT_EQ(c.faults.faults()[0].type, FaultType::kClockPause);
+  EXPECT_EQ(c.lockstep_topics, std::vector<std::string>{"a/b"});
+}
+
+TEST(SimulatorConfig, BadValuesNameTheParameter) {
+  expectFailureNaming("camera_rate: 700\n", "camera_rate");
+  expectFailureNaming("physics_rate: 0\n", "physics_rate");
+  expectFailureNaming("rate: -1\n", "rate");
+  expectFailureNaming("encoder_counter_bits: 40\n", "encoder_counter_bits");
+  expectFailureNaming("encoder_output: counters\n", "encoder_output");
+  expectFailureNaming("right_wheel_joint: left_wheel_joint\n", "right_wheel_joint");
+  expectFailureNaming("lockstep: true\n", "lockstep_topics");
+  expectFailureNaming("mocap_frame: base_link\n", "mocap_frame");
+  expectFailureNaming("map_frame: mocap\n", "map_frame");
+  expectFailureNaming("extrinsics_on_tf: [rear_camera]\n", "extrinsics_on_tf");
+  expectFailureNaming("cameras_enabled: false\nextrinsics_on_tf: [odom_camera]\n", "extrinsics_on_tf");
+  expectFailureNaming("faults: ['depth_nan:soon:1']\n", "faults");
+  expectFailureNaming("world_file: ''\n", "world_file");
+}
+
+}  // namespace
+}  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
