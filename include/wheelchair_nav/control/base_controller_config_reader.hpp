@@ -1,0 +1,69 @@
+#pragma once
+// The base controller's parameter names, for the nodelet (ROS parameters) and the tests and
+// tools (config/base_controller.yaml read directly).
+#include <string>
+#include <utility>
+
+#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/common/param_checks.hpp"
+#include "wheelchair_nav/control/base_controller_config.hpp"
+
+namespace wheelchair_nav {
+
+/// `Params` as for readIcpConfig(); `package_dir`: where the default chair profile is. The
+/// velocity and acceleration limits are the chair profile's (chair_file); limit parameters
+/// that say otherwise are listed in ignored_limits. Fails on the first invalid parameter.
+template <typename Params>
+BaseControllerNodeConfig readBaseControllerConfig(const Params& p, const std::string& package_dir) {
+  BaseControllerNodeConfig c;
+  RotateTranslateConfig& k = c.control;
+  c.chair_file = nonEmptyParam(p, "chair_file", package_dir + "/config/chairs/paper.yaml");
+  const ChairProfile chair = loadChairProfile(c.chair_file);
+  c.chair_name = chair.name;
+  k.max_linear_velocity = chair.controller.max_linear_velocity;
+  k.max_angular_velocity = chair.controller.max_angular_velocity;
+  k.max_linear_acceleration = chair.controller.max_linear_acceleration;
+  k.max_angular_acceleration = chair.controller.max_angular_acceleration;
+  for (const auto& [name, value] : {std::pair<const char*, double>{"max_linear_velocity", k.max_linear_velocity},
+                                    {"max_angular_velocity", k.max_angular_velocity},
+                                    {"max_linear_acceleration", k.max_linear_acceleration},
+                                    {"max_angular_acceleration", k.max_angular_acceleration}}) {
+    const double given = p.get(name, value);
+    if (given != value) c.ignored_limits.push_back({name, given, value});
+  }
+  k.min_linear_velocity = p.get("min_linear_velocity", k.min_linear_velocity);
+  k.min_angular_velocity = p.get("min_angular_velocity", k.min_angular_velocity);
+  k.rotation_gain = p.get("rotation_gain", k.rotation_gain);
+  k.translation_gain = p.get("translation_gain", k.translation_gain);
+  k.heading_correction_gain = p.get("heading_correction_gain", k.heading_correction_gain);
+  k.rotate_tolerance = p.get("rotate_tolerance", k.rotate_tolerance);
+  k.realign_threshold = p.get("realign_threshold", k.realign_threshold);
+  k.position_tolerance = p.get("position_tolerance", k.position_tolerance);
+  k.final_heading_tolerance = p.get("final_heading_tolerance", k.final_heading_tolerance);
+  p.require(k.validate());
+  c.pose_frame = nonEmptyParam(p, "pose_frame", c.pose_frame);
+  c.base_frame = nonEmptyParam(p, "base_frame", c.base_frame);
+  requireUniqueFrames(p, {{"pose_frame", c.pose_frame}, {"base_frame", c.base_frame}});
+  c.control_rate = positiveParam(p, "control_rate", c.control_rate);
+  SafetySupervisorConfig& s = c.safety;
+  s.pose_timeout = positiveParam(p, "pose_timeout", s.pose_timeout);
+  c.transform_timeout = nonNegativeParam(p, "transform_timeout", c.transform_timeout);
+  c.obstacle_points = p.get("obstacle_points", c.obstacle_points);
+  ObstacleStopConfig& o = c.obstacle;
+  o.stop_distance = p.get("stop_distance", o.stop_distance);
+  o.front_offset = p.get("footprint_front", o.front_offset);
+  o.half_width = p.get("corridor_half_width", o.half_width);
+  o.height_min = p.get("obstacle_height_min", o.height_min);
+  o.height_max = p.get("obstacle_height_max", o.height_max);
+  o.min_points = p.get("obstacle_min_points", o.min_points);
+  p.require(o.validate());
+  s.obstacle_timeout = positiveParam(p, "obstacle_timeout", s.obstacle_timeout);
+  c.obstacle_stride = p.get("obstacle_stride", c.obstacle_stride);
+  if (c.obstacle_stride < 1) p.fail("obstacle_stride", "must be >= 1");
+  s.clock_timeout = positiveParam(p, "clock_timeout", s.clock_timeout);
+  s.watch_obstacles = !c.obstacle_points.empty();
+  s.stop_distance = o.stop_distance;
+  return c;
+}
+
+}  // namespace wheelchair_nav
