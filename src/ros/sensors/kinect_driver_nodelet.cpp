@@ -25,30 +25,13 @@
 #include <string>
 #include <thread>
 
-#include "wheelchair_nav/sensors/camera_calibration_yaml.hpp"
-#include "wheelchair_nav/common/chair_profile.hpp"
-#include "wheelchair_nav/sensors/kinect_depth.hpp"
-#include "wheelchair_nav/sensors/kinect_stream_watchdog.hpp"
+#include "wheelchair_nav/sensors/kinect_driver_config.hpp"
 #include "wheelchair_nav/simulation/simulated_kinect.hpp"
 #include "wheelchair_nav/sensors/kinect/freenect_depth_stream.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 
 namespace wheelchair_nav {
-
-struct KinectDriverConfig {
-  std::string camera = "odom_camera";
-  int device_index = 0;
-  KinectDepthFormat depth_format = KinectDepthFormat::kMillimetres;
-  DepthImageEncoding encoding = DepthImageEncoding::kMillimetres16UC1;
-  std::string frame_id;    ///< default <camera>_depth_optical_frame
-  std::string link_frame;  ///< default <camera>_link; with publish_optical_tf
-  bool publish_optical_tf = true;
-  CameraCalibration calibration;  ///< the factory intrinsics, or camera_info_url's file
-  std::string calibration_source = "factory Kinect v1 depth intrinsics";
-  KinectDisparityModel disparity;
-  KinectWatchdogConfig watchdog;
-};
 
 class KinectDriverNodelet : public nodelet::Nodelet {
  public:
@@ -60,7 +43,9 @@ class KinectDriverNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    config_ = readConfigOrFail(getPrivateNodeHandle(), "kinect_driver", &readConfig);
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "kinect_driver", [](const ParamReader& p) {
+      return readKinectDriverConfig(p, std::getenv("FAKENECT_PATH") != nullptr);
+    });
     converter_ = std::make_unique<KinectDepthConverter>(config_.disparity);
     watchdog_ = std::make_unique<KinectStreamWatchdog>(config_.watchdog);
     image_pub_ = nh.advertise<sensor_msgs::Image>(config_.camera + "/depth/image_raw", 2);
@@ -81,74 +66,6 @@ class KinectDriverNodelet : public nodelet::Nodelet {
                  config_.depth_format == KinectDepthFormat::kMillimetres ? "the device's mm" : "11-bit",
                  config_.calibration_source.c_str());
     events_ = std::thread([this] { runEvents(); });
-  }
-
-  static KinectDriverConfig readConfig(const ParamReader& p) {
-    KinectDriverConfig c;
-    c.camera = p.nonEmpty("camera", c.camera);
-    c.device_index = p.get("device_index", c.device_index);
-    if (c.device_index < 0) p.fail("device_index", "must be >= 0, got " + std::to_string(c.device_index));
-    try {
-      c.depth_format = parseKinectDepthFormat(p.get<std::string>("depth_format", "mm"));
-    } catch (const std::invalid_argument& e) {
-      p.fail("depth_format", e.what());
-    }
-    // Debian 12's fakenect (libfreenect 0.5.3) aborts the process when asked for any depth
-    // mode but 11-bit.
-    if (c.depth_format == KinectDepthFormat::kMillimetres && std::getenv("FAKENECT_PATH"))
-      p.fail("depth_format", "must be '11bit' under fakenect (FAKENECT_PATH is set): its replay has no 'mm' mode");
-    try {
-      c.encoding = parseDepthImageEncoding(p.get<std::string>("encoding", "16UC1"));
-    } catch (const std::invalid_argument& e) {
-      p.fail("encoding", e.what());
-    }
-    c.frame_id = p.nonEmpty("frame_id", c.camera + "_depth_optical_frame");
-    c.publish_optical_tf = p.get("publish_optical_tf", c.publish_optical_tf);
-    c.link_frame = p.nonEmpty("link_frame", c.camera + "_link");
-    if (c.publish_optical_tf) ParamReader::requireUniqueFrames({{"link_frame", c.link_frame}, {"frame_id", c.frame_id}});
-    const std::string chair_file = p.get<std::string>("chair_file", "");
-    if (!chair_file.empty()) {
-      ChairProfile chair;
-      try {
-        chair = loadChairProfile(chair_file);
-      } catch (const std::exception& e) {
-        p.fail("chair_file", e.what());
-      }
-      // The chair profile names the cameras whose mounts (<camera>_link) it publishes.
-      if (!chair.camera(c.camera))
-        p.fail("camera", "'" + c.camera + "' is not one of the cameras of the chair profile " + chair_file);
-    }
-    c.calibration.intrinsics = kinectV1DepthIntrinsics();
-    std::string url = p.get<std::string>("camera_info_url", "");
-    if (url.rfind("file://", 0) == 0) url = url.substr(7);
-    if (!url.empty()) {
-      try {
-        c.calibration = loadCameraCalibrationYaml(url);
-      } catch (const std::exception& e) {
-        p.fail("camera_info_url", e.what());
-      }
-      const CameraIntrinsics factory = kinectV1DepthIntrinsics();
-      if (c.calibration.intrinsics.width != factory.width || c.calibration.intrinsics.height != factory.height)
-        p.fail("camera_info_url", "is a " + std::to_string(c.calibration.intrinsics.width) + " x " +
-                                      std::to_string(c.calibration.intrinsics.height) +
-                                      " calibration; the depth stream is 640 x 480");
-      c.calibration_source = url;
-    }
-    c.disparity.inverse_depth_scale = p.get("inverse_depth_scale", c.disparity.inverse_depth_scale);
-    c.disparity.inverse_depth_offset = p.get("inverse_depth_offset", c.disparity.inverse_depth_offset);
-    failOnProblem(p, c.disparity.validate());
-    c.watchdog.expected_rate = p.positive("expected_rate", c.watchdog.expected_rate);
-    c.watchdog.frame_timeout = p.positive("frame_timeout", c.watchdog.frame_timeout);
-    c.watchdog.reconnect_interval = p.positive("reconnect_interval", c.watchdog.reconnect_interval);
-    failOnProblem(p, c.watchdog.validate());
-    return c;
-  }
-
-  /// A core validate() result, "key: why", as the fatal error naming that parameter.
-  static void failOnProblem(const ParamReader& p, const std::string& problem) {
-    if (problem.empty()) return;
-    const size_t colon = problem.find(": ");
-    p.fail(problem.substr(0, colon), colon == std::string::npos ? problem : problem.substr(colon + 2));
   }
 
   static sensor_msgs::CameraInfo cameraInfo(const KinectDriverConfig& c) {
