@@ -1,6 +1,7 @@
 # ICP odometry on the odometry Kinect. The default method registers the organised cloud by
 # projective association and point-to-plane Gauss-Newton inside PCL's registration framework;
-# `point_to_point` is the paper's pcl::IterativeClosestPoint, `gicp` PCL's GICP.
+# `point_to_point` is the paper's pcl::IterativeClosestPoint, `gicp` PCL's GICP. These are what
+# the launched stack runs (IcpConfig{} says the same; test_shipped_config_defaults checks it).
 method: organized_point_to_plane
 min_range: 0.4              # m
 max_range: 5.0              # m: the Kinect v1's working range; far points weigh little (noise ~ z^2) but keep walls in view
@@ -9,8 +10,10 @@ stride: 4                   # pixels
 voxel_size: 0.02            # m, for downsample: voxel
 compute_normals: true
 max_iterations: 15
-max_correspondence_distance: 0.10   # m
+max_correspondence_distance: 0.2    # m
 transformation_epsilon: 1.0e-8
+convergence_translation: 1.0e-4   # m: a step moving less than this ...
+convergence_rotation: 1.0e-4      # rad: ... and turning less than this has converged
 min_inlier_ratio: 0.5
 min_correspondences: 50
 target: keyframe            # previous (the paper) | keyframe (10x less drift in bench icp)

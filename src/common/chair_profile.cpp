@@ -1,15 +1,8 @@
 #include "wheelchair_nav/common/chair_profile.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -18,9 +11,6 @@
 #include "wheelchair_nav/simulation/simulated_kinect.hpp"
 
 namespace wheelchair_nav {
-
-const char* const kChairCalibrationMarker =
-    "# --- learned calibration (written by the self-calibration; absent: the nominal geometry) ---";
 
 namespace {
 
@@ -173,7 +163,9 @@ class ChairProfileReader {
   std::set<std::string> known_;
 };
 
-std::string readFile(const std::string& path) {
+}  // namespace
+
+std::string readChairProfileText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("chair profile '" + path + "': cannot open the file");
   std::stringstream text;
@@ -181,39 +173,6 @@ std::string readFile(const std::string& path) {
   if (in.bad()) throw std::runtime_error("chair profile '" + path + "': cannot read the file");
   return text.str();
 }
-
-/// Shortest text that reads back as exactly `v`, always with a decimal point or exponent.
-std::string formatNumber(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof(buf), v);
-  std::string s(buf, res.ptr);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const unsigned char u = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (u < 0x20 || u == 0x7f) {
-      char esc[8];
-      std::snprintf(esc, sizeof(esc), "\\x%02x", u);
-      out += esc;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
-
-bool isTopLevelKeyLine(const std::string& line) {
-  return !line.empty() && line[0] != ' ' && line[0] != '\t' && line[0] != '#' && line[0] != '\r' && line[0] != '\n';
-}
-
-}  // namespace
 
 const CameraMount* ChairProfile::camera(const std::string& camera_name) const {
   for (const CameraMount& m : cameras)
@@ -241,7 +200,7 @@ std::string ChairProfile::validate() const {
   };
   if (name.empty()) return "name: must not be empty";
   check(inRange(wheel_radius_m, 0.02, 1.0), "wheel_radius", wheel_radius_m, "in [0.02, 1] m");
-  check(inRange(wheelbase_m, 0.1, 3.0), "wheelbase", wheelbase_m, "in [0.1, 3] m");
+  check(plausibleWheelbase(wheelbase_m), "wheelbase", wheelbase_m, "in [0.1, 3] m");
   check(ticks_per_revolution >= 0 && ticks_per_revolution <= (1 << 24), "ticks_per_revolution", ticks_per_revolution,
         "in [0, 2^24] (0: from each message)");
   check(counter_bits >= 8 && counter_bits <= 32, "counter_bits", counter_bits, "in [8, 32]");
@@ -280,104 +239,6 @@ ChairProfile parseChairProfile(const std::string& yaml_text, const std::string& 
   return ChairProfileReader(root, source).read();
 }
 
-ChairProfile loadChairProfile(const std::string& path) { return parseChairProfile(readFile(path), path); }
-
-void saveChairCalibration(const std::string& path, const EncoderCalibration& calibration,
-                          const std::map<std::string, std::string>& metadata) {
-  const auto fail = [&path](const std::string& why) -> std::runtime_error {
-    return std::runtime_error("chair profile '" + path + "': cannot save the calibration: " + why);
-  };
-  if (const std::string problem = calibration.validate(); !problem.empty()) throw fail("calibration." + problem);
-  for (const auto& [key, value] : metadata) {
-    (void)value;
-    if (key.empty() || key.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
-                           std::string::npos)
-      throw fail("metadata key '" + key + "' must be letters, digits, '_' or '-'");
-  }
-  const std::string text = readFile(path);
-  parseChairProfile(text, path);  // the profile must be good before we touch it
-
-  // Everything before the `calibration:` line is kept byte for byte; the block must be last.
-  std::string header;
-  size_t block_start = std::string::npos;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    const size_t end = text.find('\n', pos);
-    const size_t next = end == std::string::npos ? text.size() : end + 1;
-    const std::string line = text.substr(pos, next - pos);
-    if (block_start == std::string::npos) {
-      if (line.rfind("calibration:", 0) == 0) block_start = pos;
-    } else if (isTopLevelKeyLine(line)) {
-      throw fail("the calibration block must be the file's last, but '" +
-                 line.substr(0, line.find_first_of("\r\n")) + "' follows it");
-    }
-    pos = next;
-  }
-  if (block_start != std::string::npos) {
-    header = text.substr(0, block_start);
-  } else {
-    header = text;
-    if (!header.empty() && header.back() != '\n') header += '\n';
-    if (header.find(std::string(kChairCalibrationMarker, 0, 26)) == std::string::npos)
-      header += std::string(kChairCalibrationMarker) + "\n";
-  }
-
-  std::ostringstream block;
-  block << "calibration:\n"
-        << "  wheelbase_scale: " << formatNumber(calibration.wheelbase_scale) << "\n"
-        << "  left_radius_scale: " << formatNumber(calibration.left_radius_scale) << "\n"
-        << "  right_radius_scale: " << formatNumber(calibration.right_radius_scale) << "\n"
-        << "  wheelbase_scale_sigma: " << formatNumber(calibration.wheelbase_scale_sigma) << "\n"
-        << "  radius_ratio_sigma: " << formatNumber(calibration.radius_ratio_sigma) << "\n"
-        << "  distance_scale_sigma: " << formatNumber(calibration.distance_scale_sigma) << "\n"
-        << "  turn_onset_yaw: " << formatNumber(calibration.turn_onset_yaw_rad) << "   # rad, at each turn on the spot\n"
-        << "  turn_onset_yaw_sigma: " << formatNumber(calibration.turn_onset_yaw_sigma) << "\n"
-        << "  metadata: {";
-  bool first = true;
-  for (const auto& [key, value] : metadata) {
-    block << (first ? "" : ", ") << key << ": " << quoted(value);
-    first = false;
-  }
-  block << "}\n";
-  const std::string updated = header + block.str();
-  ChairProfile check;
-  try {
-    check = parseChairProfile(updated, path);
-  } catch (const std::runtime_error& e) {
-    throw fail(std::string("the result would not load: ") + e.what());
-  }
-  if (!check.has_calibration || check.calibration_metadata != metadata) throw fail("the written block does not read back");
-
-  // Atomically: a temporary file beside the profile, flushed, then renamed over it.
-  std::string tmp = path + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) throw fail(std::string("cannot create a temporary file beside it: ") + std::strerror(errno));
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0) (void)::fchmod(fd, st.st_mode & 07777);
-  size_t written = 0;
-  while (written < updated.size()) {
-    const ssize_t n = ::write(fd, updated.data() + written, updated.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw fail("cannot write the temporary file " + tmp + ": " + why);
-    }
-    written += static_cast<size_t>(n);
-  }
-  const bool synced = ::fsync(fd) == 0;
-  const std::string sync_why = synced ? "" : std::strerror(errno);
-  if (::close(fd) != 0 || !synced) {
-    const std::string why = synced ? std::strerror(errno) : sync_why;
-    ::unlink(tmp.c_str());
-    throw fail("cannot flush the temporary file " + tmp + ": " + why);
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw fail("cannot rename the temporary file over it: " + why);
-  }
-}
+ChairProfile loadChairProfile(const std::string& path) { return parseChairProfile(readChairProfileText(path), path); }
 
 }  // namespace wheelchair_nav

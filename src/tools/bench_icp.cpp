@@ -29,6 +29,8 @@
 #include <vector>
 
 #include "wheelchair_nav/common/percentile.hpp"
+#include "wheelchair_nav/common/yaml_param_reader.hpp"
+#include "wheelchair_nav/localization/icp/icp_config_reader.hpp"
 #include "wheelchair_nav/localization/icp/icp_odometry.hpp"
 #include "wheelchair_nav/simulation/simulated_kinect.hpp"
 #include "wheelchair_nav/simulation/triangle_mesh.hpp"
@@ -218,8 +220,13 @@ struct MethodStats {
 
 IcpConfig configFor(const std::string& method, const CameraIntrinsics& intrinsics, std::string& description) {
   IcpConfig config;
+  if (method == "icp" || method == "icp_keyframe") {
+    // The launched stack's: icp_odometry.launch loads these two files, in this order.
+    const std::string dir = packageDirectoryOrExit("bench_icp") + "/config/";
+    config = readIcpConfig(YamlParamReader(std::vector<std::string>{dir + "icp_odometry.yaml", dir + "icp_calibrated.yaml"}));
+  }
   if (method == "icp") {
-    description = "this stack's default (organised point-to-plane)";
+    description = "this stack's default (config/icp_odometry.yaml: organised point-to-plane)";
   } else if (method == "icp_keyframe") {
     config.target = IcpTarget::kKeyframe;
     description = "this stack's default against keyframes";

@@ -34,6 +34,8 @@
 #include <string>
 #include <vector>
 
+#include "wheelchair_nav/common/yaml_param_reader.hpp"
+#include "wheelchair_nav/mapping/obstacle_mapper_config_reader.hpp"
 #include "wheelchair_nav/common/percentile.hpp"
 #include "wheelchair_nav/mapping/obstacle_mapper.hpp"
 #include "wheelchair_nav/mapping/octomap_grid_projector.hpp"
@@ -185,12 +187,15 @@ int main(int argc, char** argv) {
   SimulatedKinect kinect(triangulateWorld(world), mount->intrinsics, mount->noise, mount->T_base_link, 42);
   const CameraIntrinsics& k = kinect.intrinsics();
 
-  ObstacleMapperConfig mapper_config;
+  // The mapper as launched (config/obstacle_mapper.yaml), with the command line's values.
+  const ObstacleMapperNodeConfig launched = readObstacleMapperNodeConfig(
+      YamlParamReader(packageDirectoryOrExit("bench_map") + "/config/obstacle_mapper.yaml"));
+  ObstacleMapperConfig mapper_config = launched.mapper;
   mapper_config.resolution = options.resolution;
   mapper_config.max_range = options.max_range;
   mapper_config.discretize = options.discretize;
   ObstacleMapper mapper(mapper_config);
-  GridProjectionConfig projection;
+  GridProjectionConfig projection = launched.projection;
   projection.resolution = options.resolution;
   const OctomapGridProjector projector(projection);
   // The lab's walls' outer faces: the grid the planner would get.

@@ -24,8 +24,8 @@ struct ChairControllerLimits {
 
 struct ChairProfile {
   std::string name;
-  double wheel_radius_m = 0.17;  ///< nominal
-  double wheelbase_m = 0.56;     ///< nominal
+  double wheel_radius_m = kNominalWheelRadiusM;  ///< nominal
+  double wheelbase_m = kNominalWheelbaseM;       ///< nominal, in [kMinWheelbaseM, kMaxWheelbaseM]
   int ticks_per_revolution = 0;  ///< 0: from each message
   int counter_bits = 32;         ///< width of the hardware counters
   /// The Kinect mounts (`<name>_link` in base_link); intrinsics and noise are the defaults
@@ -61,6 +61,14 @@ ChairProfile parseChairProfile(const std::string& yaml_text, const std::string& 
 /// std::runtime_error naming the file on failure (the file is then unchanged).
 void saveChairCalibration(const std::string& path, const EncoderCalibration& calibration,
                           const std::map<std::string, std::string>& metadata);
+
+/// saveChairCalibration() into `output`, a copy of the profile at `chair_file` (the profile
+/// itself when `output` is empty or the same path).
+void saveChairCalibrationAs(const std::string& chair_file, const std::string& output,
+                            const EncoderCalibration& calibration, const std::map<std::string, std::string>& metadata);
+
+/// The text of a chair profile file; throws std::runtime_error naming it when unreadable.
+std::string readChairProfileText(const std::string& path);
 
 /// The comment line that precedes the calibration block.
 extern const char* const kChairCalibrationMarker;

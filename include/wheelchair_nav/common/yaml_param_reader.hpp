@@ -1,16 +1,19 @@
 #pragma once
 // Reads flat ROS-parameter YAML files (key: value) with the interface of ParamReader, so the
 // offline tools load the very files the nodelets get through rosparam: like a launch file's
-// successive <rosparam load>, a later file's key overrides an earlier one's.
+// successive <rosparam load>, a later file's key overrides an earlier one's. The checked reads
+// (positive, intInRange, ...) are ParamChecks', shared with ParamReader.
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
+#include "wheelchair_nav/common/param_checks.hpp"
+
 namespace wheelchair_nav {
 
-class YamlParamReader {
+class YamlParamReader : public ParamChecks<YamlParamReader> {
  public:
   /// Throws std::runtime_error naming the file when one cannot be read or is not a map.
   /// Empty paths are skipped.
@@ -41,6 +44,12 @@ class YamlParamReader {
       }
     }
     return fallback;
+  }
+
+  bool has(const std::string& name) const {
+    for (const File& f : files_)
+      if (f.root[name]) return true;
+    return false;
   }
 
   [[noreturn]] void fail(const std::string& name, const std::string& why) const {

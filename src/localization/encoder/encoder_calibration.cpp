@@ -1,6 +1,7 @@
 #include "wheelchair_nav/localization/encoder/encoder_calibration.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "wheelchair_nav/localization/encoder/diff_drive_kinematics.hpp"
 
@@ -24,6 +25,16 @@ std::string EncoderCalibration::validate() const {
   if (!sigma(radius_ratio_sigma)) return "radius_ratio_sigma: must be finite and >= 0";
   if (!sigma(distance_scale_sigma)) return "distance_scale_sigma: must be finite and >= 0";
   return "";
+}
+
+std::string describeCalibration(const EncoderCalibration& c) {
+  char text[320];
+  std::snprintf(text, sizeof(text),
+                "wheelbase scale %.4f +- %.4f, radius ratio %.5f +- %.5f, distance scale %.4f +- %.4f, "
+                "turn-onset twist %.2f +- %.2f deg",
+                c.wheelbase_scale, c.wheelbase_scale_sigma, c.radiusRatio(), c.radius_ratio_sigma, c.distanceScale(),
+                c.distance_scale_sigma, c.turn_onset_yaw_rad * 180 / M_PI, c.turn_onset_yaw_sigma * 180 / M_PI);
+  return text;
 }
 
 WheelTravels wheelTravelsFromArc(const Pose2D& planar, double wheelbase_m) {

@@ -11,7 +11,8 @@ namespace wheelchair_nav {
 std::string EncoderOdometryConfig::validate() const {
   std::ostringstream why;
   if (!(wheel_radius_m > 0.01 && wheel_radius_m < 2.0)) why << "wheel_radius must be in (0.01, 2) m, got " << wheel_radius_m;
-  else if (!(wheelbase_m > 0.05 && wheelbase_m < 5.0)) why << "wheelbase must be in (0.05, 5) m, got " << wheelbase_m;
+  else if (!plausibleWheelbase(wheelbase_m))
+    why << "wheelbase must be in [" << kMinWheelbaseM << ", " << kMaxWheelbaseM << "] m, got " << wheelbase_m;
   else if (counter_bits < 8 || counter_bits > 32) why << "counter_bits must be in [8, 32], got " << counter_bits;
   else if (!(max_wheel_speed > 0.0 && std::isfinite(max_wheel_speed))) why << "max_wheel_speed must be > 0, got " << max_wheel_speed;
   else if (max_consecutive_rejections < 1) why << "max_consecutive_rejections must be >= 1, got " << max_consecutive_rejections;

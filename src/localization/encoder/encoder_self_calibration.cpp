@@ -8,7 +8,8 @@ namespace wheelchair_nav {
 
 std::string EncoderSelfCalibrationConfig::validate() const {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  if (!positive(nominal_wheelbase_m)) return "nominal_wheelbase_m: must be finite and > 0";
+  if (!plausibleWheelbase(nominal_wheelbase_m))
+    return "nominal_wheelbase_m: must be in [" + std::to_string(kMinWheelbaseM) + ", " + std::to_string(kMaxWheelbaseM) + "] m";
   if (!positive(max_interval_s)) return "max_interval_s: must be finite and > 0";
   if (!positive(max_wheel_speed)) return "max_wheel_speed: must be finite and > 0";
   if (!(std::isfinite(min_turning_rad) && min_turning_rad >= 0)) return "min_turning_rad: must be finite and >= 0";

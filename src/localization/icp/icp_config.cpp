@@ -129,6 +129,7 @@ IcpConfig IcpConfig::paperPointToPoint() {
   config.max_iterations = 50;
   config.max_correspondence_distance_m = 0.05;
   config.transformation_epsilon = 1e-8;
+  config.target = IcpTarget::kPreviousFrame;
   return config;
 }
 

@@ -25,25 +25,10 @@
 #include "wheelchair_nav/common/percentile.hpp"
 #include "wheelchair_nav/evaluation/trajectory_metrics.hpp"
 #include "wheelchair_nav/evaluation/tum_io.hpp"
+#include "wheelchair_nav/evaluation/evaluator_config_reader.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 
 namespace wheelchair_nav {
-
-struct EvaluatorConfig {
-  std::vector<ParamReader::NamedTopic> estimates;  // name, topic
-  std::string ground_truth_topic = "ground_truth";
-  std::string output_dir;   // empty: no files, only the messages
-  std::string prefix = "run";
-  std::string json_path;    // empty: <output_dir>/<prefix>.json
-  double rpe_segment_m = 1.0;
-  std::string metadata_json = "{}";  // copied into the JSON under "experiment"
-  // Optional pipeline statistics (empty: not recorded): the clouds the ICP gets, its results,
-  // and the EKF's verdicts.
-  std::string cloud_topic;
-  std::string icp_increment_topic;
-  std::string fusion_topic;
-  bool finish_on_shutdown = false;  // evaluate and write when unloaded, if ~finish was not called
-};
 
 /// Counts of the ICP-updated pipeline over a run.
 struct PipelineStats {
@@ -77,7 +62,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
 
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    config_ = readConfigOrFail(getPrivateNodeHandle(), "evaluator", &readConfig);
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "evaluator", &readEvaluatorConfig<ParamReader>);
     truth_sub_ = nh.subscribe<nav_msgs::Odometry>(config_.ground_truth_topic, 500,
                                                   [this](const nav_msgs::Odometry::ConstPtr& m) { record(m, truth_); });
     // The subscriptions' callbacks may run before this loop ends, and record() walks recordings_.
@@ -115,22 +100,6 @@ class EvaluatorNodelet : public nodelet::Nodelet {
       });
     finish_srv_ = getPrivateNodeHandle().advertiseService("finish", &EvaluatorNodelet::onFinish, this);
     NODELET_INFO("evaluator: %zu estimates against %s", recordings_.size(), config_.ground_truth_topic.c_str());
-  }
-
-  static EvaluatorConfig readConfig(const ParamReader& p) {
-    EvaluatorConfig c;
-    c.estimates = p.namedTopics("estimates", {"encoder:odom"});
-    c.ground_truth_topic = p.nonEmpty("ground_truth_topic", c.ground_truth_topic);
-    c.output_dir = p.get("output_dir", c.output_dir);
-    c.prefix = p.nonEmpty("prefix", c.prefix);
-    c.json_path = p.get("json_path", c.json_path);
-    c.rpe_segment_m = p.positive("rpe_segment_m", c.rpe_segment_m);
-    c.metadata_json = p.get("metadata_json", c.metadata_json);
-    c.cloud_topic = p.get("cloud_topic", c.cloud_topic);
-    c.icp_increment_topic = p.get("icp_increment_topic", c.icp_increment_topic);
-    c.fusion_topic = p.get("fusion_topic", c.fusion_topic);
-    c.finish_on_shutdown = p.get("finish_on_shutdown", c.finish_on_shutdown);
-    return c;
   }
 
   void record(const nav_msgs::Odometry::ConstPtr& msg, std::vector<StampedPose2D>& into, size_t* nonfinite = nullptr) {

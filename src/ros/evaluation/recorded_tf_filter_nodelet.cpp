@@ -11,18 +11,15 @@
 #include <string>
 #include <utility>
 
+#include "wheelchair_nav/evaluation/recorded_tf_filter_config_reader.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 
 namespace wheelchair_nav {
 
-struct RecordedTfFilterConfig {
-  std::string map_frame = "map", odom_frame = "odom", base_frame = "base_link";
-};
-
 class RecordedTfFilterNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
-    config_ = readConfigOrFail(getPrivateNodeHandle(), "recorded_tf_filter", &readConfig);
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "recorded_tf_filter", &readRecordedTfFilterConfig<ParamReader>);
     dropped_pairs_ = {{config_.odom_frame, config_.base_frame}, {config_.map_frame, config_.odom_frame}};
     ros::NodeHandle& nh = getNodeHandle();
     tf_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf", 100);
@@ -30,15 +27,6 @@ class RecordedTfFilterNodelet : public nodelet::Nodelet {
     NODELET_INFO("recorded_tf_filter: %s -> /tf without %s -> %s and %s -> %s", tf_sub_.getTopic().c_str(),
                  config_.odom_frame.c_str(), config_.base_frame.c_str(), config_.map_frame.c_str(),
                  config_.odom_frame.c_str());
-  }
-
-  static RecordedTfFilterConfig readConfig(const ParamReader& p) {
-    RecordedTfFilterConfig c;
-    c.map_frame = p.nonEmpty("map_frame", c.map_frame);
-    c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
-    c.base_frame = p.nonEmpty("base_frame", c.base_frame);
-    ParamReader::requireUniqueFrames({{"map_frame", c.map_frame}, {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
-    return c;
   }
 
   static std::string frameName(const std::string& f) { return !f.empty() && f[0] == '/' ? f.substr(1) : f; }

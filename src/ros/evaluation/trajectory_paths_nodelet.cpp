@@ -18,15 +18,10 @@
 #include <vector>
 
 #include "wheelchair_nav/evaluation/trajectory_trail.hpp"
+#include "wheelchair_nav/evaluation/trajectory_paths_config_reader.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 
 namespace wheelchair_nav {
-
-struct TrajectoryPathsConfig {
-  std::vector<ParamReader::NamedTopic> trails;  // name, odometry topic, frame to draw in (empty: its own)
-  TrajectoryTrailConfig trail;
-  double publish_period = 0.5;  // s between Path publications
-};
 
 class TrajectoryPathsNodelet : public nodelet::Nodelet {
  private:
@@ -43,7 +38,7 @@ class TrajectoryPathsNodelet : public nodelet::Nodelet {
 
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    config_ = readConfigOrFail(getPrivateNodeHandle(), "trajectory_paths", &readConfig);
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "trajectory_paths", &readTrajectoryPathsConfig<ParamReader>);
     for (const auto& [name, topic, frame] : config_.trails) {
       auto t = std::make_unique<Trail>();
       t->name = name;
@@ -56,18 +51,6 @@ class TrajectoryPathsNodelet : public nodelet::Nodelet {
     }
     timer_ = nh.createTimer(ros::Duration(config_.publish_period), &TrajectoryPathsNodelet::onPublish, this);
     NODELET_INFO("trajectory_paths: %zu trajectories on trajectory/<name>", trails_.size());
-  }
-
-  static TrajectoryPathsConfig readConfig(const ParamReader& p) {
-    TrajectoryPathsConfig c;
-    c.trails = p.namedTopics("trajectories", {"truth:ground_truth", "encoder:odom:map", "fused:odom_corrected"}, true);
-    c.trail.min_distance = p.nonNegative("min_distance", c.trail.min_distance);
-    c.trail.min_rotation = p.nonNegative("min_rotation", c.trail.min_rotation);
-    const int max_poses = p.get("max_poses", static_cast<int>(c.trail.max_poses));
-    if (max_poses < 2) p.fail("max_poses", "must be >= 2");
-    c.trail.max_poses = static_cast<size_t>(max_poses);
-    c.publish_period = p.positive("publish_period", c.publish_period);
-    return c;
   }
 
   void onOdom(Trail& t, const nav_msgs::Odometry& m) {

@@ -14,6 +14,7 @@
 
 #include "wheelchair_nav/IncrementFusion.h"
 #include "wheelchair_nav/localization/fusion/covariance_calibration.hpp"
+#include "wheelchair_nav/localization/fusion/covariance_calibrator_config_reader.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/common/transform_conversions.hpp"
 
@@ -29,22 +30,10 @@ class CovarianceCalibratorNodelet : public nodelet::Nodelet {
 
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    const ParamReader p(getPrivateNodeHandle());
-    try {
-      output_file_ = p.nonEmpty("output_file", "calibration.yaml");
-      options_.min_samples = p.get("min_samples", options_.min_samples);
-      // The uncalibrated chair's error is mostly systematic: counting the bias in (mean squared
-      // error) is what makes the filter distrust the encoders where they are wrong.
-      options_.include_bias = p.get("include_bias", true);
-      options_.window = p.get("window", 15);  // increments; see CovarianceCalibrationOptions::window
-      options_.motion_rule.rotation_threshold_rad_per_m =
-          p.get("rotation_threshold_rad_per_m", options_.motion_rule.rotation_threshold_rad_per_m);
-      options_.motion_rule.min_rotation_rad = p.get("min_rotation_rad", options_.motion_rule.min_rotation_rad);
-      p.require(options_.validate());
-    } catch (const std::exception& e) {
-      NODELET_FATAL("covariance_calibrator: %s", e.what());
-      throw;
-    }
+    const CovarianceCalibratorConfig config =
+        readConfigOrFail(getPrivateNodeHandle(), "covariance_calibrator", &readCovarianceCalibratorConfig<ParamReader>);
+    output_file_ = config.output_file;
+    options_ = config.options;
     truth_sub_ = nh.subscribe("ground_truth", 500, &CovarianceCalibratorNodelet::onTruth, this);
     fusion_sub_ = nh.subscribe("ekf_correction/fusion", 100, &CovarianceCalibratorNodelet::onFusion, this);
     finish_srv_ = getPrivateNodeHandle().advertiseService("finish", &CovarianceCalibratorNodelet::onFinish, this);

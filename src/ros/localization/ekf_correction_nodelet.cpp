@@ -6,9 +6,7 @@
 // encoder increments stand and map -> odom keeps being published. `initialpose` (rviz's 2D
 // Pose Estimate) puts the chair at a given pose: map -> odom is reset so that map -> base_link
 // is that pose at the message's stamp, and the corrections go on from there.
-#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
-#include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
@@ -16,53 +14,29 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_listener.h>
 
-#include <std_srvs/Trigger.h>
-
 #include <cmath>
-#include <ctime>
-#include <fstream>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
-#include <utility>
 
-#include "wheelchair_nav/IcpIncrement.h"
-#include "wheelchair_nav/IncrementFusion.h"
-#include "wheelchair_nav/common/chair_profile.hpp"
 #include "wheelchair_nav/localization/fusion/ekf_config_reader.hpp"
-#include "wheelchair_nav/localization/fusion/odometry_corrector.hpp"
+#include "wheelchair_nav/localization/encoder/self_calibration_saving.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/common/transform_conversions.hpp"
+#include "wheelchair_nav/ros/localization/ekf_correction_reports.hpp"
 
 namespace wheelchair_nav {
-
-struct EkfCorrectionNodeConfig {
-  IncrementEkfConfig ekf;
-  std::string calibration_file;  // the four covariance matrices (offline calibration)
-  std::string map_frame = "map";
-  std::string odom_frame = "odom";
-  std::string base_frame = "base_link";
-  double transform_tolerance = 0.1;   // s map -> odom is post-dated by, as amcl does
-  double republish_period = 0.1;      // s: map -> odom is re-sent this often without ICP
-  double fallback_after = 1.0;        // s without a fused ICP increment: "encoders only" in /diagnostics
-  double initial_pose_timeout = 1.0;  // s an initialpose waits for tf (odometry) at its stamp
-  // The chair profile: its nominal wheelbase and the calibration the encoder odometry loaded
-  // from it; the self-calibration learns from there and saves into calibration_output.
-  std::string chair_file;
-  EncoderModelConfig encoder_model;
-  std::string calibration_output;     // "" : the chair profile itself
-  bool save_calibration_on_shutdown = false;
-};
 
 class EkfCorrectionNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    config_ = readConfigOrFail(getPrivateNodeHandle(), "ekf_correction", &readConfig);
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "ekf_correction", &readEkfCorrectionNodeConfig<ParamReader>);
     corrector_ = std::make_unique<OdometryCorrector>(config_.ekf, config_.encoder_model);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
@@ -89,43 +63,6 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
                  config_.calibration_file.empty() ? "default covariances" : config_.calibration_file.c_str());
   }
 
-  static EkfCorrectionNodeConfig readConfig(const ParamReader& p) {
-    EkfCorrectionNodeConfig c;
-    c.ekf = readIncrementEkfConfig(p, &c.calibration_file);
-    c.map_frame = p.nonEmpty("map_frame", c.map_frame);
-    c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
-    c.base_frame = p.nonEmpty("base_frame", c.base_frame);
-    ParamReader::requireUniqueFrames(
-        {{"map_frame", c.map_frame}, {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
-    c.transform_tolerance = p.nonNegative("transform_tolerance", c.transform_tolerance);
-    c.republish_period = p.positive("republish_period", c.republish_period);
-    c.fallback_after = p.positive("fallback_after", c.fallback_after);
-    c.initial_pose_timeout = p.positive("initial_pose_timeout", c.initial_pose_timeout);
-    c.chair_file = p.get<std::string>("chair_file", "");
-    EncoderModelConfig& m = c.encoder_model;
-    if (!c.chair_file.empty()) {
-      try {
-        const ChairProfile chair = loadChairProfile(c.chair_file);
-        m.learning.nominal_wheelbase_m = chair.wheelbase_m;
-        if (chair.has_calibration) m.odometry = chair.calibration;
-      } catch (const std::exception& e) {
-        p.fail("chair_file", e.what());
-      }
-    }
-    m.self_calibrate = p.get("self_calibrate", m.self_calibrate);
-    m.learning.min_turning_rad = p.get("self_calibration_min_turning", m.learning.min_turning_rad);
-    m.learning.min_straight_m = p.get("self_calibration_min_straight", m.learning.min_straight_m);
-    m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
-    m.learning.min_constrained_fraction =
-        p.get("self_calibration_min_constrained_fraction", m.learning.min_constrained_fraction);
-    if (m.self_calibrate && c.chair_file.empty())
-      p.fail("chair_file", "self_calibrate needs the chair profile (its nominal wheelbase, and where to save)");
-    p.require(m.validate());
-    c.calibration_output = p.get<std::string>("calibration_output", "");
-    c.save_calibration_on_shutdown = p.get("save_calibration_on_shutdown", c.save_calibration_on_shutdown);
-    return c;
-  }
-
  public:
   ~EkfCorrectionNodelet() override {
     if (!corrector_ || !config_.save_calibration_on_shutdown) return;
@@ -139,43 +76,11 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   bool saveCalibration(std::string* message) {
     std::lock_guard<std::mutex> lock(mutex_);
     const EncoderSelfCalibration* learned = corrector_->selfCalibration();
-    if (!learned || !learned->converged()) {
+    if (!learned) {
       *message = "no calibration saved: the self-calibration has not converged yet";
       return false;
     }
-    const std::string path = config_.calibration_output.empty() ? config_.chair_file : config_.calibration_output;
-    const EncoderCalibration c = learned->estimate();
-    char date[32];
-    const std::time_t now = std::time(nullptr);
-    std::strftime(date, sizeof(date), "%Y-%m-%dT%H:%M:%S", std::gmtime(&now));
-    try {
-      if (path != config_.chair_file) {
-        // A new file: the profile's lines, then the calibration block.
-        std::ifstream in(config_.chair_file);
-        std::ofstream out(path);
-        out << in.rdbuf();
-        if (!out) throw std::runtime_error("cannot write '" + path + "'");
-      }
-      saveChairCalibration(path, c, {{"source", "ekf_correction self-calibration"}, {"date", date},
-                                     {"observations", std::to_string(learned->observations())},
-                                     {"distance_observations", std::to_string(learned->distanceObservations())},
-                                     {"outliers", std::to_string(learned->outliers())}});
-    } catch (const std::exception& e) {
-      *message = std::string("saving the calibration failed: ") + e.what();
-      return false;
-    }
-    *message = "calibration saved to " + path + ": " + describe(c);
-    return true;
-  }
-
-  static std::string describe(const EncoderCalibration& c) {
-    char text[320];
-    std::snprintf(text, sizeof(text),
-                  "wheelbase scale %.4f +- %.4f, radius ratio %.5f +- %.5f, distance scale %.4f +- %.4f, "
-                  "turn-onset twist %.2f +- %.2f deg",
-                  c.wheelbase_scale, c.wheelbase_scale_sigma, c.radiusRatio(), c.radius_ratio_sigma, c.distanceScale(),
-                  c.distance_scale_sigma, c.turn_onset_yaw_rad * 180 / M_PI, c.turn_onset_yaw_sigma * 180 / M_PI);
-    return text;
+    return saveSelfCalibration(*learned, config_.chair_file, config_.calibration_output, message);
   }
 
   bool onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
@@ -187,29 +92,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
 
   void diagnoseCalibration(diagnostic_updater::DiagnosticStatusWrapper& s) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const EncoderSelfCalibration* learned = corrector_->selfCalibration();
-    using diagnostic_msgs::DiagnosticStatus;
-    const EncoderCalibration estimate = learned->estimate();
-    if (learned->converged()) s.summary(DiagnosticStatus::OK, "learned: " + describe(estimate));
-    else s.summary(DiagnosticStatus::OK, "learning (the loaded calibration is used until it converges)");
-    s.add("in use: wheelbase scale", corrector_->encoderModel().wheelbase_scale);
-    s.add("in use: radius ratio", corrector_->encoderModel().radiusRatio());
-    s.add("in use: distance scale", corrector_->encoderModel().distanceScale());
-    s.add("estimate: wheelbase scale", estimate.wheelbase_scale);
-    s.add("estimate: wheelbase scale sigma", estimate.wheelbase_scale_sigma);
-    s.add("estimate: radius ratio", estimate.radiusRatio());
-    s.add("estimate: radius ratio sigma", estimate.radius_ratio_sigma);
-    s.add("estimate: distance scale", estimate.distanceScale());
-    s.add("estimate: distance scale sigma", estimate.distance_scale_sigma);
-    s.add("estimate: turn-onset twist [deg]", estimate.turn_onset_yaw_rad * 180 / M_PI);
-    s.add("estimate: turn-onset twist sigma [deg]", estimate.turn_onset_yaw_sigma * 180 / M_PI);
-    s.add("observations learned (turn)", learned->observations());
-    s.add("observations learned (distance)", learned->distanceObservations());
-    s.add("observations refused as outliers", learned->outliers());
-    s.add("turning seen [rad]", learned->turningRad());
-    s.add("straight driving seen [m]", learned->straightM());
-    s.add("distance scale fitted", learned->distanceFitted());
-    s.add("last refusal", stats_.last_learning_refusal);
+    reportSelfCalibration(s, *corrector_->selfCalibration(), corrector_->encoderModel(), stats_.last_learning_refusal);
   }
 
   std::optional<Eigen::Isometry3d> odomPose(const ros::Time& stamp) {
@@ -228,15 +111,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   /// a pose stamped "now"); blocking here for tf would stall the manager's thread.
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const auto& p = msg->pose.pose;
-    const Eigen::Quaterniond q(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z);
-    const Eigen::Vector3d position(p.position.x, p.position.y, p.position.z);
-    const Matrix6d covariance = toMatrix6(msg->pose.covariance);
-    std::string problem;
-    if (msg->header.frame_id.empty()) problem = "no frame_id";
-    else if (!position.allFinite() || !q.coeffs().allFinite()) problem = "pose not finite";
-    else if (q.norm() < 1e-6) problem = "all-zero orientation (a pose needs a heading)";
-    else if (!covariance.allFinite()) problem = "covariance not finite";
+    const std::string problem = initialPoseProblem(*msg);
     if (!problem.empty()) {
       NODELET_ERROR_THROTTLE(1.0, "ekf_correction: initialpose ignored: %s", problem.c_str());
       return;
@@ -259,10 +134,6 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   /// tf cannot place its frame in the map frame at its stamp.
   std::optional<std::pair<Eigen::Isometry3d, Matrix6d>> initialPoseInMap(std::string* why) {
     const geometry_msgs::PoseWithCovarianceStamped& m = *pending_initial_pose_;
-    Eigen::Isometry3d T_frame_base = Eigen::Isometry3d::Identity();
-    T_frame_base.translation() = Eigen::Vector3d(m.pose.pose.position.x, m.pose.pose.position.y, m.pose.pose.position.z);
-    const auto& o = m.pose.pose.orientation;
-    T_frame_base.linear() = Eigen::Quaterniond(o.w, o.x, o.y, o.z).normalized().toRotationMatrix();
     Eigen::Isometry3d T_map_frame = Eigen::Isometry3d::Identity();
     if (m.header.frame_id != config_.map_frame) {
       try {
@@ -273,11 +144,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
         return std::nullopt;
       }
     }
-    // The covariance's axes turn with the frame: positions and rotations alike.
-    Matrix6d G = Matrix6d::Zero();
-    G.topLeftCorner<3, 3>() = G.bottomRightCorner<3, 3>() = T_map_frame.linear();
-    const Matrix6d covariance = G * toMatrix6(m.pose.covariance) * G.transpose();
-    return std::make_pair(T_map_frame * T_frame_base, covariance);
+    return initialPoseIn(m, T_map_frame);
   }
 
   void applyPendingInitialPose() {
@@ -307,17 +174,8 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
 
   void onIncrement(const IcpIncrement::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    IcpMeasurement icp;
-    icp.increment = incrementFromIsometry(toIsometry(msg->increment));
-    icp.converged = msg->converged;
-    icp.inlier_ratio = msg->inlier_ratio;
-    icp.fitness = msg->fitness;
-    icp.has_covariance = true;
-    icp.covariance = toMatrix6(msg->covariance);
-    icp.has_information = true;
-    icp.information = toMatrix6(msg->information);
-    const CorrectionStep step = corrector_->correct(msg->previous_stamp.toSec(), msg->header.stamp.toSec(), icp,
-                                                    [this](double t) { return odomPose(ros::Time(t)); });
+    const CorrectionStep step = corrector_->correct(msg->previous_stamp.toSec(), msg->header.stamp.toSec(),
+                                                    icpMeasurement(*msg), [this](double t) { return odomPose(ros::Time(t)); });
     if (step.restarted) {
       ++stats_.restarts;
       NODELET_WARN("ekf_correction: increments went back in time (a looping bag?): starting over at %.3f",
@@ -332,7 +190,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     if (corrector_->selfCalibration() && corrector_->encoderModel().wheelbase_scale != model_logged_.wheelbase_scale) {
       model_logged_ = corrector_->encoderModel();
       NODELET_INFO_THROTTLE(30.0, "ekf_correction: predicting with the learned encoder geometry: %s",
-                            describe(model_logged_).c_str());
+                            describeCalibration(model_logged_).c_str());
     }
     const FusionResult& fused = step.fused;
     ++(fused.icp_used ? stats_.fused : stats_.rejected);
@@ -358,53 +216,13 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
       }
     }
     publishMapToOdom(msg->header.stamp);
-
-    auto out = boost::make_shared<IncrementFusion>();
-    out->header = msg->header;
-    out->previous_stamp = msg->previous_stamp;
-    out->encoder_increment = toTransformMsg(isometryFromIncrement(step.predicted_increment));
-    out->icp_increment = msg->increment;
-    out->fused_increment = toTransformMsg(isometryFromIncrement(fused.increment));
-    out->motion = motionTypeName(fused.motion);
-    out->icp_converged = msg->converged;
-    out->icp_used = fused.icp_used;
-    out->rejection = fused.rejection;
-    out->mahalanobis2 = fused.mahalanobis2;
-    out->constrained_directions = fused.constrained_directions;
-    out->encoders_suspect = fused.encoders_suspect;
-    fusion_pub_.publish(out);
+    fusion_pub_.publish(fusionMessage(*msg, step));
   }
 
   // Fallback: ICP increments stopped arriving, or all were rejected: the encoders carry the pose.
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const ros::Time now = ros::Time::now();
-    const auto age = [&](const ros::Time& t) { return t.isZero() ? -1.0 : (now - t).toSec(); };
-    const double since_fused = age(stats_.last_fused), since_increment = age(stats_.last_increment);
-    using diagnostic_msgs::DiagnosticStatus;
-    if (stats_.last_increment.isZero())
-      s.summary(DiagnosticStatus::WARN, "no ICP increments yet: encoders only (map -> odom held)");
-    else if (since_increment > config_.fallback_after)
-      s.summaryf(DiagnosticStatus::WARN, "no ICP increment for %.1f s: encoders only (fallback)", since_increment);
-    else if (stats_.last_fused.isZero() || since_fused > config_.fallback_after)
-      s.summary(DiagnosticStatus::WARN, "ICP increments rejected: encoders only (fallback): " + stats_.last_rejection);
-    else if (!stats_.last_encoders_suspect.isZero() && age(stats_.last_encoders_suspect) <= config_.fallback_after)
-      s.summary(DiagnosticStatus::WARN, "encoder fault suspected (they disagree with every good registration): "
-                                        "ICP corrects them");
-    else if (stats_.restarts > reported_restarts_)
-      s.summary(DiagnosticStatus::WARN, "time went back (a looping bag?): the correction started over");
-    else s.summary(DiagnosticStatus::OK, "correcting with ICP");
-    reported_restarts_ = stats_.restarts;
-    s.add("fallback to encoders", stats_.last_fused.isZero() || since_fused > config_.fallback_after);
-    s.add("increments fused", stats_.fused);
-    s.add("increments rejected", stats_.rejected);
-    s.add("increments with the encoders suspect", stats_.encoders_suspect);
-    s.add("restarts (time went back)", stats_.restarts);
-    s.add("initial poses applied", stats_.initial_poses);
-    s.add("last fused increment age [s]", since_fused);
-    s.add("last rejection", stats_.last_rejection);
-    s.add("last Mahalanobis distance^2", stats_.last_mahalanobis2);
-    s.add("map -> odom published age [s]", age(last_publish_));
+    reportCorrection(s, stats_, ros::Time::now(), config_.fallback_after, last_publish_, &reported_restarts_);
   }
 
   void publishMapToOdom(const ros::Time& stamp) {
@@ -451,37 +269,16 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
       map_to_odom = corrector_->mapToOdom();
       correction_covariance = corrector_->mapCovariance();
     }
-    Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();
-    const auto& p = odom->pose.pose;
-    T_odom_base.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-    T_odom_base.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z)
-                               .normalized().toRotationMatrix();
-    const Eigen::Isometry3d T_map_base = map_to_odom * T_odom_base;
-    auto out = boost::make_shared<nav_msgs::Odometry>(*odom);
-    out->header.frame_id = config_.map_frame;
-    const geometry_msgs::Transform t = toTransformMsg(T_map_base);
-    out->pose.pose.position.x = t.translation.x;
-    out->pose.pose.position.y = t.translation.y;
-    out->pose.pose.position.z = t.translation.z;
-    out->pose.pose.orientation = t.rotation;
-    toArray36(correction_covariance, out->pose.covariance);
-    corrected_pub_.publish(out);
+    corrected_pub_.publish(correctedOdometry(*odom, map_to_odom, correction_covariance, config_.map_frame));
   }
 
   EkfCorrectionNodeConfig config_;
   std::mutex mutex_;
   std::unique_ptr<OdometryCorrector> corrector_;
   ros::Time last_publish_, last_sent_stamp_, last_odom_stamp_;
-  struct Stats {
-    size_t fused = 0, rejected = 0, restarts = 0, initial_poses = 0;
-    ros::Time last_fused, last_increment;
-    std::string last_rejection, last_learning_refusal;
-    size_t encoders_suspect = 0;
-    ros::Time last_encoders_suspect;
-    double last_mahalanobis2 = 0.0;
-  } stats_;
-  size_t reported_restarts_ = 0;
-  EncoderCalibration model_logged_;  // the learned geometry last logged  // stats_.restarts at the last diagnostics report
+  EkfCorrectionStats stats_;
+  size_t reported_restarts_ = 0;  // stats_.restarts at the last diagnostics report
+  EncoderCalibration model_logged_;  // the learned geometry last logged
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

@@ -26,25 +26,13 @@
 
 namespace wheelchair_nav {
 
-struct EncoderOdometryNodeConfig {
-  std::string chair_file;
-  ChairProfile chair;
-  EncoderOdometryConfig odometry;
-  std::string odom_frame = "odom";
-  std::string base_frame = "base_link";
-  bool publish_tf = true;
-  double stall_timeout = 0.5;  // s without readings before warning that the stream stalled
-  int ticks_per_revolution = 0;  // 0: trust the message's field
-  double expected_rate = 100.0;  // Hz of wheel_encoders, for /diagnostics (half to double is fine)
-  bool joint_states = false;     // input: joint_states (else wheel_encoders)
-  std::string left_wheel_joint = "left_wheel_joint", right_wheel_joint = "right_wheel_joint";
-};
-
 class EncoderOdometryNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    config_ = readConfigOrFail(getPrivateNodeHandle(), "encoder_odometry", &readConfig);
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "encoder_odometry", [](const ParamReader& p) {
+      return readEncoderOdometryNodeConfig(p, packageDirectory() + "/config/chairs/paper.yaml");
+    });
     odometry_ = std::make_unique<EncoderOdometry>(config_.odometry);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
     // Before the subscription: its callback ticks the rate check.
@@ -62,37 +50,6 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
                  config_.ticks_per_revolution > 0 ? std::to_string(config_.ticks_per_revolution).c_str() : "from each message",
                  config_.odom_frame.c_str(), config_.base_frame.c_str());
     NODELET_INFO("encoder_odometry: calibration %s", config_.chair.calibrationSummary().c_str());
-  }
-
-  static EncoderOdometryNodeConfig readConfig(const ParamReader& p) {
-    EncoderOdometryNodeConfig c;
-    // The chair facts live in one place, the chair profile; counter_bits may be overridden
-    // (bench faults injects a 16-bit counter wrap with it).
-    c.chair_file = p.nonEmpty("chair_file", packageDirectory() + "/config/chairs/paper.yaml");
-    for (const char* moved : {"wheel_radius", "wheelbase", "ticks_per_revolution"})
-      if (p.handle().hasParam(moved))
-        p.fail(moved, "is a chair fact: set it in the chair profile (chair_file '" + c.chair_file + "'), not here");
-    c.chair = loadChairProfile(c.chair_file);
-    c.odometry = readEncoderOdometryConfig(p, encoderOdometryConfigFromChair(c.chair));
-    c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
-    c.base_frame = p.nonEmpty("base_frame", c.base_frame);
-    ParamReader::requireUniqueFrames({{"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
-    c.publish_tf = p.get("publish_tf", c.publish_tf);
-    c.stall_timeout = p.positive("stall_timeout", c.stall_timeout);
-    c.ticks_per_revolution = c.chair.ticks_per_revolution;
-    c.expected_rate = p.positive("expected_rate", c.expected_rate);
-    const std::string input = p.get<std::string>("input", "wheel_encoders");
-    if (input != "wheel_encoders" && input != "joint_states")
-      p.fail("input", "must be wheel_encoders or joint_states, got '" + input + "'");
-    c.joint_states = input == "joint_states";
-    c.left_wheel_joint = p.nonEmpty("left_wheel_joint", c.left_wheel_joint);
-    c.right_wheel_joint = p.nonEmpty("right_wheel_joint", c.right_wheel_joint);
-    if (c.left_wheel_joint == c.right_wheel_joint)
-      p.fail("right_wheel_joint", "must differ from left_wheel_joint (both '" + c.left_wheel_joint + "')");
-    if (c.joint_states && c.ticks_per_revolution == 0)
-      p.fail("input", "joint_states needs the chair profile's ticks_per_revolution > 0 (the resolution to quantise to; "
-                      "chair_file '" + c.chair_file + "')");
-    return c;
   }
 
   void onEncoders(const WheelEncoders::ConstPtr& msg) {

@@ -37,24 +37,11 @@
 
 namespace wheelchair_nav {
 
-struct IcpOdometryNodeConfig {
-  IcpConfig icp;
-  std::string base_frame = "base_link";
-  std::string odom_frame = "odom";  // empty: no odometry prior (hand-held camera)
-  bool intrinsics_from_camera_info = true;
-  double expected_rate = 30.0;  // Hz of the clouds, for /diagnostics (half to double is fine)
-  double cloud_timeout = 1.0;   // s without a cloud: ERROR in /diagnostics
-  double future_stamp_tolerance = 0.5;  // s: clouds stamped further ahead of the clock are refused
-  // Clouds waiting for the registration (and for tf): few, so that a slow registration skips to
-  // the newest cloud online; a replay that must not drop any (a test) raises it.
-  int cloud_queue_size = 2;
-};
-
 class IcpOdometryNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    config_ = readConfigOrFail(getPrivateNodeHandle(), "icp_odometry", &readConfig);
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "icp_odometry", &readIcpOdometryNodeConfig<ParamReader>);
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, *tf_buffer_);
@@ -89,23 +76,6 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     NODELET_INFO("icp_odometry: %s, target %s, prior from %s", toString(config_.icp.method),
                  config_.icp.target == IcpTarget::kKeyframe ? "keyframe" : "previous frame",
                  config_.odom_frame.empty() ? "the last increment (no odometry)" : config_.odom_frame.c_str());
-  }
-
-  static IcpOdometryNodeConfig readConfig(const ParamReader& p) {
-    IcpOdometryNodeConfig c;
-    c.icp = readIcpConfig(p);
-    c.base_frame = p.nonEmpty("base_frame", c.base_frame);
-    c.odom_frame = p.get("odom_frame", c.odom_frame);
-    if (!c.odom_frame.empty())
-      ParamReader::requireUniqueFrames({{"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
-    c.intrinsics_from_camera_info = p.get("intrinsics_from_camera_info", c.intrinsics_from_camera_info);
-    c.expected_rate = p.positive("expected_rate", c.expected_rate);
-    c.cloud_timeout = p.positive("cloud_timeout", c.cloud_timeout);
-    c.future_stamp_tolerance = p.nonNegative("future_stamp_tolerance", c.future_stamp_tolerance);
-    c.cloud_queue_size = p.get("cloud_queue_size", c.cloud_queue_size);
-    if (c.cloud_queue_size < 1 || c.cloud_queue_size > 10000)
-      p.fail("cloud_queue_size", "must be in [1, 10000], got " + std::to_string(c.cloud_queue_size));
-    return c;
   }
 
   void onReconfigure(const IcpOdometryConfig& c) {

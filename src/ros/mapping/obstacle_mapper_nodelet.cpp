@@ -23,6 +23,7 @@
 
 #include "wheelchair_nav/mapping/grid_extent.hpp"
 #include "wheelchair_nav/mapping/obstacle_mapper.hpp"
+#include "wheelchair_nav/mapping/obstacle_mapper_config_reader.hpp"
 #include "wheelchair_nav/mapping/octomap_grid_projector.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_points.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_validation.hpp"
@@ -36,25 +37,11 @@
 
 namespace wheelchair_nav {
 
-struct ObstacleMapperNodeConfig {
-  ObstacleMapperConfig mapper;
-  GridProjectionConfig projection;
-  GridExtentConfig extent;
-  Eigen::Vector2d map_min{-6.0, -6.0}, map_max{6.0, 6.0};  // the grid's start extent in the map frame [m]
-  std::string map_file;            // an OctoMap (.bt) to start from; empty: an empty map
-  int stride = 2;                  // every stride-th pixel of every stride-th row of the organised cloud
-  std::string map_frame = "map";
-  int tf_queue_size = 5;           // clouds waiting for map -> cloud frame to cover their stamp
-  double future_stamp_tolerance = 0.5;  // s: clouds stamped further ahead of the clock are refused
-  double publish_period = 0.5;     // s between grid publications (rviz, the planner)
-  std::string save_prefix = "/tmp/wheelchair_nav_map";
-};
-
 class ObstacleMapperNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    config_ = readConfigOrFail(getPrivateNodeHandle(), "obstacle_mapper", &readConfig);
+    config_ = readConfigOrFail(getPrivateNodeHandle(), "obstacle_mapper", &readObstacleMapperNodeConfig<ParamReader>);
     mapper_ = std::make_unique<ObstacleMapper>(config_.mapper);
     if (!config_.map_file.empty()) {
       const std::string why = mapper_->load(config_.map_file);
@@ -104,47 +91,6 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
                  grids_.inflated.width, grids_.inflated.height, grids_.inflated.origin.x(), grids_.inflated.origin.y(),
                  config_.map_frame.c_str(), config_.extent.max_cells, config_.map_file.empty() ? "" : ", from ",
                  config_.map_file.c_str());
-  }
-
-  static ObstacleMapperNodeConfig readConfig(const ParamReader& p) {
-    ObstacleMapperNodeConfig c;
-    ObstacleMapperConfig& m = c.mapper;
-    m.resolution = p.positive("resolution", m.resolution);
-    m.max_range = p.get("max_range", m.max_range);
-    m.prob_hit = p.get("prob_hit", m.prob_hit);
-    m.prob_miss = p.get("prob_miss", m.prob_miss);
-    m.discretize = p.get("discretize", m.discretize);
-    p.require(m.validate());
-    GridProjectionConfig& g = c.projection;
-    g.height_min = p.get("height_min", g.height_min);
-    g.height_max = p.get("height_max", g.height_max);
-    g.resolution = m.resolution;
-    g.inflation_radius = p.get("inflation_radius", g.inflation_radius);
-    p.require(g.validate());
-    c.map_min = {p.get("map_min_x", c.map_min.x()), p.get("map_min_y", c.map_min.y())};
-    c.map_max = {p.get("map_max_x", c.map_max.x()), p.get("map_max_y", c.map_max.y())};
-    if (!(c.map_max.array() > c.map_min.array()).all()) p.fail("map_max_x", "the map extent must have max > min");
-    GridExtentConfig& e = c.extent;
-    const std::string mode = p.get("grid_mode", std::string(toString(e.mode)));
-    if (!parseGridMode(mode, &e.mode)) p.fail("grid_mode", "must be 'bounds' or 'rolling', got '" + mode + "'");
-    e.resolution = m.resolution;
-    e.chunk = p.positive("grid_chunk", e.chunk);
-    e.rolling_window_size = p.positive("rolling_window_size", e.rolling_window_size);
-    e.max_cells = p.get("max_grid_cells", static_cast<int>(e.max_cells));
-    p.require(e.validate());
-    const GridExtentPolicy policy(e);
-    if (policy.cellsOf(Eigen::AlignedBox2d(c.map_min, c.map_max)) > e.max_cells)
-      p.fail("max_grid_cells", "the start extent (map_min_*, map_max_*) alone needs more cells");
-    c.map_file = p.get("map_file", c.map_file);
-    c.stride = p.get("stride", c.stride);
-    if (c.stride < 1) p.fail("stride", "must be >= 1");
-    c.map_frame = p.nonEmpty("map_frame", c.map_frame);
-    c.tf_queue_size = p.get("tf_queue_size", c.tf_queue_size);
-    if (c.tf_queue_size < 1) p.fail("tf_queue_size", "must be >= 1");
-    c.publish_period = p.positive("publish_period", c.publish_period);
-    c.save_prefix = p.nonEmpty("save_prefix", c.save_prefix);
-    c.future_stamp_tolerance = p.nonNegative("future_stamp_tolerance", c.future_stamp_tolerance);
-    return c;
   }
 
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {

@@ -13,6 +13,7 @@
 
 #include "wheelchair_nav/ros/sensors/depth_cloud.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
+#include "wheelchair_nav/sensors/depth_to_cloud_config_reader.hpp"
 
 namespace wheelchair_nav {
 
@@ -20,12 +21,9 @@ class DepthToCloudNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    // Two: online, a late image is dropped rather than queued; a replay that must keep every
-    // image (a test) raises it.
-    const ParamReader p(getPrivateNodeHandle());
-    const int queue_size = p.get("queue_size", 2);
-    if (queue_size < 1 || queue_size > 10000) p.fail("queue_size", "must be in [1, 10000], got " + std::to_string(queue_size));
-    const uint32_t queue = static_cast<uint32_t>(queue_size);
+    const DepthToCloudConfig config =
+        readConfigOrFail(getPrivateNodeHandle(), "depth_to_cloud", &readDepthToCloudConfig<ParamReader>);
+    const uint32_t queue = static_cast<uint32_t>(config.queue_size);
     cloud_pub_ = nh.advertise<sensor_msgs::PointCloud2>("points", queue);
     info_sub_ = nh.subscribe("camera_info", 2, &DepthToCloudNodelet::onInfo, this);
     image_sub_ = nh.subscribe("image", queue, &DepthToCloudNodelet::onImage, this);

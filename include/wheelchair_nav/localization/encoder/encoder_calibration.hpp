@@ -11,6 +11,17 @@
 
 namespace wheelchair_nav {
 
+/// The paper chair's nominal wheel geometry [m] (config/chairs/paper.yaml says the same; a
+/// gtest checks it): the defaults of every struct that carries it. The nodes take it from the
+/// chair profile.
+constexpr double kNominalWheelRadiusM = 0.17;
+constexpr double kNominalWheelbaseM = 0.56;
+/// The nominal wheelbases accepted [m], by the chair profile and the encoder models alike.
+constexpr double kMinWheelbaseM = 0.1, kMaxWheelbaseM = 3.0;
+inline bool plausibleWheelbase(double wheelbase_m) {
+  return wheelbase_m >= kMinWheelbaseM && wheelbase_m <= kMaxWheelbaseM;  // false for NaN
+}
+
 /// Effective / nominal factors (1, 1, 1: the nominal chair).
 struct EncoderCalibration {
   double wheelbase_scale = 1.0;     ///< effective wheelbase / nominal (type A)
@@ -36,6 +47,10 @@ struct EncoderCalibration {
   /// every sigma finite and >= 0, else "name: why".
   std::string validate() const;
 };
+
+/// One line for logs: the factors (wheelbase scale, radius ratio, distance scale, turn-onset
+/// twist in deg), each with its sigma.
+std::string describeCalibration(const EncoderCalibration& c);
 
 /// Wheel travels [m, nominal radius] that give `planar` (x, y, yaw) on the arc model with the
 /// nominal wheelbase: the inverse of arcIncrement for one constant-curvature interval.

@@ -13,8 +13,8 @@
 namespace wheelchair_nav {
 
 struct EncoderOdometryConfig {
-  double wheel_radius_m = 0.17;   // nominal (uncalibrated) radius, as the paper used
-  double wheelbase_m = 0.56;      // nominal distance between the drive wheels
+  double wheel_radius_m = kNominalWheelRadiusM;  // nominal (uncalibrated) radius, as the paper used
+  double wheelbase_m = kNominalWheelbaseM;       // nominal distance between the drive wheels
   int counter_bits = 32;          // width of the hardware counters (they wrap at 2^bits)
   double max_wheel_speed = 3.0;   // m/s; a faster apparent wheel motion is a glitch
   int max_consecutive_rejections = 5;  // then the counters really jumped: re-baseline

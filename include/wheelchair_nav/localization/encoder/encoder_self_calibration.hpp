@@ -20,7 +20,7 @@
 namespace wheelchair_nav {
 
 struct EncoderSelfCalibrationConfig {
-  double nominal_wheelbase_m = 0.56;
+  double nominal_wheelbase_m = kNominalWheelbaseM;  ///< the chair profile's
   /// Observations longer than this [s] (dropped frames, a gap) are not learned from.
   double max_interval_s = 0.1;
   /// Wheel speeds above this [m/s] are a glitch, not a motion.

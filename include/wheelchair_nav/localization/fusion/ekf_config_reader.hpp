@@ -4,16 +4,19 @@
 #include <exception>
 #include <string>
 
+#include "wheelchair_nav/common/chair_profile.hpp"
 #include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
+#include "wheelchair_nav/localization/fusion/odometry_corrector.hpp"
 
 namespace wheelchair_nav {
 
 /// `Params` as for readIcpConfig(). `calibration_file` (the four covariance matrices) is read
-/// from the parameter of that name unless `calibration_override` is non-empty.
+/// from the parameter of that name unless `calibration_override` is non-empty. Keys not given
+/// keep `e`'s values.
 template <typename Params>
 IncrementEkfConfig readIncrementEkfConfig(const Params& p, std::string* calibration_file = nullptr,
-                                          const std::string& calibration_override = "") {
-  IncrementEkfConfig e;
+                                          const std::string& calibration_override = "",
+                                          IncrementEkfConfig e = IncrementEkfConfig{}) {
   const std::string file = calibration_override.empty() ? p.template get<std::string>("calibration_file", "")
                                                         : calibration_override;
   if (!file.empty()) {
@@ -43,6 +46,71 @@ IncrementEkfConfig readIncrementEkfConfig(const Params& p, std::string* calibrat
   e.motion_rule.min_rotation_rad = p.get("min_rotation_rad", e.motion_rule.min_rotation_rad);
   p.require(e.validate());
   return e;
+}
+
+/// The EKF correction nodelet's settings: the filter's, the self-calibration's, the node's own.
+struct EkfCorrectionNodeConfig {
+  // What the chair runs, where it differs from the filter's library defaults.
+  EkfCorrectionNodeConfig() {
+    ekf.adaptive_noise = true;             // the recent innovations set the level of W and V
+    ekf.covariance_interval_s = 0.0333333;  // s: one 30 Hz frame, as config/ekf_correction.yaml writes it
+    encoder_model.self_calibrate = true;
+  }
+  IncrementEkfConfig ekf;
+  std::string calibration_file;  // the four covariance matrices (offline calibration)
+  std::string map_frame = "map";
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  double transform_tolerance = 0.1;   // s map -> odom is post-dated by, as amcl does
+  double republish_period = 0.1;      // s: map -> odom is re-sent this often without ICP
+  double fallback_after = 1.0;        // s without a fused ICP increment: "encoders only" in /diagnostics
+  double initial_pose_timeout = 1.0;  // s an initialpose waits for tf (odometry) at its stamp
+  // The chair profile: its nominal wheelbase and the calibration the encoder odometry loaded
+  // from it; the self-calibration learns from there and saves into calibration_output.
+  std::string chair_file;
+  EncoderModelConfig encoder_model;
+  std::string calibration_output;     // "" : the chair profile itself
+  bool save_calibration_on_shutdown = false;
+};
+
+/// `Params` as for readIcpConfig() (config/ekf_correction.yaml's keys, chair_file and
+/// calibration_file).
+template <typename Params>
+EkfCorrectionNodeConfig readEkfCorrectionNodeConfig(const Params& p) {
+  EkfCorrectionNodeConfig c;
+  c.ekf = readIncrementEkfConfig(p, &c.calibration_file, "", c.ekf);
+  c.map_frame = p.nonEmpty("map_frame", c.map_frame);
+  c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
+  c.base_frame = p.nonEmpty("base_frame", c.base_frame);
+  p.requireUniqueFrames(
+      {{"map_frame", c.map_frame}, {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
+  c.transform_tolerance = p.nonNegative("transform_tolerance", c.transform_tolerance);
+  c.republish_period = p.positive("republish_period", c.republish_period);
+  c.fallback_after = p.positive("fallback_after", c.fallback_after);
+  c.initial_pose_timeout = p.positive("initial_pose_timeout", c.initial_pose_timeout);
+  c.chair_file = p.template get<std::string>("chair_file", "");
+  EncoderModelConfig& m = c.encoder_model;
+  if (!c.chair_file.empty()) {
+    try {
+      const ChairProfile chair = loadChairProfile(c.chair_file);
+      m.learning.nominal_wheelbase_m = chair.wheelbase_m;
+      if (chair.has_calibration) m.odometry = chair.calibration;
+    } catch (const std::exception& e) {
+      p.fail("chair_file", e.what());
+    }
+  }
+  m.self_calibrate = p.get("self_calibrate", m.self_calibrate);
+  m.learning.min_turning_rad = p.get("self_calibration_min_turning", m.learning.min_turning_rad);
+  m.learning.min_straight_m = p.get("self_calibration_min_straight", m.learning.min_straight_m);
+  m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
+  m.learning.min_constrained_fraction =
+      p.get("self_calibration_min_constrained_fraction", m.learning.min_constrained_fraction);
+  if (m.self_calibrate && c.chair_file.empty())
+    p.fail("chair_file", "self_calibrate needs the chair profile (its nominal wheelbase, and where to save)");
+  p.require(m.validate());
+  c.calibration_output = p.template get<std::string>("calibration_output", "");
+  c.save_calibration_on_shutdown = p.get("save_calibration_on_shutdown", c.save_calibration_on_shutdown);
+  return c;
 }
 
 }  // namespace wheelchair_nav

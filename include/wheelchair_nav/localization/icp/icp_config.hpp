@@ -68,7 +68,7 @@ struct IcpConfig {
 
   int max_iterations = 15;
   /// Correspondences farther apart than this (point to point) are ignored.
-  double max_correspondence_distance_m = 0.10;
+  double max_correspondence_distance_m = 0.2;
   /// Stock PCL methods: PCL's transformation epsilon (squared translation of one step) and
   /// Euclidean fitness epsilon; 0 keeps PCL's own default for GICP.
   double transformation_epsilon = 1e-8;
@@ -96,7 +96,7 @@ struct IcpConfig {
   double min_inlier_ratio = 0.5;
 
   // Target policy.
-  IcpTarget target = IcpTarget::kPreviousFrame;
+  IcpTarget target = IcpTarget::kKeyframe;
   double keyframe_distance_m = 0.15;  ///< kKeyframe: new keyframe when farther than this ...
   double keyframe_angle_deg = 8.0;    ///< ... or turned more than this since the keyframe
 
@@ -104,7 +104,7 @@ struct IcpConfig {
   std::string validate() const;
 
   /// The paper's point-to-point ICP (pcl::IterativeClosestPoint): voxel 2 cm, maximum
-  /// correspondence distance 5 cm, 50 iterations, no normals.
+  /// correspondence distance 5 cm, 50 iterations, no normals, against the previous frame.
   static IcpConfig paperPointToPoint();
   /// PCL's GICP at voxel 2 cm (k = 20 covariances), maximum correspondence distance 5 cm.
   static IcpConfig pclGeneralized();

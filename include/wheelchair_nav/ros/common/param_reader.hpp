@@ -3,10 +3,11 @@
 // config struct, and a bad one stops the nodelet with a fatal error that names it.
 #include <ros/ros.h>
 
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "wheelchair_nav/common/param_checks.hpp"
 
 namespace wheelchair_nav {
 
@@ -15,7 +16,9 @@ struct ParameterError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-class ParamReader {
+/// get<T>() from the private node handle; the checked reads (positive, intInRange, ...) are
+/// ParamChecks', shared with YamlParamReader.
+class ParamReader : public ParamChecks<ParamReader> {
  public:
   explicit ParamReader(const ros::NodeHandle& private_nh) : nh_(private_nh) {}
 
@@ -25,57 +28,11 @@ class ParamReader {
     nh_.param<T>(name, value, fallback);
     return value;
   }
-  double positive(const std::string& name, double fallback) const {
-    const double v = get(name, fallback);
-    if (!(v > 0.0) || !std::isfinite(v)) fail(name, "must be finite and > 0, got " + std::to_string(v));
-    return v;
-  }
-  double nonNegative(const std::string& name, double fallback) const {
-    const double v = get(name, fallback);
-    if (!(v >= 0.0) || !std::isfinite(v)) fail(name, "must be finite and >= 0, got " + std::to_string(v));
-    return v;
-  }
-  std::string nonEmpty(const std::string& name, const std::string& fallback) const {
-    const std::string v = get(name, fallback);
-    if (v.empty()) fail(name, "must not be empty");
-    return v;
-  }
-  /// A list of "name:topic" entries (e.g. the evaluator's estimates), split; a malformed entry
-  /// fails naming the parameter.
-  struct NamedTopic {
-    std::string name, topic;
-    std::string frame;  ///< the optional third field (with_frame), else empty
-  };
-  /// A list of "name:topic" entries, or "name:topic[:frame]" with `with_frame`; every field
-  /// present must be non-empty.
-  std::vector<NamedTopic> namedTopics(const std::string& param, const std::vector<std::string>& fallback,
-                                      bool with_frame = false) const {
-    std::vector<std::string> specs;
-    nh_.param<std::vector<std::string>>(param, specs, fallback);
-    std::vector<NamedTopic> out;
-    for (const std::string& spec : specs) {
-      std::vector<std::string> fields(1);
-      for (char ch : spec) {
-        if (ch == ':') fields.emplace_back();
-        else fields.back().push_back(ch);
-      }
-      const bool sizes_ok = fields.size() == 2 || (with_frame && fields.size() == 3);
-      bool empty_field = false;
-      for (const std::string& f : fields) empty_field = empty_field || f.empty();
-      if (!sizes_ok || empty_field)
-        fail(param, std::string("entries must be 'name:topic") + (with_frame ? "[:frame]" : "") + "', got '" + spec + "'");
-      out.push_back({fields[0], fields[1], fields.size() == 3 ? fields[2] : std::string()});
-    }
-    return out;
-  }
+  bool has(const std::string& name) const { return nh_.hasParam(name); }
   /// Throws unless the named frames are pairwise different (REP-105 needs distinct frames).
   static void requireUniqueFrames(const std::vector<std::pair<std::string, std::string>>& named_frames) {
-    std::set<std::string> seen;
-    for (const auto& [name, frame] : named_frames) {
-      if (frame.empty()) throw ParameterError("parameter '" + name + "' must not be empty");
-      if (!seen.insert(frame).second)
-        throw ParameterError("parameter '" + name + "' = '" + frame + "' is the same frame as another *_frame parameter");
-    }
+    const auto [name, why] = frameConflict(named_frames);
+    if (!name.empty()) throw ParameterError("parameter '" + name + "' " + why);
   }
   /// Throws a ParameterError naming the parameter in this node's namespace.
   [[noreturn]] void fail(const std::string& name, const std::string& why) const {

@@ -1,0 +1,36 @@
+#pragma once
+// The covariance calibrator's parameter names: where the four matrices go and how they are
+// estimated (CovarianceCalibrationOptions).
+#include <string>
+
+#include "wheelchair_nav/localization/fusion/covariance_calibration.hpp"
+
+namespace wheelchair_nav {
+
+struct CovarianceCalibratorConfig {
+  CovarianceCalibratorConfig() {
+    // The uncalibrated chair's error is mostly systematic: counting the bias in (mean squared
+    // error) is what makes the filter distrust the encoders where they are wrong.
+    options.include_bias = true;
+    options.window = 15;  // increments; see CovarianceCalibrationOptions::window
+  }
+  std::string output_file = "calibration.yaml";
+  CovarianceCalibrationOptions options;
+};
+
+/// `Params` as for readIcpConfig() (ParamReader or YamlParamReader).
+template <typename Params>
+CovarianceCalibratorConfig readCovarianceCalibratorConfig(const Params& p) {
+  CovarianceCalibratorConfig c;
+  CovarianceCalibrationOptions& o = c.options;
+  c.output_file = p.nonEmpty("output_file", c.output_file);
+  o.min_samples = p.get("min_samples", o.min_samples);
+  o.include_bias = p.get("include_bias", o.include_bias);
+  o.window = p.get("window", o.window);
+  o.motion_rule.rotation_threshold_rad_per_m = p.get("rotation_threshold_rad_per_m", o.motion_rule.rotation_threshold_rad_per_m);
+  o.motion_rule.min_rotation_rad = p.get("min_rotation_rad", o.motion_rule.min_rotation_rad);
+  p.require(o.validate());
+  return c;
+}
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,62 @@
+#pragma once
+// The path planner's parameter names (config/path_planner.yaml), shared by the nodelet and
+// the offline tools.
+#include <limits>
+#include <string>
+
+#include "wheelchair_nav/planning/astar_planner.hpp"
+#include "wheelchair_nav/planning/navigation_goal_tracker.hpp"
+#include "wheelchair_nav/planning/path_smoother.hpp"
+
+namespace wheelchair_nav {
+
+/// The path planner nodelet's settings: A*'s, the smoother's, the move_base action's, its own.
+struct PathPlannerNodeConfig {
+  // What the chair runs, where it differs from the planners' library defaults.
+  PathPlannerNodeConfig() {
+    astar.unknown_cost_factor = 1.5;  // unseen cells cost more: seen free space is preferred
+    smoother.waypoint_spacing = 0.5;  // m: the controller's waypoints at most this far apart
+  }
+  AStarConfig astar;
+  PathSmootherConfig smoother;
+  std::string map_frame = "map";
+  std::string base_frame = "base_link";
+  double tf_timeout = 0.2;  // s to wait for the chair's pose and a goal's frame
+  NavigationGoalConfig goal;  // the move_base action's tolerance and timeouts
+  std::string action_name = "move_base";
+  double feedback_rate = 5.0;  // Hz: the action's feedback and its timeouts' checks
+  double off_map_margin = 1.0;  // m of unknown cells around an off-map start, goal or path point
+  int max_grid_cells = 4000000;  // the grid grown for an off-map goal stays within this
+};
+
+/// `Params` as for readIcpConfig().
+template <typename Params>
+PathPlannerNodeConfig readPathPlannerNodeConfig(const Params& p) {
+  PathPlannerNodeConfig c;
+  CellTraversability t;
+  t.occupied_threshold = p.get("occupied_threshold", t.occupied_threshold);
+  t.unknown_is_free = p.get("unknown_is_free", t.unknown_is_free);
+  c.astar.traversability = c.smoother.traversability = t;
+  c.astar.unknown_cost_factor = p.get("unknown_cost_factor", c.astar.unknown_cost_factor);
+  p.require(c.astar.validate());
+  c.smoother.bspline = p.get("bspline", c.smoother.bspline);
+  c.smoother.waypoint_spacing = p.nonNegative("waypoint_spacing", c.smoother.waypoint_spacing);
+  p.require(c.smoother.validate());
+  c.map_frame = p.nonEmpty("map_frame", c.map_frame);
+  c.base_frame = p.nonEmpty("base_frame", c.base_frame);
+  p.requireUniqueFrames({{"map_frame", c.map_frame}, {"base_frame", c.base_frame}});
+  c.tf_timeout = p.nonNegative("tf_timeout", c.tf_timeout);
+  NavigationGoalConfig& g = c.goal;
+  g.goal_tolerance = p.get("goal_tolerance", g.goal_tolerance);
+  g.controller_timeout = p.get("controller_timeout", g.controller_timeout);
+  g.stopped_timeout = p.get("stopped_timeout", g.stopped_timeout);
+  g.pose_timeout = p.get("pose_timeout", g.pose_timeout);
+  p.require(g.validate());
+  c.action_name = p.nonEmpty("action_name", c.action_name);
+  c.feedback_rate = p.positive("feedback_rate", c.feedback_rate);
+  c.off_map_margin = p.nonNegative("off_map_margin", c.off_map_margin);
+  c.max_grid_cells = p.intInRange("max_grid_cells", c.max_grid_cells, 1, std::numeric_limits<int>::max());
+  return c;
+}
+
+}  // namespace wheelchair_nav
