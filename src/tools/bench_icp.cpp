@@ -30,6 +30,8 @@
 #include "wheelchair_nav/common/json_writer.hpp"
 #include "wheelchair_nav/evaluation/registration_benchmark.hpp"
 #include "wheelchair_nav/evaluation/square_loop_path.hpp"
+#include "wheelchair_nav/common/yaml_param_reader.hpp"
+#include "wheelchair_nav/localization/icp/icp_config_reader.hpp"
 #include "wheelchair_nav/localization/icp/icp_odometry.hpp"
 #include "wheelchair_nav/simulation/simulated_kinect.hpp"
 #include "wheelchair_nav/simulation/triangle_mesh.hpp"
@@ -149,8 +151,13 @@ Recording recordSimulation(const Options& options) {
 
 IcpConfig configFor(const std::string& method, const CameraIntrinsics& intrinsics, std::string& description) {
   IcpConfig config;
+  if (method == "icp" || method == "icp_keyframe") {
+    // The launched stack's: icp_odometry.launch loads these two files, in this order.
+    const std::string dir = packageDirectoryOrExit("bench_icp") + "/config/";
+    config = readIcpConfig(YamlParamReader(std::vector<std::string>{dir + "icp_odometry.yaml", dir + "icp_calibrated.yaml"}));
+  }
   if (method == "icp") {
-    description = "this stack's default (organised point-to-plane)";
+    description = "this stack's default (config/icp_odometry.yaml: organised point-to-plane)";
   } else if (method == "icp_keyframe") {
     config.target = IcpTarget::kKeyframe;
     description = "this stack's default against keyframes";

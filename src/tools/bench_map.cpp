@@ -33,6 +33,8 @@
 
 #include "wheelchair_nav/common/command_line.hpp"
 #include "wheelchair_nav/common/json_writer.hpp"
+#include "wheelchair_nav/common/yaml_param_reader.hpp"
+#include "wheelchair_nav/mapping/obstacle_mapper_config_reader.hpp"
 #include "wheelchair_nav/common/percentile.hpp"
 #include "wheelchair_nav/common/thread_cpu_time.hpp"
 #include "wheelchair_nav/evaluation/square_loop_path.hpp"
@@ -124,12 +126,15 @@ int main(int argc, char** argv) {
   SimulatedKinect kinect(triangulateWorld(world), mount->intrinsics, mount->noise, mount->T_base_link, 42);
   const CameraIntrinsics& k = kinect.intrinsics();
 
-  ObstacleMapperConfig mapper_config;
+  // The mapper as launched (config/obstacle_mapper.yaml), with the command line's values.
+  const ObstacleMapperNodeConfig launched = readObstacleMapperNodeConfig(
+      YamlParamReader(packageDirectoryOrExit("bench_map") + "/config/obstacle_mapper.yaml"));
+  ObstacleMapperConfig mapper_config = launched.mapper;
   mapper_config.resolution = options.resolution;
   mapper_config.max_range = options.max_range;
   mapper_config.discretize = options.discretize;
   ObstacleMapper mapper(mapper_config);
-  GridProjectionConfig projection;
+  GridProjectionConfig projection = launched.projection;
   projection.resolution = options.resolution;
   const OctomapGridProjector projector(projection);
   // The lab's walls' outer faces: the grid the planner would get.

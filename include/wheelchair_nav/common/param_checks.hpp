@@ -1,7 +1,8 @@
 #pragma once
-// The range checks of the config readers (the readXConfig templates), for any `Params` with
-// get<T>(name, fallback) and fail(name, why): ParamReader (ROS parameters) and YamlParamReader
-// (the shipped YAML read directly) then refuse the same values with the same words.
+// The checked reads every parameter reader offers (ParamReader: ROS parameters;
+// YamlParamReader: the same YAML files read directly), so a core readXConfig() validates a
+// value the same way online and offline. `Reader` provides get<T>(name, fallback) and
+// fail(name, why) (throws).
 #include <cmath>
 #include <set>
 #include <string>
@@ -10,52 +11,89 @@
 
 namespace wheelchair_nav {
 
-template <typename Params>
-double positiveParam(const Params& p, const std::string& name, double fallback) {
-  const double v = p.get(name, fallback);
-  if (!(v > 0.0) || !std::isfinite(v)) p.fail(name, "must be finite and > 0, got " + std::to_string(v));
-  return v;
-}
+/// One entry of a "name:topic[:frame]" list parameter (ParamChecks::namedTopics).
+struct NamedTopic {
+  std::string name, topic;
+  std::string frame;  ///< the optional third field, else empty
+};
 
-template <typename Params>
-double nonNegativeParam(const Params& p, const std::string& name, double fallback) {
-  const double v = p.get(name, fallback);
-  if (!(v >= 0.0) || !std::isfinite(v)) p.fail(name, "must be finite and >= 0, got " + std::to_string(v));
-  return v;
-}
-
-template <typename Params>
-std::string nonEmptyParam(const Params& p, const std::string& name, const std::string& fallback) {
-  const std::string v = p.get(name, fallback);
-  if (v.empty()) p.fail(name, "must not be empty");
-  return v;
-}
-
-using NamedFrames = std::vector<std::pair<std::string, std::string>>;  ///< {parameter, frame}
-
-/// {parameter, why} of the first empty or repeated frame (REP-105 needs distinct frames);
-/// empty names when all are fine.
-inline std::pair<std::string, std::string> frameClash(const NamedFrames& named_frames) {
+/// The first of `named_frames` (name, frame) that is empty or repeats an earlier frame, as
+/// {name, why}; {"", ""} when they are all present and different.
+inline std::pair<std::string, std::string> frameConflict(
+    const std::vector<std::pair<std::string, std::string>>& named_frames) {
   std::set<std::string> seen;
   for (const auto& [name, frame] : named_frames) {
     if (frame.empty()) return {name, "must not be empty"};
     if (!seen.insert(frame).second) return {name, "= '" + frame + "' is the same frame as another *_frame parameter"};
   }
-  return {};
+  return {"", ""};
 }
 
-template <typename Params>
-void requireUniqueFrames(const Params& p, const NamedFrames& named_frames) {
-  const auto [name, why] = frameClash(named_frames);
-  if (!name.empty()) p.fail(name, why);
-}
+template <typename Reader>
+class ParamChecks {
+ public:
+  double positive(const std::string& name, double fallback) const {
+    const double v = self().get(name, fallback);
+    if (!(v > 0.0) || !std::isfinite(v)) self().fail(name, "must be finite and > 0, got " + std::to_string(v));
+    return v;
+  }
+  double nonNegative(const std::string& name, double fallback) const {
+    const double v = self().get(name, fallback);
+    if (!(v >= 0.0) || !std::isfinite(v)) self().fail(name, "must be finite and >= 0, got " + std::to_string(v));
+    return v;
+  }
+  std::string nonEmpty(const std::string& name, const std::string& fallback) const {
+    const std::string v = self().get(name, fallback);
+    if (v.empty()) self().fail(name, "must not be empty");
+    return v;
+  }
+  /// An integer within [min, max] (a queue size, a stride, a cell budget).
+  int intInRange(const std::string& name, int fallback, int min, int max) const {
+    const int v = self().get(name, fallback);
+    if (v < min || v > max)
+      self().fail(name, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + std::to_string(v));
+    return v;
+  }
 
-/// A core validate() result, "key: why", as the failure naming that parameter.
-template <typename Params>
-void failOnProblem(const Params& p, const std::string& problem) {
-  if (problem.empty()) return;
-  const size_t colon = problem.find(": ");
-  p.fail(problem.substr(0, colon), colon == std::string::npos ? problem : problem.substr(colon + 2));
-}
+  using NamedTopic = wheelchair_nav::NamedTopic;
+  /// A list of "name:topic" entries (e.g. the evaluator's estimates), or "name:topic[:frame]"
+  /// with `with_frame`; every field present must be non-empty, else it fails naming `param`.
+  std::vector<NamedTopic> namedTopics(const std::string& param, const std::vector<std::string>& fallback,
+                                      bool with_frame = false) const {
+    const std::vector<std::string> specs = self().get(param, fallback);
+    std::vector<NamedTopic> out;
+    for (const std::string& spec : specs) {
+      std::vector<std::string> fields(1);
+      for (char ch : spec) {
+        if (ch == ':') fields.emplace_back();
+        else fields.back().push_back(ch);
+      }
+      const bool sizes_ok = fields.size() == 2 || (with_frame && fields.size() == 3);
+      bool empty_field = false;
+      for (const std::string& f : fields) empty_field = empty_field || f.empty();
+      if (!sizes_ok || empty_field)
+        self().fail(param, std::string("entries must be 'name:topic") + (with_frame ? "[:frame]" : "") + "', got '" + spec + "'");
+      out.push_back({fields[0], fields[1], fields.size() == 3 ? fields[2] : std::string()});
+    }
+    return out;
+  }
+
+  /// Fails unless the named frames are non-empty and pairwise different (REP-105 needs
+  /// distinct frames).
+  void requireUniqueFrames(const std::vector<std::pair<std::string, std::string>>& named_frames) const {
+    const auto [name, why] = frameConflict(named_frames);
+    if (!name.empty()) self().fail(name, why);
+  }
+
+  /// A core validate() result, "key: why", as the failure naming that parameter.
+  void failOnProblem(const std::string& problem) const {
+    if (problem.empty()) return;
+    const size_t colon = problem.find(": ");
+    self().fail(problem.substr(0, colon), colon == std::string::npos ? problem : problem.substr(colon + 2));
+  }
+
+ private:
+  const Reader& self() const { return static_cast<const Reader&>(*this); }
+};
 
 }  // namespace wheelchair_nav

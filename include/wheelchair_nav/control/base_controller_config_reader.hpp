@@ -17,7 +17,7 @@ template <typename Params>
 BaseControllerNodeConfig readBaseControllerConfig(const Params& p, const std::string& package_dir) {
   BaseControllerNodeConfig c;
   RotateTranslateConfig& k = c.control;
-  c.chair_file = nonEmptyParam(p, "chair_file", package_dir + "/config/chairs/paper.yaml");
+  c.chair_file = p.nonEmpty("chair_file", package_dir + "/config/chairs/paper.yaml");
   const ChairProfile chair = loadChairProfile(c.chair_file);
   c.chair_name = chair.name;
   k.max_linear_velocity = chair.controller.max_linear_velocity;
@@ -41,13 +41,13 @@ BaseControllerNodeConfig readBaseControllerConfig(const Params& p, const std::st
   k.position_tolerance = p.get("position_tolerance", k.position_tolerance);
   k.final_heading_tolerance = p.get("final_heading_tolerance", k.final_heading_tolerance);
   p.require(k.validate());
-  c.pose_frame = nonEmptyParam(p, "pose_frame", c.pose_frame);
-  c.base_frame = nonEmptyParam(p, "base_frame", c.base_frame);
-  requireUniqueFrames(p, {{"pose_frame", c.pose_frame}, {"base_frame", c.base_frame}});
-  c.control_rate = positiveParam(p, "control_rate", c.control_rate);
+  c.pose_frame = p.nonEmpty("pose_frame", c.pose_frame);
+  c.base_frame = p.nonEmpty("base_frame", c.base_frame);
+  p.requireUniqueFrames({{"pose_frame", c.pose_frame}, {"base_frame", c.base_frame}});
+  c.control_rate = p.positive("control_rate", c.control_rate);
   SafetySupervisorConfig& s = c.safety;
-  s.pose_timeout = positiveParam(p, "pose_timeout", s.pose_timeout);
-  c.transform_timeout = nonNegativeParam(p, "transform_timeout", c.transform_timeout);
+  s.pose_timeout = p.positive("pose_timeout", s.pose_timeout);
+  c.transform_timeout = p.nonNegative("transform_timeout", c.transform_timeout);
   c.obstacle_points = p.get("obstacle_points", c.obstacle_points);
   ObstacleStopConfig& o = c.obstacle;
   o.stop_distance = p.get("stop_distance", o.stop_distance);
@@ -57,10 +57,10 @@ BaseControllerNodeConfig readBaseControllerConfig(const Params& p, const std::st
   o.height_max = p.get("obstacle_height_max", o.height_max);
   o.min_points = p.get("obstacle_min_points", o.min_points);
   p.require(o.validate());
-  s.obstacle_timeout = positiveParam(p, "obstacle_timeout", s.obstacle_timeout);
+  s.obstacle_timeout = p.positive("obstacle_timeout", s.obstacle_timeout);
   c.obstacle_stride = p.get("obstacle_stride", c.obstacle_stride);
   if (c.obstacle_stride < 1) p.fail("obstacle_stride", "must be >= 1");
-  s.clock_timeout = positiveParam(p, "clock_timeout", s.clock_timeout);
+  s.clock_timeout = p.positive("clock_timeout", s.clock_timeout);
   s.watch_obstacles = !c.obstacle_points.empty();
   s.stop_distance = o.stop_distance;
   return c;

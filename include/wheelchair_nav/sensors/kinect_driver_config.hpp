@@ -29,7 +29,7 @@ struct KinectDriverConfig {
 template <typename Params>
 KinectDriverConfig readKinectDriverConfig(const Params& p, bool under_fakenect) {
   KinectDriverConfig c;
-  c.camera = nonEmptyParam(p, "camera", c.camera);
+  c.camera = p.nonEmpty("camera", c.camera);
   c.device_index = p.get("device_index", c.device_index);
   if (c.device_index < 0) p.fail("device_index", "must be >= 0, got " + std::to_string(c.device_index));
   try {
@@ -46,10 +46,10 @@ KinectDriverConfig readKinectDriverConfig(const Params& p, bool under_fakenect) 
   } catch (const std::invalid_argument& e) {
     p.fail("encoding", e.what());
   }
-  c.frame_id = nonEmptyParam(p, "frame_id", c.camera + "_depth_optical_frame");
+  c.frame_id = p.nonEmpty("frame_id", c.camera + "_depth_optical_frame");
   c.publish_optical_tf = p.get("publish_optical_tf", c.publish_optical_tf);
-  c.link_frame = nonEmptyParam(p, "link_frame", c.camera + "_link");
-  if (c.publish_optical_tf) requireUniqueFrames(p, {{"link_frame", c.link_frame}, {"frame_id", c.frame_id}});
+  c.link_frame = p.nonEmpty("link_frame", c.camera + "_link");
+  if (c.publish_optical_tf) p.requireUniqueFrames({{"link_frame", c.link_frame}, {"frame_id", c.frame_id}});
   const std::string chair_file = p.template get<std::string>("chair_file", "");
   if (!chair_file.empty()) {
     ChairProfile chair;
@@ -80,11 +80,11 @@ KinectDriverConfig readKinectDriverConfig(const Params& p, bool under_fakenect) 
   }
   c.disparity.inverse_depth_scale = p.get("inverse_depth_scale", c.disparity.inverse_depth_scale);
   c.disparity.inverse_depth_offset = p.get("inverse_depth_offset", c.disparity.inverse_depth_offset);
-  failOnProblem(p, c.disparity.validate());
-  c.watchdog.expected_rate = positiveParam(p, "expected_rate", c.watchdog.expected_rate);
-  c.watchdog.frame_timeout = positiveParam(p, "frame_timeout", c.watchdog.frame_timeout);
-  c.watchdog.reconnect_interval = positiveParam(p, "reconnect_interval", c.watchdog.reconnect_interval);
-  failOnProblem(p, c.watchdog.validate());
+  p.failOnProblem(c.disparity.validate());
+  c.watchdog.expected_rate = p.positive("expected_rate", c.watchdog.expected_rate);
+  c.watchdog.frame_timeout = p.positive("frame_timeout", c.watchdog.frame_timeout);
+  c.watchdog.reconnect_interval = p.positive("reconnect_interval", c.watchdog.reconnect_interval);
+  p.failOnProblem(c.watchdog.validate());
   return c;
 }
 

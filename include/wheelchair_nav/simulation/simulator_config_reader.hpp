@@ -17,15 +17,15 @@ namespace wheelchair_nav {
 template <typename Params>
 SimulatorConfig readSimulatorConfig(const Params& p, const std::string& package_dir) {
   SimulatorConfig c;
-  c.world_file = nonEmptyParam(p, "world_file", package_dir + "/worlds/mocap_lab.yaml");
+  c.world_file = p.nonEmpty("world_file", package_dir + "/worlds/mocap_lab.yaml");
   c.seed = static_cast<uint64_t>(p.get("seed", 1));
-  c.real_time_factor = nonNegativeParam(p, "rate", c.real_time_factor);
+  c.real_time_factor = p.nonNegative("rate", c.real_time_factor);
   SimulationRates& r = c.rates;
-  r.physics = positiveParam(p, "physics_rate", r.physics);
-  r.encoder = positiveParam(p, "encoder_rate", r.encoder);
-  r.ground_truth = positiveParam(p, "ground_truth_rate", r.ground_truth);
-  r.camera = positiveParam(p, "camera_rate", r.camera);
-  r.clock = positiveParam(p, "clock_rate", r.clock);
+  r.physics = p.positive("physics_rate", r.physics);
+  r.encoder = p.positive("encoder_rate", r.encoder);
+  r.ground_truth = p.positive("ground_truth_rate", r.ground_truth);
+  r.camera = p.positive("camera_rate", r.camera);
+  r.clock = p.positive("clock_rate", r.clock);
   for (const auto& [name, rate] : {std::pair<const char*, double>{"encoder_rate", r.encoder},
                                    {"ground_truth_rate", r.ground_truth}, {"camera_rate", r.camera},
                                    {"clock_rate", r.clock}})
@@ -39,29 +39,29 @@ SimulatorConfig readSimulatorConfig(const Params& p, const std::string& package_
     p.fail("encoder_output", "must be wheel_encoders, joint_states or both, got '" + output + "'");
   c.publish_wheel_encoders = output != "joint_states";
   c.publish_joint_states = output != "wheel_encoders";
-  c.left_wheel_joint = nonEmptyParam(p, "left_wheel_joint", c.left_wheel_joint);
-  c.right_wheel_joint = nonEmptyParam(p, "right_wheel_joint", c.right_wheel_joint);
+  c.left_wheel_joint = p.nonEmpty("left_wheel_joint", c.left_wheel_joint);
+  c.right_wheel_joint = p.nonEmpty("right_wheel_joint", c.right_wheel_joint);
   if (c.left_wheel_joint == c.right_wheel_joint)
     p.fail("right_wheel_joint", "must differ from left_wheel_joint (both '" + c.left_wheel_joint + "')");
   c.glitch_time = p.get("glitch_time", c.glitch_time);
   c.glitch_ticks = static_cast<int64_t>(p.get("glitch_ticks", 100000.0));
-  c.mocap_position_noise = nonNegativeParam(p, "mocap_position_noise", c.mocap_position_noise);
-  c.mocap_yaw_noise = nonNegativeParam(p, "mocap_yaw_noise", c.mocap_yaw_noise);
+  c.mocap_position_noise = p.nonNegative("mocap_position_noise", c.mocap_position_noise);
+  c.mocap_yaw_noise = p.nonNegative("mocap_yaw_noise", c.mocap_yaw_noise);
   c.lockstep = p.get("lockstep", c.lockstep);
   c.lockstep_topics = p.template get<std::vector<std::string>>("lockstep_topics", {});
-  c.lockstep_timeout = positiveParam(p, "lockstep_timeout", c.lockstep_timeout);
+  c.lockstep_timeout = p.positive("lockstep_timeout", c.lockstep_timeout);
   if (c.lockstep && c.lockstep_topics.empty()) p.fail("lockstep_topics", "must name at least one topic when lockstep is on");
-  c.base_frame = nonEmptyParam(p, "base_frame", c.base_frame);
-  c.mocap_frame = nonEmptyParam(p, "mocap_frame", c.mocap_frame);
-  c.mocap_body_frame = nonEmptyParam(p, "mocap_body_frame", c.mocap_body_frame);
+  c.base_frame = p.nonEmpty("base_frame", c.base_frame);
+  c.mocap_frame = p.nonEmpty("mocap_frame", c.mocap_frame);
+  c.mocap_body_frame = p.nonEmpty("mocap_body_frame", c.mocap_body_frame);
   c.map_frame = p.get("map_frame", c.map_frame);
-  requireUniqueFrames(p, {{"base_frame", c.base_frame}, {"mocap_frame", c.mocap_frame},
+  p.requireUniqueFrames({{"base_frame", c.base_frame}, {"mocap_frame", c.mocap_frame},
                           {"mocap_body_frame", c.mocap_body_frame}});
   if (c.map_frame == c.base_frame || c.map_frame == c.mocap_frame || c.map_frame == c.mocap_body_frame)
     p.fail("map_frame", "'" + c.map_frame + "' is the same frame as another *_frame parameter");
-  c.platform_file = nonEmptyParam(p, "platform_file", package_dir + "/config/platform_paper.yaml");
+  c.platform_file = p.nonEmpty("platform_file", package_dir + "/config/platform_paper.yaml");
   c.platform = loadPlatformYaml(c.platform_file);
-  c.chair_file = nonEmptyParam(p, "chair_file", package_dir + "/config/chairs/paper.yaml");
+  c.chair_file = p.nonEmpty("chair_file", package_dir + "/config/chairs/paper.yaml");
   c.chair = loadChairProfile(c.chair_file);
   if (c.cameras_enabled)
     for (const CameraMount& mount : c.platform.cameras)

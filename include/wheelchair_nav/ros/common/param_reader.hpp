@@ -16,7 +16,9 @@ struct ParameterError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
-class ParamReader {
+/// get<T>() from the private node handle; the checked reads (positive, intInRange, ...) are
+/// ParamChecks', shared with YamlParamReader.
+class ParamReader : public ParamChecks<ParamReader> {
  public:
   explicit ParamReader(const ros::NodeHandle& private_nh) : nh_(private_nh) {}
 
@@ -26,42 +28,10 @@ class ParamReader {
     nh_.param<T>(name, value, fallback);
     return value;
   }
-  double positive(const std::string& name, double fallback) const { return positiveParam(*this, name, fallback); }
-  double nonNegative(const std::string& name, double fallback) const { return nonNegativeParam(*this, name, fallback); }
-  std::string nonEmpty(const std::string& name, const std::string& fallback) const {
-    return nonEmptyParam(*this, name, fallback);
-  }
-  /// A list of "name:topic" entries (e.g. the evaluator's estimates), split; a malformed entry
-  /// fails naming the parameter.
-  struct NamedTopic {
-    std::string name, topic;
-    std::string frame;  ///< the optional third field (with_frame), else empty
-  };
-  /// A list of "name:topic" entries, or "name:topic[:frame]" with `with_frame`; every field
-  /// present must be non-empty.
-  std::vector<NamedTopic> namedTopics(const std::string& param, const std::vector<std::string>& fallback,
-                                      bool with_frame = false) const {
-    std::vector<std::string> specs;
-    nh_.param<std::vector<std::string>>(param, specs, fallback);
-    std::vector<NamedTopic> out;
-    for (const std::string& spec : specs) {
-      std::vector<std::string> fields(1);
-      for (char ch : spec) {
-        if (ch == ':') fields.emplace_back();
-        else fields.back().push_back(ch);
-      }
-      const bool sizes_ok = fields.size() == 2 || (with_frame && fields.size() == 3);
-      bool empty_field = false;
-      for (const std::string& f : fields) empty_field = empty_field || f.empty();
-      if (!sizes_ok || empty_field)
-        fail(param, std::string("entries must be 'name:topic") + (with_frame ? "[:frame]" : "") + "', got '" + spec + "'");
-      out.push_back({fields[0], fields[1], fields.size() == 3 ? fields[2] : std::string()});
-    }
-    return out;
-  }
+  bool has(const std::string& name) const { return nh_.hasParam(name); }
   /// Throws unless the named frames are pairwise different (REP-105 needs distinct frames).
-  static void requireUniqueFrames(const NamedFrames& named_frames) {
-    const auto [name, why] = frameClash(named_frames);
+  static void requireUniqueFrames(const std::vector<std::pair<std::string, std::string>>& named_frames) {
+    const auto [name, why] = frameConflict(named_frames);
     if (!name.empty()) throw ParameterError("parameter '" + name + "' " + why);
   }
   /// Throws a ParameterError naming the parameter in this node's namespace.
