@@ -5,6 +5,7 @@
 
 #include "wheelchair_nav/common/percentile.hpp"
 #include "wheelchair_nav/localization/icp/icp_odometry.hpp"
+#include "wheelchair_nav/sensors/depth_decoding.hpp"
 #include "wheelchair_nav/sensors/tum_rgbd_sequence.hpp"
 #include "wheelchair_nav/sensors/tum_rgbd_writer.hpp"
 

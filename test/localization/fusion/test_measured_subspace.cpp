@@ -88,3 +88,8 @@ TEST(FusedDirections, NamesRoundTrip) {
 
 }  // namespace
 }  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
