@@ -29,11 +29,6 @@ class ParamReader : public ParamChecks<ParamReader> {
     return value;
   }
   bool has(const std::string& name) const { return nh_.hasParam(name); }
-  /// Throws unless the named frames are pairwise different (REP-105 needs distinct frames).
-  static void requireUniqueFrames(const std::vector<std::pair<std::string, std::string>>& named_frames) {
-    const auto [name, why] = frameConflict(named_frames);
-    if (!name.empty()) throw ParameterError("parameter '" + name + "' " + why);
-  }
   /// Throws a ParameterError naming the parameter in this node's namespace.
   [[noreturn]] void fail(const std::string& name, const std::string& why) const {
     throw ParameterError("parameter '" + nh_.resolveName(name) + "' " + why);
