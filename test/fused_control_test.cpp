@@ -10,8 +10,8 @@
 #include <tf2/utils.h>
 
 #include <cmath>
-#include <mutex>
 
+#include "latest_message.hpp"
 #include "rostest_utils.hpp"
 #include "wheelchair_nav/ControllerState.h"
 
@@ -19,29 +19,11 @@ namespace wheelchair_nav {
 
 TEST(FusedControl, SquareOnTheCorrectedPoseEndsAtTheStart) {
   ros::NodeHandle nh;
-  std::mutex mutex;
-  nav_msgs::Odometry truth, odom;
-  ControllerState state;
-  bool have_truth = false, have_odom = false, have_state = false;
-  ros::Subscriber truth_sub = nh.subscribe<nav_msgs::Odometry>("ground_truth", 10, [&](const nav_msgs::Odometry::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    truth = *m;
-    have_truth = true;
-  });
-  ros::Subscriber odom_sub = nh.subscribe<nav_msgs::Odometry>("odom", 10, [&](const nav_msgs::Odometry::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    odom = *m;
-    have_odom = true;
-  });
-  ros::Subscriber state_sub = nh.subscribe<ControllerState>("controller_state", 10, [&](const ControllerState::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    state = *m;
-    have_state = true;
-  });
+  testing_utils::LatestMessage<nav_msgs::Odometry> truth(nh, "ground_truth"), odom(nh, "odom");
+  testing_utils::LatestMessage<ControllerState> state(nh, "controller_state");
   ros::Publisher goal_pub = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
   ASSERT_TRUE(testing_utils::waitFor([&] {
-    std::lock_guard<std::mutex> lock(mutex);
-    return have_truth && have_odom && have_state && !state.pose_stale;
+    return truth.received() && odom.received() && state.received() && !state.last().pose_stale;
   }, 60.0)) << "no fresh map -> base_link for the controller";
   testing_utils::waitFor([] { return false; }, 2.0);  // a pause: ICP takes its first frames
 
@@ -59,20 +41,18 @@ TEST(FusedControl, SquareOnTheCorrectedPoseEndsAtTheStart) {
   }
   goal_pub.publish(path);
   ASSERT_TRUE(testing_utils::waitFor([&] {
-    std::lock_guard<std::mutex> lock(mutex);
-    return state.phase != "done" && state.phase != "idle";
+    const std::string phase = state.last().phase;
+    return phase != "done" && phase != "idle";
   }, 20.0)) << "the controller never took the square";
-  ASSERT_TRUE(testing_utils::waitFor([&] {
-    std::lock_guard<std::mutex> lock(mutex);
-    return state.phase == "done";
-  }, 120.0)) << "the square was not completed; phase " << state.phase;
+  ASSERT_TRUE(testing_utils::waitFor([&] { return state.last().phase == "done"; }, 120.0))
+      << "the square was not completed; phase " << state.last().phase;
   testing_utils::waitFor([] { return false; }, 1.0);  // settle
 
-  std::lock_guard<std::mutex> lock(mutex);
-  const auto& p = truth.pose.pose;
+  const nav_msgs::Odometry truth_at_end = truth.last(), odom_at_end = odom.last();
+  const auto& p = truth_at_end.pose.pose;
   const double truth_err = std::hypot(p.position.x, p.position.y);
   const double truth_heading_deg = std::abs(tf2::getYaw(p.orientation)) * 180.0 / M_PI;
-  const auto& o = odom.pose.pose;
+  const auto& o = odom_at_end.pose.pose;
   const double odom_vs_truth = std::hypot(o.position.x - p.position.x, o.position.y - p.position.y);
   std::cout << "truth at the end: " << truth_err << " m from the start, heading " << truth_heading_deg
             << " deg; encoder odometry " << odom_vs_truth << " m from the truth\n";

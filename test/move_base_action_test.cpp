@@ -20,6 +20,7 @@
 #include <mutex>
 #include <vector>
 
+#include "latest_message.hpp"
 #include "planner_test_grid.hpp"
 #include "rostest_utils.hpp"
 #include "wheelchair_nav/ControllerState.h"
@@ -60,19 +61,6 @@ move_base_msgs::MoveBaseGoal goalAt(double x, double y, double yaw, const std::s
 class MoveBaseActionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    truth_sub_ = nh_.subscribe<nav_msgs::Odometry>("ground_truth", 10, [this](const nav_msgs::Odometry::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      truth_ = *m;
-    });
-    cmd_sub_ = nh_.subscribe<geometry_msgs::Twist>("cmd_vel", 50, [this](const geometry_msgs::Twist::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      last_cmd_ = *m;
-      ++commands_;
-    });
-    state_sub_ = nh_.subscribe<ControllerState>("controller_state", 10, [this](const ControllerState::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      state_ = *m;
-    });
     path_sub_ = nh_.subscribe<nav_msgs::Path>("planned_path", 10, [this](const nav_msgs::Path::ConstPtr& m) {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!m->poses.empty()) paths_.push_back(*m);
@@ -83,8 +71,8 @@ class MoveBaseActionTest : public ::testing::Test {
     client_ = std::make_unique<Client>(nh_, "move_base", false);
     ASSERT_TRUE(client_->waitForServer(ros::Duration(30.0))) << "no move_base action server";
     ASSERT_TRUE(testing_utils::waitFor([this] {
-      std::lock_guard<std::mutex> lock(mutex_);
-      return truth_.header.stamp.isValid() && !truth_.header.stamp.isZero() && !state_.header.stamp.isZero() &&
+      const ros::Time truth_stamp = truth_.last().header.stamp;
+      return truth_stamp.isValid() && !truth_stamp.isZero() && !state_.last().header.stamp.isZero() &&
              tf_buffer_.canTransform("odom", "base_link", ros::Time(0)) &&
              tf_buffer_.canTransform("map", "odom", ros::Time(0)) && tf_buffer_.canTransform("mocap", "map", ros::Time(0));
     }, 20.0)) << "no ground truth, controller state or tf";
@@ -100,8 +88,8 @@ class MoveBaseActionTest : public ::testing::Test {
   /// Where the motion capture puts the chair, in the start frame (= odom, where the encoder
   /// odometry began: the simulator's mocap -> map is the start pose).
   Eigen::Isometry3d truthInOdom() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto& p = truth_.pose.pose;
+    const nav_msgs::Odometry truth = truth_.last();
+    const auto& p = truth.pose.pose;
     Eigen::Isometry3d T_mocap_chair = Eigen::Isometry3d::Identity();
     T_mocap_chair.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
     T_mocap_chair.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z)
@@ -119,10 +107,11 @@ class MoveBaseActionTest : public ::testing::Test {
     const Eigen::Isometry3d after = truthInOdom();
     EXPECT_LT((after.translation() - before.translation()).head<2>().norm(), 0.005) << when << ": the chair still moves";
     EXPECT_LT(std::abs(yawOf(before.inverse() * after)), 0.005) << when << ": the chair still turns";
-    std::lock_guard<std::mutex> lock(mutex_);
-    EXPECT_EQ(last_cmd_.linear.x, 0.0) << when << ": the last cmd_vel is not a stop";
-    EXPECT_EQ(last_cmd_.angular.z, 0.0) << when << ": the last cmd_vel is not a stop";
-    EXPECT_TRUE(state_.phase == "idle" || state_.phase == "done") << when << ": controller " << state_.phase;
+    const geometry_msgs::Twist last_cmd = cmd_.last();
+    EXPECT_EQ(last_cmd.linear.x, 0.0) << when << ": the last cmd_vel is not a stop";
+    EXPECT_EQ(last_cmd.angular.z, 0.0) << when << ": the last cmd_vel is not a stop";
+    const std::string phase = state_.last().phase;
+    EXPECT_TRUE(phase == "idle" || phase == "done") << when << ": controller " << phase;
   }
 
   double speedOverHalfASecond() {
@@ -166,16 +155,15 @@ class MoveBaseActionTest : public ::testing::Test {
   }
 
   ros::NodeHandle nh_;
-  std::mutex mutex_;
-  nav_msgs::Odometry truth_;
-  geometry_msgs::Twist last_cmd_;
-  int commands_ = 0;
+  testing_utils::LatestMessage<nav_msgs::Odometry> truth_{nh_, "ground_truth"};
+  testing_utils::LatestMessage<geometry_msgs::Twist> cmd_{nh_, "cmd_vel", 50};
+  testing_utils::LatestMessage<ControllerState> state_{nh_, "controller_state"};
+  std::mutex mutex_;  // for the feedback and the paths
   int feedbacks_ = 0;
   std::string feedback_frame_;
   bool feedback_stamped_ = false;
-  ControllerState state_;
   std::vector<nav_msgs::Path> paths_;
-  ros::Subscriber truth_sub_, cmd_sub_, state_sub_, path_sub_;
+  ros::Subscriber path_sub_;
   ros::Publisher grid_pub_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
@@ -247,9 +235,9 @@ TEST_F(MoveBaseActionTest, ACancelledGoalStopsTheChair) {
   const SimpleClientGoalState state = client_->getState();
   EXPECT_EQ(state, SimpleClientGoalState::PREEMPTED) << state.toString() << ": " << state.getText();
   expectStopped("after a cancel");
-  std::lock_guard<std::mutex> lock(mutex_);
-  EXPECT_EQ(state_.phase, "idle");
-  EXPECT_EQ(state_.reason, "cancelled");
+  const ControllerState after_cancel = state_.last();
+  EXPECT_EQ(after_cancel.phase, "idle");
+  EXPECT_EQ(after_cancel.reason, "cancelled");
 }
 
 TEST_F(MoveBaseActionTest, InitialPoseResetsMapToOdomAndGoalsFollowIt) {

@@ -9,8 +9,8 @@
 #include <std_msgs/String.h>
 
 #include <cmath>
-#include <mutex>
 
+#include "latest_message.hpp"
 #include "planner_test_grid.hpp"
 #include "rostest_utils.hpp"
 
@@ -20,19 +20,6 @@ namespace {
 class PlannerGoals : public ::testing::Test {
  protected:
   void SetUp() override {
-    truth_sub_ = nh_.subscribe<nav_msgs::Odometry>("ground_truth", 10, [this](const nav_msgs::Odometry::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      truth_ = *m;
-    });
-    status_sub_ = nh_.subscribe<std_msgs::String>("planner/status", 10, [this](const std_msgs::String::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      status_ = m->data;
-      ++statuses_;
-    });
-    waypoints_sub_ = nh_.subscribe<nav_msgs::Path>("waypoints", 10, [this](const nav_msgs::Path::ConstPtr& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      waypoints_ = *m;
-    });
     grid_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("obstacle_map/inflated", 1, true);
     goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base_simple/goal", 1);
     grid_pub_.publish(testing_utils::plannerTestGrid());
@@ -42,11 +29,7 @@ class PlannerGoals : public ::testing::Test {
 
   /// Sends a goal, waits for the planner's answer; returns it.
   std::string sendGoal(double x, double y) {
-    int before;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      before = statuses_;
-    }
+    const int before = status_.count();
     geometry_msgs::PoseStamped goal;
     goal.header.frame_id = "odom";
     goal.header.stamp = ros::Time::now();
@@ -54,26 +37,19 @@ class PlannerGoals : public ::testing::Test {
     goal.pose.position.y = y;
     goal.pose.orientation.w = 1.0;
     goal_pub_.publish(goal);
-    EXPECT_TRUE(testing_utils::waitFor([&] {
-      std::lock_guard<std::mutex> lock(mutex_);
-      return statuses_ > before;
-    }, 10.0));
-    std::lock_guard<std::mutex> lock(mutex_);
-    return status_;
+    EXPECT_TRUE(testing_utils::waitFor([&] { return status_.count() > before; }, 10.0));
+    return status_.last().data;
   }
 
   double distanceFromStart() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return std::hypot(truth_.pose.pose.position.x, truth_.pose.pose.position.y);
+    const nav_msgs::Odometry truth = truth_.last();
+    return std::hypot(truth.pose.pose.position.x, truth.pose.pose.position.y);
   }
 
   ros::NodeHandle nh_;
-  std::mutex mutex_;
-  nav_msgs::Odometry truth_;
-  nav_msgs::Path waypoints_;
-  std::string status_;
-  int statuses_ = 0;
-  ros::Subscriber truth_sub_, status_sub_, waypoints_sub_;
+  testing_utils::LatestMessage<nav_msgs::Odometry> truth_{nh_, "ground_truth"};
+  testing_utils::LatestMessage<std_msgs::String> status_{nh_, "planner/status"};
+  testing_utils::LatestMessage<nav_msgs::Path> waypoints_{nh_, "waypoints"};
   ros::Publisher grid_pub_, goal_pub_;
 };
 
@@ -83,19 +59,16 @@ TEST_F(PlannerGoals, RefusesBadGoalsWithoutMovingThenDrivesAroundTheWall) {
   EXPECT_EQ(sendGoal(20000.0, 0.0), "failed: goal_invalid");  // off the map, beyond max_grid_cells
   testing_utils::waitFor([] { return false; }, 2.0);
   EXPECT_LT(distanceFromStart(), 0.01) << "the chair moved on a goal that was refused";
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    EXPECT_TRUE(waypoints_.poses.empty()) << "a refused goal must cancel, not drive";
-  }
+  EXPECT_TRUE(waypoints_.last().poses.empty()) << "a refused goal must cancel, not drive";
 
   const std::string status = sendGoal(3.0, 0.0);  // behind the wall
   EXPECT_EQ(status.rfind("planned", 0), 0u) << status;
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ASSERT_GE(waypoints_.poses.size(), 2u);
+    const nav_msgs::Path waypoints = waypoints_.last();
+    ASSERT_GE(waypoints.poses.size(), 2u);
     // Around the wall: some waypoint passes beyond its end (|y| > 1 m + inflation).
     double max_abs_y = 0.0;
-    for (const auto& p : waypoints_.poses) max_abs_y = std::max(max_abs_y, std::abs(p.pose.position.y));
+    for (const auto& p : waypoints.poses) max_abs_y = std::max(max_abs_y, std::abs(p.pose.position.y));
     EXPECT_GT(max_abs_y, 1.0);
   }
   EXPECT_TRUE(testing_utils::waitFor([this] { return distanceFromStart() > 0.3; }, 30.0)) << "the chair never drove";

@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include "validation_expectations.hpp"
 #include "wheelchair_nav/common/chair_profile.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"
@@ -282,9 +283,9 @@ TEST(ChairProfile, EncoderOdometryIntegratesWithTheCalibration) {
   EXPECT_NEAR(nominal.pose().yaw, 0.0, 1e-12);
   EXPECT_NEAR(nominal.pose().x, 2.0 * M_PI * 0.17, 1e-9);
 
-  EncoderOdometryConfig absurd = config;
-  absurd.calibration.left_radius_scale = 0.1;
-  EXPECT_NE(absurd.validate().find("left_radius_scale"), std::string::npos);
+  test::expectProblemsName(config, test::KeyAt::kAnywhere, {
+      {"left_radius_scale", [](auto& c) { c.calibration.left_radius_scale = 0.1; }},
+  });
 }
 
 }  // namespace

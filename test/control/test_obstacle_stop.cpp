@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "validation_expectations.hpp"
 #include "wheelchair_nav/control/obstacle_stop.hpp"
 
 namespace wheelchair_nav {
@@ -35,13 +36,11 @@ TEST(ObstacleStop, IgnoresTheFloorThingsBesideTheCorridorAndStrayReturns) {
 }
 
 TEST(ObstacleStop, ValidatesItsParameters) {
-  ObstacleStopConfig c;
-  EXPECT_EQ(c.validate(), "");
-  c.stop_distance = -1.0;
-  EXPECT_NE(c.validate().find("stop_distance"), std::string::npos);
-  c = ObstacleStopConfig{};
-  c.height_max = 0.0;
-  EXPECT_NE(c.validate().find("height_max"), std::string::npos);
+  EXPECT_EQ(ObstacleStopConfig{}.validate(), "");
+  test::expectProblemsName(ObstacleStopConfig{}, test::KeyAt::kAnywhere, {
+      {"stop_distance", [](auto& c) { c.stop_distance = -1.0; }},
+      {"height_max", [](auto& c) { c.height_max = 0.0; }},
+  });
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "validation_expectations.hpp"
 #include "wheelchair_nav/control/safety_supervisor.hpp"
 
 namespace wheelchair_nav {
@@ -114,13 +115,12 @@ TEST(SafetySupervisor, ClockStandingStillAndRunningAgain) {
 }
 
 TEST(SafetySupervisor, RefusesBadTimeouts) {
-  SafetySupervisorConfig c;
-  c.pose_timeout = 0.0;
-  EXPECT_NE(c.validate().find("pose_timeout"), std::string::npos);
-  EXPECT_THROW(SafetySupervisor{c}, std::invalid_argument);
-  c = SafetySupervisorConfig{};
-  c.clock_timeout = std::nan("");
-  EXPECT_NE(c.validate().find("clock_timeout"), std::string::npos);
+  const auto no_pose_timeout = [](SafetySupervisorConfig& c) { c.pose_timeout = 0.0; };
+  test::expectProblemsName(SafetySupervisorConfig{}, test::KeyAt::kAnywhere, {
+      {"pose_timeout", no_pose_timeout},
+      {"clock_timeout", [](auto& c) { c.clock_timeout = std::nan(""); }},
+  });
+  EXPECT_THROW(SafetySupervisor{test::edited(SafetySupervisorConfig{}, no_pose_timeout)}, std::invalid_argument);
 }
 
 }  // namespace

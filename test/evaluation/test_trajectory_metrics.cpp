@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "throw_expectations.hpp"
 #include "wheelchair_nav/common/pose2d.hpp"
 #include "wheelchair_nav/evaluation/trajectory_metrics.hpp"
 #include "wheelchair_nav/evaluation/tum_io.hpp"
@@ -508,21 +509,11 @@ TEST(EvaluateTrajectory, UnsortedInputIsRejectedWithIndex) {
   auto truth = squareTruth();
   auto unsorted = truth;
   std::swap(unsorted[10], unsorted[11]);
-  try {
-    evaluateTrajectory(unsorted, truth);
-    FAIL() << "unsorted truth accepted";
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("truth"), std::string::npos) << what;
-    EXPECT_NE(what.find("not time-ordered"), std::string::npos) << what;
-    EXPECT_NE(what.find("sample 11"), std::string::npos) << what;
-  }
-  try {
-    evaluateTrajectory(truth, unsorted);
-    FAIL() << "unsorted estimate accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("estimate"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(test::throwsMentioning<std::invalid_argument>([&] { evaluateTrajectory(unsorted, truth); },
+                                                           {"truth", "not time-ordered", "sample 11"}))
+      << "unsorted truth";
+  EXPECT_TRUE(test::throwsMentioning<std::invalid_argument>([&] { evaluateTrajectory(truth, unsorted); }, {"estimate"}))
+      << "unsorted estimate";
 }
 
 TEST(EvaluateTrajectory, EstimateOutsideTruthSpanIsIgnored) {
@@ -615,12 +606,7 @@ TEST(TumIo, MalformedLineReportsLineNumber) {
       std::ofstream out(path);
       out << "# header\n0.1 0 0 0 0 0 0 1\n" << bad << "\n0.3 0 0 0 0 0 0 1\n";
     }
-    try {
-      readTumTrajectory(path);
-      ADD_FAILURE() << "accepted: " << bad;
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find(path + ":3:"), std::string::npos) << e.what();
-    }
+    EXPECT_TRUE(test::throwsMentioning<std::runtime_error>([&] { readTumTrajectory(path); }, {path + ":3:"})) << bad;
   }
   std::remove(path.c_str());
   EXPECT_THROW(readTumTrajectory(tempPath("does_not_exist.tum")), std::runtime_error);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "throw_expectations.hpp"
 #include "wheelchair_nav/planning/astar_planner.hpp"
 #include "wheelchair_nav/mapping/grid2d.hpp"
 #include "wheelchair_nav/planning/grid_path_check.hpp"
@@ -191,12 +192,7 @@ TEST(AStarPlanner, UnknownCellsFollowTheConfig) {
 
   AStarConfig bad = defaultConfig();
   bad.unknown_cost_factor = 0.5;
-  try {
-    AStarPlanner planner(bad);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown_cost_factor"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(test::throwsMentioning<std::invalid_argument>([&] { AStarPlanner planner(bad); }, {"unknown_cost_factor"}));
   bad = defaultConfig();
   bad.traversability.occupied_threshold = 0;
   EXPECT_THROW(AStarPlanner{bad}, std::invalid_argument);

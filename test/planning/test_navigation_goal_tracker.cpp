@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "validation_expectations.hpp"
 #include "wheelchair_nav/planning/navigation_goal_tracker.hpp"
 
 namespace wheelchair_nav {
@@ -23,13 +24,11 @@ class DrivingTracker : public ::testing::Test {
 };
 
 TEST(NavigationGoalTracker, RefusesAbsurdConfig) {
-  NavigationGoalConfig c;
-  c.goal_tolerance = 0.0;
-  EXPECT_NE(c.validate().find("goal_tolerance"), std::string::npos);
-  EXPECT_THROW(NavigationGoalTracker{c}, std::invalid_argument);
-  c = NavigationGoalConfig{};
-  c.stopped_timeout = NAN;
-  EXPECT_THROW(NavigationGoalTracker{c}, std::invalid_argument);
+  const auto no_goal_tolerance = [](NavigationGoalConfig& c) { c.goal_tolerance = 0.0; };
+  test::expectProblemsName(NavigationGoalConfig{}, test::KeyAt::kAnywhere, {{"goal_tolerance", no_goal_tolerance}});
+  EXPECT_THROW(NavigationGoalTracker{test::edited(NavigationGoalConfig{}, no_goal_tolerance)}, std::invalid_argument);
+  EXPECT_THROW(NavigationGoalTracker{test::edited(NavigationGoalConfig{}, [](auto& c) { c.stopped_timeout = NAN; })},
+               std::invalid_argument);
 }
 
 TEST(NavigationGoalTracker, AbortsAGoalWhenTheControllerWasNeverHeard) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "throw_expectations.hpp"
 #include "wheelchair_nav/planning/astar_planner.hpp"
 #include "wheelchair_nav/mapping/grid2d.hpp"
 #include "wheelchair_nav/mapping/grid_inflator.hpp"
@@ -183,23 +184,13 @@ TEST(PathSmoother, CollidingInputIsReturnedUnchanged) {
 TEST(PathSmoother, ConfigErrorsNameTheParameter) {
   PathSmootherConfig config;
   config.waypoint_spacing = -1.0;
-  try {
-    PathSmoother smoother(config);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("waypoint_spacing"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(test::throwsMentioning<std::invalid_argument>([&] { PathSmoother smoother(config); }, {"waypoint_spacing"}));
   config = PathSmootherConfig{};
   config.motion_resolution_cells = 0.0;
   EXPECT_THROW(PathSmoother{config}, std::invalid_argument);
   RrtStarConfig rrt;
   rrt.time_limit = 0.0;
-  try {
-    RrtStarPlanner planner(rrt);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("time_limit"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(test::throwsMentioning<std::invalid_argument>([&] { RrtStarPlanner planner(rrt); }, {"time_limit"}));
 }
 
 TEST(RrtStarPlanner, FindsAFreePathAndReportsInvalidQueries) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "validation_expectations.hpp"
 #include "wheelchair_nav/sensors/kinect_depth.hpp"
 
 using namespace wheelchair_nav;
@@ -35,14 +36,13 @@ TEST(KinectDisparityModel, RawOfMetresInvertsToWithinHalfAStep) {
 }
 
 TEST(KinectDisparityModel, ValidateNamesTheBadCoefficient) {
-  KinectDisparityModel m;
-  EXPECT_EQ(m.validate(), "");
-  m.inverse_depth_scale = 0.001;
-  EXPECT_EQ(m.validate().rfind("inverse_depth_scale:", 0), 0u);
-  m = KinectDisparityModel();
-  m.inverse_depth_offset = -1.0;
-  EXPECT_EQ(m.validate().rfind("inverse_depth_offset:", 0), 0u);
-  EXPECT_THROW(KinectDepthConverter{m}, std::invalid_argument);
+  EXPECT_EQ(KinectDisparityModel{}.validate(), "");
+  const auto negative_offset = [](KinectDisparityModel& m) { m.inverse_depth_offset = -1.0; };
+  test::expectProblemsName(KinectDisparityModel{}, test::KeyAt::kStart, {
+      {"inverse_depth_scale:", [](auto& m) { m.inverse_depth_scale = 0.001; }},
+      {"inverse_depth_offset:", negative_offset},
+  });
+  EXPECT_THROW(KinectDepthConverter{test::edited(KinectDisparityModel{}, negative_offset)}, std::invalid_argument);
 }
 
 TEST(KinectDepthConverter, RawFrameIntoMillimetresAndMetres) {

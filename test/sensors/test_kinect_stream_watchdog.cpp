@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "validation_expectations.hpp"
 #include "wheelchair_nav/sensors/kinect_stream_watchdog.hpp"
 
 using namespace wheelchair_nav;
@@ -85,16 +86,13 @@ TEST(KinectStreamWatchdog, LateFrameAfterCloseIsIgnored) {
 
 TEST(KinectWatchdogConfig, ValidateNamesTheKey) {
   EXPECT_EQ(config().validate(), "");
-  KinectWatchdogConfig c = config();
-  c.frame_timeout = 0.05;  // shorter than two frame periods at 30 Hz
-  EXPECT_EQ(c.validate().rfind("frame_timeout:", 0), 0u);
-  c = config();
-  c.reconnect_interval = 0.0;
-  EXPECT_EQ(c.validate().rfind("reconnect_interval:", 0), 0u);
-  c = config();
-  c.expected_rate = -30.0;
-  EXPECT_EQ(c.validate().rfind("expected_rate:", 0), 0u);
-  EXPECT_THROW(KinectStreamWatchdog{c}, std::invalid_argument);
+  const auto negative_rate = [](KinectWatchdogConfig& c) { c.expected_rate = -30.0; };
+  test::expectProblemsName(config(), test::KeyAt::kStart, {
+      {"frame_timeout:", [](auto& c) { c.frame_timeout = 0.05; }},  // shorter than two frame periods at 30 Hz
+      {"reconnect_interval:", [](auto& c) { c.reconnect_interval = 0.0; }},
+      {"expected_rate:", negative_rate},
+  });
+  EXPECT_THROW(KinectStreamWatchdog{test::edited(config(), negative_rate)}, std::invalid_argument);
 }
 
 int main(int argc, char** argv) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "throw_expectations.hpp"
 #include "wheelchair_nav/simulation/simulated_kinect.hpp"
 #include "wheelchair_nav/simulation/triangle_mesh.hpp"
 #include "wheelchair_nav/sensors/depth_decoding.hpp"
@@ -153,20 +154,11 @@ TEST(TumRgbdSequence, MalformedFilesNameTheLine) {
   TemporaryDirectory directory;
   EXPECT_THROW(TumRgbdSequence missing(directory.path()), std::runtime_error);
   writeText(directory.path() + "/depth.txt", "# comment\n1.0 depth/a.png\n2.0\n");
-  try {
-    TumRgbdSequence sequence(directory.path());
-    ADD_FAILURE() << "a line with one field must throw";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("depth.txt:3"), std::string::npos) << e.what();
-  }
+  const auto read = [&] { TumRgbdSequence sequence(directory.path()); };
+  EXPECT_TRUE(test::throwsMentioning<std::runtime_error>(read, {"depth.txt:3"})) << "a line with one field";
   writeText(directory.path() + "/depth.txt", "1.0 depth/a.png\n");
   writeText(directory.path() + "/groundtruth.txt", "1.0 0 0 0 0 0 0 0\n");
-  try {
-    TumRgbdSequence sequence(directory.path());
-    ADD_FAILURE() << "a zero quaternion must throw";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("groundtruth.txt:1"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(test::throwsMentioning<std::runtime_error>(read, {"groundtruth.txt:1"})) << "a zero quaternion";
   writeText(directory.path() + "/groundtruth.txt", "1.0 0 0 x 0 0 0 1\n");
   EXPECT_THROW(TumRgbdSequence sequence(directory.path()), std::runtime_error);
 }

@@ -231,29 +231,45 @@ TEST(DepthRenderer, RejectsBadArguments) {
 
 // ---------------------------------------------------------------- KinectNoiseModel
 
-TEST(KinectNoiseModel, RangeGate) {
+namespace {
+
+/// A uniform frame (one depth, one incidence) and the fraction of its pixels a gate keeps.
+struct GateCase {
+  float depth;
+  float cos_incidence;
+  double kept;
+  const char* why;
+};
+
+/// Applies one model (no random dropout, seed 1) to the uniform frames in turn, expecting each
+/// to keep the whole VGA frame or none of it as its case says.
+void expectGateKeeps(const std::vector<GateCase>& cases) {
   KinectNoiseModel model(noDropout(), 1);
   std::vector<uint16_t> mm;
-  model.apply(constantFrame(0.45f, 1.0f), mm);
-  ASSERT_EQ(mm.size(), 640u * 480u);
-  EXPECT_EQ(validFraction(mm), 0.0) << "nearer than min_range";
-  model.apply(constantFrame(4.6f, 1.0f), mm);
-  EXPECT_EQ(validFraction(mm), 0.0) << "farther than max_range";
-  model.apply(constantFrame(0.0f, 0.0f), mm);
-  EXPECT_EQ(validFraction(mm), 0.0) << "no hit";
-  model.apply(constantFrame(0.55f, 1.0f), mm);
-  EXPECT_EQ(validFraction(mm), 1.0);
-  model.apply(constantFrame(4.4f, 1.0f), mm);
-  EXPECT_EQ(validFraction(mm), 1.0);
+  for (const GateCase& c : cases) {
+    model.apply(constantFrame(c.depth, c.cos_incidence), mm);
+    ASSERT_EQ(mm.size(), 640u * 480u);
+    EXPECT_EQ(validFraction(mm), c.kept) << c.why << " (" << c.depth << " m, cos " << c.cos_incidence << ")";
+  }
+}
+
+}  // namespace
+
+TEST(KinectNoiseModel, RangeGate) {
+  expectGateKeeps({
+      {0.45f, 1.0f, 0.0, "nearer than min_range"},
+      {4.6f, 1.0f, 0.0, "farther than max_range"},
+      {0.0f, 0.0f, 0.0, "no hit"},
+      {0.55f, 1.0f, 1.0, "beyond min_range"},
+      {4.4f, 1.0f, 1.0, "within max_range"},
+  });
 }
 
 TEST(KinectNoiseModel, GrazingGate) {
-  KinectNoiseModel model(noDropout(), 1);
-  std::vector<uint16_t> mm;
-  model.apply(constantFrame(2.0f, 0.14f), mm);
-  EXPECT_EQ(validFraction(mm), 0.0);
-  model.apply(constantFrame(2.0f, 0.16f), mm);
-  EXPECT_EQ(validFraction(mm), 1.0);
+  expectGateKeeps({
+      {2.0f, 0.14f, 0.0, "grazing: below min_cos_incidence"},
+      {2.0f, 0.16f, 1.0, "above min_cos_incidence"},
+  });
 }
 
 TEST(KinectNoiseModel, EdgeHolesAtDepthJumps) {

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "throw_expectations.hpp"
 #include "wheelchair_nav/simulation/triangle_mesh.hpp"
 #include "wheelchair_nav/simulation/world.hpp"
 
@@ -19,18 +20,6 @@ using namespace wheelchair_nav;
 namespace {
 
 const std::string kSourceDir = WHEELCHAIR_NAV_SOURCE_DIR;
-
-/// The message of the std::runtime_error that parsing `yaml` throws ("" if none).
-std::string parseError(const std::string& yaml) {
-  try {
-    parseWorldYaml(yaml);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 /// Axis-aligned rectangle in the plane.
 struct Rect {
@@ -71,6 +60,15 @@ std::vector<Rect> loopFootprintRects(double side, double margin) {
   const double r = 0.45 + margin;
   return {{-r, side + r, -r, r}, {side - r, side + r, -r, side + r},
           {-r, side + r, side - r, side + r}, {-r, r, -r, side + r}};
+}
+
+/// Expects none of `shapes` (the world's boxes or cylinders, named `kind`) to reach into
+/// `area`; a failure names the shape and ends with `intrusion`, what reaching in means there.
+template <typename Shape>
+void expectNoneIntrudes(const std::vector<Shape>& shapes, const char* kind, const Rect& area, const char* intrusion) {
+  for (size_t i = 0; i < shapes.size(); ++i)
+    EXPECT_FALSE(footprintIntersects(shapes[i], area))
+        << kind << " " << i << " at " << shapes[i].center.transpose() << " " << intrusion;
 }
 
 }  // namespace
@@ -145,63 +143,33 @@ TEST(WorldYaml, WallExpandsToBoxAlongSegment) {
 }
 
 TEST(WorldYaml, ErrorsNameTheKeyAndTheProblem) {
-  std::string e = parseError("objects:\n  - {type: sphere, center: [0, 0, 0]}\n");
-  EXPECT_TRUE(contains(e, "objects[0].type")) << e;
-  EXPECT_TRUE(contains(e, "unknown type 'sphere'")) << e;
-
-  e = parseError("objects:\n  - {type: box, center: [0, 0, 0], size: [1, -1, 1]}\n");
-  EXPECT_TRUE(contains(e, "objects[0].size")) << e;
-  EXPECT_TRUE(contains(e, "> 0")) << e;
-
-  e = parseError("objects:\n  - {type: box, center: [0, 0], size: [1, 1, 1]}\n");
-  EXPECT_TRUE(contains(e, "objects[0].center")) << e;
-  EXPECT_TRUE(contains(e, "3 numbers")) << e;
-
-  e = parseError("objects:\n  - {type: box, center: [0, .nan, 0], size: [1, 1, 1]}\n");
-  EXPECT_TRUE(contains(e, "objects[0].center")) << e;
-  EXPECT_TRUE(contains(e, "finite")) << e;
-
-  e = parseError("objects:\n  - {type: box, center: [0, 0, 0], size: [1, abc, 1]}\n");
-  EXPECT_TRUE(contains(e, "expected a number")) << e;
-
-  e = parseError("objects:\n  - {type: box, center: [0, 0, 0]}\n  - {type: cylinder, center: [0, 0], z: [0, 1]}\n");
-  EXPECT_TRUE(contains(e, "objects[0].size")) << e;
-  EXPECT_TRUE(contains(e, "missing")) << e;
-
-  e = parseError("objects:\n  - {type: cylinder, center: [0, 0], z: [0, 1], radius: 0.0}\n");
-  EXPECT_TRUE(contains(e, "objects[0].radius")) << e;
-
-  e = parseError("objects:\n  - {type: cylinder, center: [0, 0], z: [1, 0], radius: 0.2}\n");
-  EXPECT_TRUE(contains(e, "objects[0].z")) << e;
-
-  e = parseError("objects:\n  - {type: box, center: [0, 0, 0], sise: [1, 1, 1]}\n");
-  EXPECT_TRUE(contains(e, "objects[0].sise")) << e;
-  EXPECT_TRUE(contains(e, "unknown key")) << e;
-
-  e = parseError("floor_z: 0\nstrat: {x: 0}\n");
-  EXPECT_TRUE(contains(e, "'strat'")) << e;
-
-  e = parseError("objects:\n  - {type: wall, from: [1, 1], to: [1, 1], height: 2, thickness: 0.1}\n");
-  EXPECT_TRUE(contains(e, "objects[0].to")) << e;
-
-  e = parseError("objects:\n  - {type: table, center: [0, 0], size: [1, 1], height: 0.03}\n");
-  EXPECT_TRUE(contains(e, "objects[0].height")) << e;
-
-  e = parseError("objects: [ {type: box\n");
-  EXPECT_TRUE(contains(e, "syntax")) << e;
-
-  e = parseError("- just a list\n");
-  EXPECT_TRUE(contains(e, "expected a map")) << e;
+  struct BadWorld {
+    std::string yaml;
+    std::vector<std::string> message_parts;  // what its error message must say
+  };
+  const BadWorld bad_worlds[] = {
+      {"objects:\n  - {type: sphere, center: [0, 0, 0]}\n", {"objects[0].type", "unknown type 'sphere'"}},
+      {"objects:\n  - {type: box, center: [0, 0, 0], size: [1, -1, 1]}\n", {"objects[0].size", "> 0"}},
+      {"objects:\n  - {type: box, center: [0, 0], size: [1, 1, 1]}\n", {"objects[0].center", "3 numbers"}},
+      {"objects:\n  - {type: box, center: [0, .nan, 0], size: [1, 1, 1]}\n", {"objects[0].center", "finite"}},
+      {"objects:\n  - {type: box, center: [0, 0, 0], size: [1, abc, 1]}\n", {"expected a number"}},
+      {"objects:\n  - {type: box, center: [0, 0, 0]}\n  - {type: cylinder, center: [0, 0], z: [0, 1]}\n", {"objects[0].size", "missing"}},
+      {"objects:\n  - {type: cylinder, center: [0, 0], z: [0, 1], radius: 0.0}\n", {"objects[0].radius"}},
+      {"objects:\n  - {type: cylinder, center: [0, 0], z: [1, 0], radius: 0.2}\n", {"objects[0].z"}},
+      {"objects:\n  - {type: box, center: [0, 0, 0], sise: [1, 1, 1]}\n", {"objects[0].sise", "unknown key"}},
+      {"floor_z: 0\nstrat: {x: 0}\n", {"'strat'"}},
+      {"objects:\n  - {type: wall, from: [1, 1], to: [1, 1], height: 2, thickness: 0.1}\n", {"objects[0].to"}},
+      {"objects:\n  - {type: table, center: [0, 0], size: [1, 1], height: 0.03}\n", {"objects[0].height"}},
+      {"objects: [ {type: box\n", {"syntax"}},
+      {"- just a list\n", {"expected a map"}},
+  };
+  for (const BadWorld& bad : bad_worlds)
+    EXPECT_TRUE(test::throwsMentioning<std::runtime_error>([&] { parseWorldYaml(bad.yaml); }, bad.message_parts)) << bad.yaml;
 }
 
 TEST(WorldYaml, FileErrorsNameTheFile) {
   const std::string missing = "/nonexistent_dir/no_such_world.yaml";
-  try {
-    loadWorldYaml(missing);
-    FAIL() << "no exception for a missing file";
-  } catch (const std::runtime_error& e) {
-    EXPECT_TRUE(contains(e.what(), missing)) << e.what();
-  }
+  EXPECT_TRUE(test::throwsMentioning<std::runtime_error>([&] { loadWorldYaml(missing); }, {missing}));
 
   const std::string path = ::testing::TempDir() + "wheelchair_nav_bad_world.yaml";
   {
@@ -209,14 +177,9 @@ TEST(WorldYaml, FileErrorsNameTheFile) {
     out << "name: bad\nobjects:\n  - {type: box, center: [0, 0, 0], size: [1, 1, 1]}\n"
            "  - {type: cylinder, center: [0, 0], z: [0, 1], radius: -2}\n";
   }
-  try {
-    loadWorldYaml(path);
-    FAIL() << "no exception for a negative radius";
-  } catch (const std::runtime_error& e) {
-    EXPECT_TRUE(contains(e.what(), path)) << e.what();
-    EXPECT_TRUE(contains(e.what(), "objects[1].radius")) << e.what();
-    EXPECT_TRUE(contains(e.what(), ":4")) << e.what();  // the line of the offending entry
-  }
+  // The file, the key and the line of the offending entry.
+  EXPECT_TRUE(test::throwsMentioning<std::runtime_error>([&] { loadWorldYaml(path); }, {path, "objects[1].radius", ":4"}))
+      << "a negative radius";
   std::remove(path.c_str());
 }
 
@@ -228,12 +191,8 @@ TEST(ShippedWorlds, MocapLabKeepsTheSquareLoopAreaFree) {
   EXPECT_GE(w.cylinders.size(), 3u);
   // x in [-0.6, 2.6], y in [-2.6, 2.6], inflated by 0.3 m.
   const Rect area{-0.9, 2.9, -2.9, 2.9};
-  for (size_t i = 0; i < w.boxes.size(); ++i)
-    EXPECT_FALSE(footprintIntersects(w.boxes[i], area))
-        << "box " << i << " at " << w.boxes[i].center.transpose() << " intrudes into the loop area";
-  for (size_t i = 0; i < w.cylinders.size(); ++i)
-    EXPECT_FALSE(footprintIntersects(w.cylinders[i], area))
-        << "cylinder " << i << " at " << w.cylinders[i].center.transpose() << " intrudes into the loop area";
+  expectNoneIntrudes(w.boxes, "box", area, "intrudes into the loop area");
+  expectNoneIntrudes(w.cylinders, "cylinder", area, "intrudes into the loop area");
 }
 
 TEST(ShippedWorlds, FootprintCheckDetectsIntrusions) {
@@ -258,12 +217,8 @@ TEST(ShippedWorlds, RobustnessMatrixWorldsKeepTheirLoopClear) {
     EXPECT_TRUE(w.start_pose.isZero());
     EXPECT_GE(w.boxes.size(), 4u);  // at least the walls
     for (const Rect& area : loopFootprintRects(side, 0.3)) {
-      for (size_t i = 0; i < w.boxes.size(); ++i)
-        EXPECT_FALSE(footprintIntersects(w.boxes[i], area))
-            << "box " << i << " at " << w.boxes[i].center.transpose() << " is within 0.3 m of the loop's footprints";
-      for (size_t i = 0; i < w.cylinders.size(); ++i)
-        EXPECT_FALSE(footprintIntersects(w.cylinders[i], area))
-            << "cylinder " << i << " at " << w.cylinders[i].center.transpose() << " is within 0.3 m of the loop's footprints";
+      expectNoneIntrudes(w.boxes, "box", area, "is within 0.3 m of the loop's footprints");
+      expectNoneIntrudes(w.cylinders, "cylinder", area, "is within 0.3 m of the loop's footprints");
     }
   }
   // The corridor is tight: its walls and block are 0.55 m from the footprints, so a 0.6 m

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "validation_expectations.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry.hpp"
 #include "wheelchair_nav/localization/encoder/tick_counter.hpp"
 
@@ -156,16 +157,12 @@ TEST(EncoderOdometry, DuplicateStampIgnored) {
 }
 
 TEST(EncoderOdometry, ConfigValidationNamesTheParameter) {
-  EncoderOdometryConfig cfg;
-  EXPECT_EQ(cfg.validate(), "");
-  cfg.wheelbase_m = -1.0;
-  EXPECT_NE(cfg.validate().find("wheelbase"), std::string::npos);
-  cfg = EncoderOdometryConfig{};
-  cfg.counter_bits = 64;
-  EXPECT_NE(cfg.validate().find("counter_bits"), std::string::npos);
-  cfg = EncoderOdometryConfig{};
-  cfg.wheel_radius_m = std::nan("");
-  EXPECT_NE(cfg.validate().find("wheel_radius"), std::string::npos);
+  EXPECT_EQ(EncoderOdometryConfig{}.validate(), "");
+  test::expectProblemsName(EncoderOdometryConfig{}, test::KeyAt::kAnywhere, {
+      {"wheelbase", [](auto& c) { c.wheelbase_m = -1.0; }},
+      {"counter_bits", [](auto& c) { c.counter_bits = 64; }},
+      {"wheel_radius", [](auto& c) { c.wheel_radius_m = std::nan(""); }},
+  });
 }
 
 }  // namespace

@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "six_dof_vectors.hpp"
+#include "throw_expectations.hpp"
+#include "validation_expectations.hpp"
 #include "wheelchair_nav/localization/fusion/covariance_calibration.hpp"
 #include "wheelchair_nav/common/increment.hpp"
 #include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
@@ -21,11 +24,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Vector6d vec6(double x, double y, double z, double roll, double pitch, double yaw) {
-  Vector6d v;
-  v << x, y, z, roll, pitch, yaw;
-  return v;
-}
+using test::vec6;
 
 /// Covariance from standard deviations and one correlation between components i and j.
 Matrix6d correlated(const Vector6d& sigma, int i, int j, double rho) {
@@ -185,14 +184,9 @@ TEST(CovarianceCalibration, TooFewSamplesNamesTheMatrix) {
     if (rule.classify(s.encoder) == MotionType::kRotation && ++rotations > 10) continue;
     few.push_back(s);
   }
-  try {
-    calibrateMotionCovariances(few);
-    ADD_FAILURE() << "no error for 10 rotation samples";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("encoder_rotation"), std::string::npos) << what;
-    EXPECT_NE(what.find("10 samples"), std::string::npos) << what;
-  }
+  EXPECT_TRUE(test::throwsMentioning<std::runtime_error>([&] { calibrateMotionCovariances(few); },
+                                                        {"encoder_rotation", "10 samples"}))
+      << "calibrating from 10 rotation samples";
   CovarianceCalibrationOptions lenient;
   lenient.min_samples = 10;
   EXPECT_NO_THROW(calibrateMotionCovariances(few, lenient));
@@ -200,9 +194,9 @@ TEST(CovarianceCalibration, TooFewSamplesNamesTheMatrix) {
   CovarianceCalibrationOptions bad;
   bad.min_samples = 1;
   EXPECT_THROW(calibrateMotionCovariances(samples, bad), std::invalid_argument);
-  bad = CovarianceCalibrationOptions();
-  bad.rotation_variance_floor = 0.0;
-  EXPECT_EQ(bad.validate().rfind("rotation_variance_floor:", 0), 0u);
+  test::expectProblemsName(CovarianceCalibrationOptions{}, test::KeyAt::kStart, {
+      {"rotation_variance_floor:", [](auto& c) { c.rotation_variance_floor = 0.0; }},
+  });
   EXPECT_THROW(calibrateMotionCovariances({}), std::runtime_error);
 }
 

@@ -11,6 +11,9 @@
 #include <vector>
 
 #include "good_registration.hpp"
+#include "six_dof_vectors.hpp"
+#include "throw_expectations.hpp"
+#include "validation_expectations.hpp"
 #include "wheelchair_nav/localization/encoder/diff_drive_kinematics.hpp"
 #include "wheelchair_nav/common/increment.hpp"
 #include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
@@ -23,15 +26,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Vector6d vec6(double x, double y, double z, double roll, double pitch, double yaw) {
-  Vector6d v;
-  v << x, y, z, roll, pitch, yaw;
-  return v;
-}
-
-Matrix6d diag6(double x, double y, double z, double roll, double pitch, double yaw) {
-  return vec6(x, y, z, roll, pitch, yaw).asDiagonal();
-}
+using test::diag6;
+using test::vec6;
 
 /// The same W and V for both motion types.
 IncrementEkfConfig configWith(const Matrix6d& W, const Matrix6d& V) {
@@ -69,14 +65,8 @@ void writeFile(const std::string& path, const std::string& text) {
 void expectLoadError(const std::string& text, const std::string& expected) {
   const std::string path = tempPath("bad.yaml");
   writeFile(path, text);
-  try {
-    loadMotionCovariancesYaml(path);
-    ADD_FAILURE() << "no error for:\n" << text;
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find(expected), std::string::npos) << what;
-  }
+  EXPECT_TRUE(test::throwsMentioning<std::runtime_error>([&] { loadMotionCovariancesYaml(path); }, {path, expected}))
+      << "loading:\n" << text;
   std::remove(path.c_str());
 }
 
@@ -608,21 +598,15 @@ TEST(IncrementEkfConfig, ValidateNamesTheBadParameter) {
   const MotionCovariances d;
   EXPECT_GT(d.encoder_rotation(5, 5), 10 * d.encoder_translation(5, 5));
 
-  auto problem = [](void (*edit)(IncrementEkfConfig&)) {
-    IncrementEkfConfig c;
-    edit(c);
-    return c.validate();
-  };
-  EXPECT_EQ(problem([](IncrementEkfConfig& c) { c.min_inlier_ratio = 1.5; }).rfind("min_inlier_ratio:", 0), 0u);
-  EXPECT_EQ(problem([](IncrementEkfConfig& c) { c.max_fitness = 0; }).rfind("max_fitness:", 0), 0u);
-  EXPECT_EQ(problem([](IncrementEkfConfig& c) { c.gate_probability = 1.0; }).rfind("gate_probability:", 0), 0u);
-  EXPECT_EQ(problem([](IncrementEkfConfig& c) { c.degeneracy_threshold = -1; }).rfind("degeneracy_threshold:", 0), 0u);
-  EXPECT_EQ(problem([](IncrementEkfConfig& c) { c.registration_covariance_scale = kNaN; })
-                .rfind("registration_covariance_scale:", 0),
-            0u);
-  EXPECT_EQ(problem([](IncrementEkfConfig& c) { c.motion_rule.min_rotation_rad = -1; })
-                .rfind("motion_rule.min_rotation_rad:", 0),
-            0u);
+  test::expectProblemsName(IncrementEkfConfig{}, test::KeyAt::kStart, {
+      {"min_inlier_ratio:", [](auto& c) { c.min_inlier_ratio = 1.5; }},
+      {"max_fitness:", [](auto& c) { c.max_fitness = 0; }},
+      {"gate_probability:", [](auto& c) { c.gate_probability = 1.0; }},
+      {"degeneracy_threshold:", [](auto& c) { c.degeneracy_threshold = -1; }},
+      {"registration_covariance_scale:", [](auto& c) { c.registration_covariance_scale = kNaN; }},
+      {"motion_rule.min_rotation_rad:", [](auto& c) { c.motion_rule.min_rotation_rad = -1; }},
+  });
+  const auto problem = [](void (*edit)(IncrementEkfConfig&)) { return test::edited(IncrementEkfConfig{}, edit).validate(); };
   EXPECT_EQ(problem([](IncrementEkfConfig& c) { c.covariances.icp_rotation(0, 0) = -1; }),
             "covariances.icp_rotation: not positive definite");
   EXPECT_EQ(problem([](IncrementEkfConfig& c) { c.covariances.encoder_rotation(0, 1) = 1e-7; }),
@@ -667,12 +651,8 @@ TEST(MotionCovariancesYaml, RoundTripIsExact) {
 
   MotionCovariances bad;
   bad.icp_translation(3, 3) = -1.0;
-  try {
-    saveMotionCovariancesYaml(path, bad);
-    ADD_FAILURE() << "saved an invalid matrix";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("icp_translation"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(test::throwsMentioning<std::runtime_error>([&] { saveMotionCovariancesYaml(path, bad); }, {"icp_translation"}))
+      << "saving an invalid matrix";
 }
 
 TEST(MotionCovariancesYaml, ErrorsNameTheFileAndKey) {
@@ -705,12 +685,8 @@ TEST(MotionCovariancesYaml, ErrorsNameTheFileAndKey) {
   EXPECT_EQ(meta["loops"], "5");
   std::remove(path.c_str());
 
-  try {
-    loadMotionCovariancesYaml("/nonexistent/covariances.yaml");
-    ADD_FAILURE();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/covariances.yaml"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(test::throwsMentioning<std::runtime_error>([] { loadMotionCovariancesYaml("/nonexistent/covariances.yaml"); },
+                                                        {"/nonexistent/covariances.yaml"}));
 }
 
 // ---------------------------------------------------------------------------------------------
