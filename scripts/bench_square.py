@@ -13,7 +13,7 @@ import sys
 from wheelchair_nav.figures import fmt
 from wheelchair_nav.json_file import read_json, write_json
 from wheelchair_nav.launch import path_args, run_launch
-from wheelchair_nav.options import results_parser
+from wheelchair_nav.options import json_output, results_parser
 
 PLOT = pathlib.Path(__file__).resolve().parent / "plot_trajectories.py"  # scripts/, or lib/wheelchair_nav/
 
@@ -102,7 +102,7 @@ def main():
     parser.add_argument("--calibrate-to", help="also estimate the EKF's covariances from this run (paper V-A/B), write them here")
     parser.add_argument("--json", help="where to write the figures (default results/square.json)")
     a = parser.parse_args()
-    json_path = a.json or str(pathlib.Path(a.results) / "square.json")
+    json_path = json_output(a, "square.json")
     figures, run_dir = run_square(a.results, a.loops, a.seed, a.direction, a.world, a.platform, a.rate, json_path,
                                   scheme=a.scheme, mode=a.mode, calibration=a.calibration, calibrate_to=a.calibrate_to,
                                   record=a.record, chair=a.chair)

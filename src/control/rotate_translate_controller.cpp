@@ -1,11 +1,11 @@
 #include "wheelchair_nav/control/rotate_translate_controller.hpp"
 
-#include <stdexcept>
-#include <string>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+
+#include "wheelchair_nav/common/validated.hpp"
 
 namespace wheelchair_nav {
 namespace {
@@ -51,9 +51,7 @@ const char* toString(ControllerPhase phase) {
 RotateTranslateController::RotateTranslateController(RotateTranslateConfig config) : config_(config) {}
 
 void RotateTranslateController::setConfig(const RotateTranslateConfig& config) {
-  const std::string why = config.validate();
-  if (!why.empty()) throw std::invalid_argument("RotateTranslateController: " + why);
-  config_ = config;
+  config_ = validated(config, "RotateTranslateController");
 }
 
 void RotateTranslateController::setWaypoints(std::vector<Waypoint> waypoints) {

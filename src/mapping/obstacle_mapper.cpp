@@ -8,17 +8,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "wheelchair_nav/common/validated.hpp"
+
 namespace wheelchair_nav {
 
 namespace {
 
 bool isProbability(double p) { return p > 0.0 && p < 1.0; }
-
-ObstacleMapperConfig validated(ObstacleMapperConfig config) {
-  const std::string why = config.validate();
-  if (!why.empty()) throw std::invalid_argument("ObstacleMapperConfig: " + why);
-  return config;
-}
 
 }  // namespace
 
@@ -35,7 +31,7 @@ std::string ObstacleMapperConfig::validate() const {
 }
 
 ObstacleMapper::ObstacleMapper(ObstacleMapperConfig config)
-    : config_(validated(config)), scan_(std::make_unique<octomap::Pointcloud>()) {
+    : config_(validated(config, "ObstacleMapperConfig")), scan_(std::make_unique<octomap::Pointcloud>()) {
   clear();
 }
 

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
+
+#include "wheelchair_nav/common/validated.hpp"
 
 namespace wheelchair_nav {
 
@@ -21,12 +22,6 @@ float octile(int dx, int dy) {
   return static_cast<float>(std::max(ax, ay) - std::min(ax, ay)) + kSqrt2 * static_cast<float>(std::min(ax, ay));
 }
 
-AStarConfig validated(AStarConfig config) {
-  const std::string why = config.validate();
-  if (!why.empty()) throw std::invalid_argument("AStarConfig: " + why);
-  return config;
-}
-
 }  // namespace
 
 std::string AStarConfig::validate() const {
@@ -38,25 +33,17 @@ std::string AStarConfig::validate() const {
   return out.str();
 }
 
-AStarPlanner::AStarPlanner(AStarConfig config) : config_(validated(config)) {}
+AStarPlanner::AStarPlanner(AStarConfig config) : config_(validated(config, "AStarConfig")) {}
 
 AStarResult AStarPlanner::plan(const Grid2D& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) {
   AStarResult result;
   const CellTraversability& rule = config_.traversability;
+  if (const PlanStatus endpoints = endpointStatus(grid, rule, start, goal); endpoints != PlanStatus::kSuccess) {
+    result.status = endpoints;
+    return result;
+  }
   const Eigen::Vector2i start_cell = grid.cellOf(start);
   const Eigen::Vector2i goal_cell = grid.cellOf(goal);
-  if (!start.allFinite() || !rule.isFree(grid, start_cell)) {
-    result.status = PlanStatus::kStartInvalid;
-    return result;
-  }
-  if (!goal.allFinite() || !grid.inBounds(goal_cell)) {
-    result.status = PlanStatus::kGoalInvalid;
-    return result;
-  }
-  if (!rule.isFree(grid.at(goal_cell))) {
-    result.status = PlanStatus::kGoalInObstacle;
-    return result;
-  }
 
   const int width = grid.width;
   const size_t cells = grid.size();

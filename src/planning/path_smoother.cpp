@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 
+#include "wheelchair_nav/common/validated.hpp"
 #include "wheelchair_nav/planning/grid_path_check.hpp"
 #include "wheelchair_nav/planning/grid_state_validity_checker.hpp"
 
@@ -18,12 +18,6 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace {
-
-PathSmootherConfig validated(PathSmootherConfig config) {
-  const std::string why = config.validate();
-  if (!why.empty()) throw std::invalid_argument("PathSmootherConfig: " + why);
-  return config;
-}
 
 og::PathGeometric toOmpl(const ob::SpaceInformationPtr& si, const std::vector<Eigen::Vector2d>& points) {
   og::PathGeometric path(si);
@@ -71,7 +65,7 @@ std::string PathSmootherConfig::validate() const {
   return why.str();
 }
 
-PathSmoother::PathSmoother(PathSmootherConfig config) : config_(validated(config)) {}
+PathSmoother::PathSmoother(PathSmootherConfig config) : config_(validated(config, "PathSmootherConfig")) {}
 
 SmoothedPath PathSmoother::smooth(const Grid2D& grid, const std::vector<Eigen::Vector2d>& path) const {
   SmoothedPath result;

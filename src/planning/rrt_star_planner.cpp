@@ -10,25 +10,14 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
-#include <stdexcept>
 
+#include "wheelchair_nav/common/validated.hpp"
 #include "wheelchair_nav/planning/grid_state_validity_checker.hpp"
-
 
 namespace wheelchair_nav {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-
-namespace {
-
-RrtStarConfig validated(RrtStarConfig config) {
-  const std::string why = config.validate();
-  if (!why.empty()) throw std::invalid_argument("RrtStarConfig: " + why);
-  return config;
-}
-
-}  // namespace
 
 std::string RrtStarConfig::validate() const {
   const std::string rule = traversability.validate();
@@ -42,21 +31,13 @@ std::string RrtStarConfig::validate() const {
   return why.str();
 }
 
-RrtStarPlanner::RrtStarPlanner(RrtStarConfig config) : config_(validated(config)) {}
+RrtStarPlanner::RrtStarPlanner(RrtStarConfig config) : config_(validated(config, "RrtStarConfig")) {}
 
 RrtStarResult RrtStarPlanner::plan(const Grid2D& grid, const Eigen::Vector2d& start, const Eigen::Vector2d& goal) const {
   RrtStarResult result;
   const CellTraversability& rule = config_.traversability;
-  if (!start.allFinite() || !rule.isFree(grid, start)) {
-    result.status = PlanStatus::kStartInvalid;
-    return result;
-  }
-  if (!goal.allFinite() || !grid.contains(goal)) {
-    result.status = PlanStatus::kGoalInvalid;
-    return result;
-  }
-  if (!rule.isFree(grid, goal)) {
-    result.status = PlanStatus::kGoalInObstacle;
+  if (const PlanStatus endpoints = endpointStatus(grid, rule, start, goal); endpoints != PlanStatus::kSuccess) {
+    result.status = endpoints;
     return result;
   }
 

@@ -54,11 +54,8 @@ void OrganizedNormalEstimator::setInput(const pcl::PointCloud<pcl::PointXYZ>& cl
         row2.yz += y * z;
         row2.zz += z * z;
       }
-      const FirstMoments& a = first_[above + 1 + c];
-      first_[here + 1 + c] = FirstMoments{a.x + row.x, a.y + row.y, a.z + row.z, a.count + row.count};
-      const SecondMoments& b = second_[above + 1 + c];
-      second_[here + 1 + c] = SecondMoments{b.xx + row2.xx, b.xy + row2.xy, b.xz + row2.xz,
-                                            b.yy + row2.yy, b.yz + row2.yz, b.zz + row2.zz};
+      first_[here + 1 + c] = first_[above + 1 + c] + row;
+      second_[here + 1 + c] = second_[above + 1 + c] + row2;
     }
   }
 }
@@ -67,32 +64,18 @@ size_t OrganizedNormalEstimator::validSamples() const {
   return first_.empty() ? 0 : static_cast<size_t>(first_.back().count);
 }
 
-OrganizedNormalEstimator::FirstMoments OrganizedNormalEstimator::firstSums(int c0, int r0, int c1, int r1) const {
+template <typename Moments>
+Moments OrganizedNormalEstimator::boxSum(const std::vector<Moments>& integral, int c0, int r0, int c1, int r1) const {
   c0 = std::clamp(c0, 0, grid_width_);
   c1 = std::clamp(c1, 0, grid_width_);
   r0 = std::clamp(r0, 0, grid_height_);
   r1 = std::clamp(r1, 0, grid_height_);
   const size_t stride = static_cast<size_t>(grid_width_) + 1;
-  const FirstMoments& a = first_[r0 * stride + c0];
-  const FirstMoments& b = first_[r0 * stride + c1];
-  const FirstMoments& c = first_[r1 * stride + c0];
-  const FirstMoments& d = first_[r1 * stride + c1];
-  return FirstMoments{d.x - b.x - c.x + a.x, d.y - b.y - c.y + a.y, d.z - b.z - c.z + a.z,
-                      d.count - b.count - c.count + a.count};
-}
-
-OrganizedNormalEstimator::SecondMoments OrganizedNormalEstimator::secondSums(int c0, int r0, int c1, int r1) const {
-  c0 = std::clamp(c0, 0, grid_width_);
-  c1 = std::clamp(c1, 0, grid_width_);
-  r0 = std::clamp(r0, 0, grid_height_);
-  r1 = std::clamp(r1, 0, grid_height_);
-  const size_t stride = static_cast<size_t>(grid_width_) + 1;
-  const SecondMoments& a = second_[r0 * stride + c0];
-  const SecondMoments& b = second_[r0 * stride + c1];
-  const SecondMoments& c = second_[r1 * stride + c0];
-  const SecondMoments& d = second_[r1 * stride + c1];
-  return SecondMoments{d.xx - b.xx - c.xx + a.xx, d.xy - b.xy - c.xy + a.xy, d.xz - b.xz - c.xz + a.xz,
-                       d.yy - b.yy - c.yy + a.yy, d.yz - b.yz - c.yz + a.yz, d.zz - b.zz - c.zz + a.zz};
+  const Moments& a = integral[r0 * stride + c0];
+  const Moments& b = integral[r0 * stride + c1];
+  const Moments& c = integral[r1 * stride + c0];
+  const Moments& d = integral[r1 * stride + c1];
+  return d - b - c + a;
 }
 
 bool OrganizedNormalEstimator::normalAt(int u, int v, const Eigen::Vector3f& point, Eigen::Vector3f& normal) const {
@@ -100,10 +83,10 @@ bool OrganizedNormalEstimator::normalAt(int u, int v, const Eigen::Vector3f& poi
   const int c = u / params_.sample_step;
   const int r = v / params_.sample_step;
   const int k = radius_;
-  const FirstMoments left = firstSums(c - k, r - k, c, r + k + 1);
-  const FirstMoments right = firstSums(c + 1, r - k, c + k + 1, r + k + 1);
-  const FirstMoments top = firstSums(c - k, r - k, c + k + 1, r);
-  const FirstMoments bottom = firstSums(c - k, r + 1, c + k + 1, r + k + 1);
+  const FirstMoments left = boxSum(first_, c - k, r - k, c, r + k + 1);
+  const FirstMoments right = boxSum(first_, c + 1, r - k, c + k + 1, r + k + 1);
+  const FirstMoments top = boxSum(first_, c - k, r - k, c + k + 1, r);
+  const FirstMoments bottom = boxSum(first_, c - k, r + 1, c + k + 1, r + k + 1);
   const double min_count = std::max(2.0, std::ceil(params_.min_half_fill * k * (2 * k + 1)));
   if (left.count < min_count || right.count < min_count || top.count < min_count || bottom.count < min_count)
     return false;
@@ -116,8 +99,8 @@ bool OrganizedNormalEstimator::normalAt(int u, int v, const Eigen::Vector3f& poi
   n /= length;
 
   // Planarity: variance of the whole window along n, from its second moments.
-  const FirstMoments all = firstSums(c - k, r - k, c + k + 1, r + k + 1);
-  const SecondMoments all2 = secondSums(c - k, r - k, c + k + 1, r + k + 1);
+  const FirstMoments all = boxSum(first_, c - k, r - k, c + k + 1, r + k + 1);
+  const SecondMoments all2 = boxSum(second_, c - k, r - k, c + k + 1, r + k + 1);
   const double inv = 1.0 / all.count;
   const Eigen::Vector3d mu(all.x * inv, all.y * inv, all.z * inv);
   Eigen::Matrix3d second;

@@ -73,97 +73,71 @@ StockPclRegistration::StockPclRegistration(const IcpConfig& config) : config_(co
 
 StockPclRegistration::~StockPclRegistration() = default;
 
+template <typename Registration, typename UsablePoints, typename AddPair>
+bool StockPclRegistration::alignWith(Registration& registration, UsablePoints usable_points, const char* which,
+                                     AddPair add_pair, const PreprocessedCloud& source,
+                                     const PreprocessedCloud& target, const Eigen::Isometry3d& guess,
+                                     RegistrationEstimate& estimate) {
+  const size_t min_points = static_cast<size_t>(config_.min_correspondences);
+  const auto source_points = usable_points(*source.cloud);
+  estimate.source_points = source_points->size();
+  if (target.cloud != pcl_->last_target) {
+    const auto target_points = usable_points(*target.cloud);
+    if (target_points->size() < min_points) {
+      estimate.failure = "too few target points" + std::string(which) + " (" + std::to_string(target_points->size()) + ")";
+      return false;
+    }
+    registration.setInputTarget(target_points);
+    pcl_->last_target = target.cloud;
+  }
+  if (source_points->size() < min_points) {
+    estimate.failure = "too few source points" + std::string(which) + " (" + std::to_string(source_points->size()) + ")";
+    return false;
+  }
+  registration.setInputSource(source_points);
+  typename Registration::PointCloudSource aligned;
+  const Clock::time_point start = Clock::now();
+  registration.align(aligned, guess.matrix().cast<float>());
+  estimate.registration_ms = millisecondsSince(start);
+  estimate.converged = registration.hasConverged();
+  estimate.iterations = registration.iterations();
+  estimate.T_target_source = toIsometry(registration.getFinalTransformation());
+
+  const Clock::time_point covariance_start = Clock::now();
+  const auto tree = registration.getSearchMethodTarget();
+  const auto& target_points = *registration.getInputTarget();
+  const double max_sq = config_.max_correspondence_distance_m * config_.max_correspondence_distance_m;
+  estimate.normal_equations = RegistrationHessian(estimate.T_target_source);
+  pcl::Indices index(1);
+  std::vector<float> distance_sq(1);
+  for (size_t i = 0; i < source_points->size(); ++i) {
+    if (tree->nearestKSearch(aligned[i], 1, index, distance_sq) < 1 || distance_sq[0] > max_sq) continue;
+    add_pair(estimate.normal_equations, (*source_points)[i], target_points[index[0]]);
+  }
+  estimate.covariance_ms = millisecondsSince(covariance_start);
+  return true;
+}
+
 RegistrationEstimate StockPclRegistration::align(const PreprocessedCloud& source, const PreprocessedCloud& target,
                                                  const Eigen::Isometry3d& guess) {
   RegistrationEstimate estimate;
   estimate.T_target_source = guess;
-  const Eigen::Matrix4f guess_matrix = guess.matrix().cast<float>();
-  const bool new_target = target.cloud != pcl_->last_target;
-  const double max_sq = config_.max_correspondence_distance_m * config_.max_correspondence_distance_m;
-  const size_t min_points = static_cast<size_t>(config_.min_correspondences);
-
-  if (config_.method == IcpMethod::kPointToPlane) {
-    auto& registration = pcl_->point_to_plane;
-    const pcl::PointCloud<pcl::PointNormal>::Ptr source_points = pointsWithNormals(*source.cloud);
-    estimate.source_points = source_points->size();
-    if (new_target) {
-      const pcl::PointCloud<pcl::PointNormal>::Ptr target_points = pointsWithNormals(*target.cloud);
-      if (target_points->size() < min_points) {
-        estimate.failure = "too few target points with normals (" + std::to_string(target_points->size()) + ")";
-        return estimate;
-      }
-      registration.setInputTarget(target_points);
-      pcl_->last_target = target.cloud;
-    }
-    if (source_points->size() < min_points) {
-      estimate.failure = "too few source points with normals (" + std::to_string(source_points->size()) + ")";
-      return estimate;
-    }
-    registration.setInputSource(source_points);
-    pcl::PointCloud<pcl::PointNormal> aligned;
-    const Clock::time_point start = Clock::now();
-    registration.align(aligned, guess_matrix);
-    estimate.registration_ms = millisecondsSince(start);
-    estimate.converged = registration.hasConverged();
-    estimate.iterations = registration.iterations();
-    estimate.T_target_source = toIsometry(registration.getFinalTransformation());
-
-    const Clock::time_point covariance_start = Clock::now();
-    const auto tree = registration.getSearchMethodTarget();
-    const pcl::PointCloud<pcl::PointNormal>& target_points = *registration.getInputTarget();
-    estimate.normal_equations = RegistrationHessian(estimate.T_target_source);
-    pcl::Indices index(1);
-    std::vector<float> distance_sq(1);
-    for (size_t i = 0; i < source_points->size(); ++i) {
-      if (tree->nearestKSearch(aligned[i], 1, index, distance_sq) < 1 || distance_sq[0] > max_sq) continue;
-      const pcl::PointNormal& q = target_points[index[0]];
-      estimate.normal_equations.addPointToPlane((*source_points)[i].getVector3fMap().cast<double>(),
-                                                q.getVector3fMap().cast<double>(),
-                                                q.getNormalVector3fMap().cast<double>());
-    }
-    estimate.covariance_ms = millisecondsSince(covariance_start);
-  } else {
-    const bool generalized = config_.method == IcpMethod::kGeneralized;
-    pcl::Registration<pcl::PointXYZ, pcl::PointXYZ, float>& registration =
-        generalized ? static_cast<pcl::Registration<pcl::PointXYZ, pcl::PointXYZ, float>&>(pcl_->generalized)
-                    : pcl_->point_to_point;
-    const pcl::PointCloud<pcl::PointXYZ>::Ptr source_points = finitePoints(*source.cloud);
-    estimate.source_points = source_points->size();
-    if (new_target) {
-      const pcl::PointCloud<pcl::PointXYZ>::Ptr target_points = finitePoints(*target.cloud);
-      if (target_points->size() < min_points) {
-        estimate.failure = "too few target points (" + std::to_string(target_points->size()) + ")";
-        return estimate;
-      }
-      registration.setInputTarget(target_points);
-      pcl_->last_target = target.cloud;
-    }
-    if (source_points->size() < min_points) {
-      estimate.failure = "too few source points (" + std::to_string(source_points->size()) + ")";
-      return estimate;
-    }
-    registration.setInputSource(source_points);
-    pcl::PointCloud<pcl::PointXYZ> aligned;
-    const Clock::time_point start = Clock::now();
-    registration.align(aligned, guess_matrix);
-    estimate.registration_ms = millisecondsSince(start);
-    estimate.converged = registration.hasConverged();
-    estimate.iterations = generalized ? pcl_->generalized.iterations() : pcl_->point_to_point.iterations();
-    estimate.T_target_source = toIsometry(registration.getFinalTransformation());
-
-    const Clock::time_point covariance_start = Clock::now();
-    const auto tree = registration.getSearchMethodTarget();
-    const pcl::PointCloud<pcl::PointXYZ>& target_points = *registration.getInputTarget();
-    estimate.normal_equations = RegistrationHessian(estimate.T_target_source);
-    pcl::Indices index(1);
-    std::vector<float> distance_sq(1);
-    for (size_t i = 0; i < source_points->size(); ++i) {
-      if (tree->nearestKSearch(aligned[i], 1, index, distance_sq) < 1 || distance_sq[0] > max_sq) continue;
-      estimate.normal_equations.addPointToPoint((*source_points)[i].getVector3fMap().cast<double>(),
-                                                target_points[index[0]].getVector3fMap().cast<double>());
-    }
-    estimate.covariance_ms = millisecondsSince(covariance_start);
-  }
+  const auto point_to_plane = [](RegistrationHessian& equations, const pcl::PointNormal& p, const pcl::PointNormal& q) {
+    equations.addPointToPlane(p.getVector3fMap().cast<double>(), q.getVector3fMap().cast<double>(),
+                              q.getNormalVector3fMap().cast<double>());
+  };
+  const auto point_to_point = [](RegistrationHessian& equations, const pcl::PointXYZ& p, const pcl::PointXYZ& q) {
+    equations.addPointToPoint(p.getVector3fMap().cast<double>(), q.getVector3fMap().cast<double>());
+  };
+  bool registered = false;
+  if (config_.method == IcpMethod::kPointToPlane)
+    registered = alignWith(pcl_->point_to_plane, pointsWithNormals, " with normals", point_to_plane, source, target,
+                           guess, estimate);
+  else if (config_.method == IcpMethod::kGeneralized)
+    registered = alignWith(pcl_->generalized, finitePoints, "", point_to_point, source, target, guess, estimate);
+  else
+    registered = alignWith(pcl_->point_to_point, finitePoints, "", point_to_point, source, target, guess, estimate);
+  if (!registered) return estimate;
   estimate.inliers = estimate.normal_equations.correspondences();
   if (estimate.inliers > 0)
     estimate.fitness = estimate.normal_equations.squaredResiduals() / static_cast<double>(estimate.inliers);

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "wheelchair_nav/ros/common/package_directory.hpp"
@@ -70,9 +71,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
     truth_ = std::make_unique<GroundTruthPublisher>(nh, config_);
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCommand, this);
     // Fault injection: the encoders fall silent (a loose cable) until called with false.
-    dropout_srv_ = getPrivateNodeHandle().advertiseService("set_encoder_dropout", &SimulatorNodelet::onEncoderDropout, this);
+    dropout_srv_ = advertiseFaultSwitch("set_encoder_dropout", encoders_silent_, "encoders silent", "encoders publishing");
     // ... and the Kinects lose depth (all pixels without a return) until called with false.
-    depth_dropout_srv_ = getPrivateNodeHandle().advertiseService("set_depth_dropout", &SimulatorNodelet::onDepthDropout, this);
+    depth_dropout_srv_ = advertiseFaultSwitch("set_depth_dropout", depth_lost_, "depth lost", "depth back");
 
     std::vector<geometry_msgs::TransformStamped> map_transform;
     if (!config_.map_frame.empty()) {
@@ -122,20 +123,19 @@ class SimulatorNodelet : public nodelet::Nodelet {
     thread_ = std::thread(&SimulatorNodelet::run, this);
   }
 
-  bool onEncoderDropout(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
-    encoders_silent_ = req.data;
-    res.success = true;
-    res.message = req.data ? "encoders silent" : "encoders publishing";
-    NODELET_WARN("simulator: fault injection: %s", res.message.c_str());
-    return true;
-  }
-
-  bool onDepthDropout(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
-    depth_lost_ = req.data;
-    res.success = true;
-    res.message = req.data ? "depth lost" : "depth back";
-    NODELET_WARN("simulator: fault injection: %s", res.message.c_str());
-    return true;
+  /// A fault switch, the private service `name` (std_srvs/SetBool): `flag` follows the calls,
+  /// and the reply and the log say what it now is (`on` or `off`).
+  ros::ServiceServer advertiseFaultSwitch(const std::string& name, std::atomic<bool>& flag, const std::string& on,
+                                          const std::string& off) {
+    const boost::function<bool(std_srvs::SetBool::Request&, std_srvs::SetBool::Response&)> callback =
+        [this, &flag, on, off](std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+          flag = req.data;
+          res.success = true;
+          res.message = req.data ? on : off;
+          NODELET_WARN("simulator: fault injection: %s", res.message.c_str());
+          return true;
+        };
+    return getPrivateNodeHandle().advertiseService(name, callback);
   }
 
   void onCommand(const geometry_msgs::Twist::ConstPtr& msg) {

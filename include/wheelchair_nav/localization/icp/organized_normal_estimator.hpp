@@ -42,16 +42,25 @@ class OrganizedNormalEstimator {
 
  private:
   /// Running sums up to (exclusive) a sample, one entry per corner of the sample grid; the
-  /// first and second moments apart, since gradients need only the first.
+  /// first and second moments apart, since gradients need only the first. Added and
+  /// subtracted member by member.
   struct FirstMoments {
     double x, y, z, count;
+    FirstMoments operator+(const FirstMoments& o) const { return {x + o.x, y + o.y, z + o.z, count + o.count}; }
+    FirstMoments operator-(const FirstMoments& o) const { return {x - o.x, y - o.y, z - o.z, count - o.count}; }
   };
   struct SecondMoments {
     double xx, xy, xz, yy, yz, zz;
+    SecondMoments operator+(const SecondMoments& o) const {
+      return {xx + o.xx, xy + o.xy, xz + o.xz, yy + o.yy, yz + o.yz, zz + o.zz};
+    }
+    SecondMoments operator-(const SecondMoments& o) const {
+      return {xx - o.xx, xy - o.xy, xz - o.xz, yy - o.yy, yz - o.yz, zz - o.zz};
+    }
   };
-  /// Sums over samples [c0, c1) x [r0, r1) (clamped to the grid).
-  FirstMoments firstSums(int c0, int r0, int c1, int r1) const;
-  SecondMoments secondSums(int c0, int r0, int c1, int r1) const;
+  /// Sums of `integral` (first_ or second_) over samples [c0, c1) x [r0, r1) (clamped to the grid).
+  template <typename Moments>
+  Moments boxSum(const std::vector<Moments>& integral, int c0, int r0, int c1, int r1) const;
 
   Params params_;
   int grid_width_ = 0;   // samples per row

@@ -31,6 +31,15 @@ class StockPclRegistration {
 
  private:
   struct PclObjects;
+  /// align() with one of PCL's registrations: `usable_points(cloud)` the points it can use
+  /// (`which` names them in a failure: "too few source points<which> (n)"), `add_pair` adds a
+  /// nearest-neighbour pair at the solution to the normal equations. False, with
+  /// estimate.failure set, when there were too few points. Defined and instantiated in the .cpp.
+  template <typename Registration, typename UsablePoints, typename AddPair>
+  bool alignWith(Registration& registration, UsablePoints usable_points, const char* which, AddPair add_pair,
+                 const PreprocessedCloud& source, const PreprocessedCloud& target, const Eigen::Isometry3d& guess,
+                 RegistrationEstimate& estimate);
+
   IcpConfig config_;
   std::unique_ptr<PclObjects> pcl_;
 };
