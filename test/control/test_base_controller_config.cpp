@@ -1,6 +1,7 @@
-// The base controller's parameters: config/base_controller.yaml holds the struct's defaults
-// (readBaseControllerConfig through YamlParamReader, as the nodelet reads its ROS parameters),
-// the limits are the chair profile's, and bad values fail naming the parameter.
+// The base controller's parameters (readBaseControllerConfig through YamlParamReader, as the
+// nodelet reads its ROS parameters): the limits are the chair profile's, and bad values fail
+// naming the parameter. That config/base_controller.yaml holds the struct's defaults is
+// test_shipped_config_defaults' check, as for the other components.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -21,46 +22,6 @@ BaseControllerNodeConfig readYaml(const std::string& yaml) {
   const std::string path = testing::TempDir() + "/base_controller_params.yaml";
   std::ofstream(path) << yaml;
   return readFiles({path});
-}
-
-TEST(BaseControllerConfig, ShippedYamlHoldsTheDefaults) {
-  const BaseControllerNodeConfig shipped = readFiles({kPackage + "/config/base_controller.yaml"});
-  const BaseControllerNodeConfig defaults = readFiles({});
-  const RotateTranslateConfig &a = shipped.control, &b = defaults.control;
-  EXPECT_EQ(a.max_linear_velocity, b.max_linear_velocity);
-  EXPECT_EQ(a.max_angular_velocity, b.max_angular_velocity);
-  EXPECT_EQ(a.max_linear_acceleration, b.max_linear_acceleration);
-  EXPECT_EQ(a.max_angular_acceleration, b.max_angular_acceleration);
-  EXPECT_EQ(a.min_linear_velocity, b.min_linear_velocity);
-  EXPECT_EQ(a.min_angular_velocity, b.min_angular_velocity);
-  EXPECT_EQ(a.rotation_gain, b.rotation_gain);
-  EXPECT_EQ(a.translation_gain, b.translation_gain);
-  EXPECT_EQ(a.heading_correction_gain, b.heading_correction_gain);
-  EXPECT_EQ(a.rotate_tolerance, b.rotate_tolerance);
-  EXPECT_EQ(a.realign_threshold, b.realign_threshold);
-  EXPECT_EQ(a.position_tolerance, b.position_tolerance);
-  EXPECT_EQ(a.final_heading_tolerance, b.final_heading_tolerance);
-  EXPECT_EQ(shipped.chair_file, defaults.chair_file);
-  EXPECT_EQ(shipped.pose_frame, defaults.pose_frame);
-  EXPECT_EQ(shipped.base_frame, defaults.base_frame);
-  EXPECT_EQ(shipped.control_rate, defaults.control_rate);
-  EXPECT_EQ(shipped.transform_timeout, defaults.transform_timeout);
-  EXPECT_EQ(shipped.obstacle_points, defaults.obstacle_points);
-  EXPECT_EQ(shipped.obstacle_stride, defaults.obstacle_stride);
-  const ObstacleStopConfig &o = shipped.obstacle, &p = defaults.obstacle;
-  EXPECT_EQ(o.stop_distance, p.stop_distance);
-  EXPECT_EQ(o.front_offset, p.front_offset);
-  EXPECT_EQ(o.half_width, p.half_width);
-  EXPECT_EQ(o.height_min, p.height_min);
-  EXPECT_EQ(o.height_max, p.height_max);
-  EXPECT_EQ(o.min_points, p.min_points);
-  const SafetySupervisorConfig &s = shipped.safety, &t = defaults.safety;
-  EXPECT_EQ(s.pose_timeout, t.pose_timeout);
-  EXPECT_EQ(s.obstacle_timeout, t.obstacle_timeout);
-  EXPECT_EQ(s.clock_timeout, t.clock_timeout);
-  EXPECT_EQ(s.stop_distance, t.stop_distance);
-  EXPECT_EQ(s.watch_obstacles, t.watch_obstacles);
-  EXPECT_TRUE(shipped.ignored_limits.empty());
 }
 
 TEST(BaseControllerConfig, LimitsAreTheChairProfiles) {

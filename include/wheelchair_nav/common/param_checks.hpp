@@ -4,6 +4,7 @@
 // value the same way online and offline. `Reader` provides get<T>(name, fallback) and
 // fail(name, why) (throws).
 #include <cmath>
+#include <initializer_list>
 #include <set>
 #include <string>
 #include <utility>
@@ -83,6 +84,25 @@ class ParamChecks {
   void requireUniqueFrames(const std::vector<std::pair<std::string, std::string>>& named_frames) const {
     const auto [name, why] = frameConflict(named_frames);
     if (!name.empty()) self().fail(name, why);
+  }
+  /// Reads each (name, frame) with nonEmpty(), its value the fallback, in order, then
+  /// requireUniqueFrames() on them.
+  void uniqueFrames(std::initializer_list<std::pair<const char*, std::string&>> frames) const {
+    std::vector<std::pair<std::string, std::string>> named_frames;
+    for (const auto& [name, frame] : frames) {
+      frame = nonEmpty(name, frame);
+      named_frames.emplace_back(name, frame);
+    }
+    requireUniqueFrames(named_frames);
+  }
+  /// Reads two names that must be non-empty and different (a chair's left and right wheel
+  /// joints), each value the fallback; a clash fails naming `second`.
+  void differentNames(const std::string& first, std::string& first_value, const std::string& second,
+                      std::string& second_value) const {
+    first_value = nonEmpty(first, first_value);
+    second_value = nonEmpty(second, second_value);
+    if (first_value == second_value)
+      self().fail(second, "must differ from " + first + " (both '" + first_value + "')");
   }
 
   /// A core validate() result, "key: why", as the failure naming that parameter.

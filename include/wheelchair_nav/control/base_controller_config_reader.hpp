@@ -41,9 +41,7 @@ BaseControllerNodeConfig readBaseControllerConfig(const Params& p, const std::st
   k.position_tolerance = p.get("position_tolerance", k.position_tolerance);
   k.final_heading_tolerance = p.get("final_heading_tolerance", k.final_heading_tolerance);
   p.require(k.validate());
-  c.pose_frame = p.nonEmpty("pose_frame", c.pose_frame);
-  c.base_frame = p.nonEmpty("base_frame", c.base_frame);
-  p.requireUniqueFrames({{"pose_frame", c.pose_frame}, {"base_frame", c.base_frame}});
+  p.uniqueFrames({{"pose_frame", c.pose_frame}, {"base_frame", c.base_frame}});
   c.control_rate = p.positive("control_rate", c.control_rate);
   SafetySupervisorConfig& s = c.safety;
   s.pose_timeout = p.positive("pose_timeout", s.pose_timeout);

@@ -12,10 +12,7 @@ struct RecordedTfFilterConfig {
 template <typename Params>
 RecordedTfFilterConfig readRecordedTfFilterConfig(const Params& p) {
   RecordedTfFilterConfig c;
-  c.map_frame = p.nonEmpty("map_frame", c.map_frame);
-  c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
-  c.base_frame = p.nonEmpty("base_frame", c.base_frame);
-  p.requireUniqueFrames({{"map_frame", c.map_frame}, {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
+  p.uniqueFrames({{"map_frame", c.map_frame}, {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
   return c;
 }
 

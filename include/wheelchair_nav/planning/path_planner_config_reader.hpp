@@ -42,9 +42,7 @@ PathPlannerNodeConfig readPathPlannerNodeConfig(const Params& p) {
   c.smoother.bspline = p.get("bspline", c.smoother.bspline);
   c.smoother.waypoint_spacing = p.nonNegative("waypoint_spacing", c.smoother.waypoint_spacing);
   p.require(c.smoother.validate());
-  c.map_frame = p.nonEmpty("map_frame", c.map_frame);
-  c.base_frame = p.nonEmpty("base_frame", c.base_frame);
-  p.requireUniqueFrames({{"map_frame", c.map_frame}, {"base_frame", c.base_frame}});
+  p.uniqueFrames({{"map_frame", c.map_frame}, {"base_frame", c.base_frame}});
   c.tf_timeout = p.nonNegative("tf_timeout", c.tf_timeout);
   NavigationGoalConfig& g = c.goal;
   g.goal_tolerance = p.get("goal_tolerance", g.goal_tolerance);

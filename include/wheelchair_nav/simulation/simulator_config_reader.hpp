@@ -39,10 +39,7 @@ SimulatorConfig readSimulatorConfig(const Params& p, const std::string& package_
     p.fail("encoder_output", "must be wheel_encoders, joint_states or both, got '" + output + "'");
   c.publish_wheel_encoders = output != "joint_states";
   c.publish_joint_states = output != "wheel_encoders";
-  c.left_wheel_joint = p.nonEmpty("left_wheel_joint", c.left_wheel_joint);
-  c.right_wheel_joint = p.nonEmpty("right_wheel_joint", c.right_wheel_joint);
-  if (c.left_wheel_joint == c.right_wheel_joint)
-    p.fail("right_wheel_joint", "must differ from left_wheel_joint (both '" + c.left_wheel_joint + "')");
+  p.differentNames("left_wheel_joint", c.left_wheel_joint, "right_wheel_joint", c.right_wheel_joint);
   c.glitch_time = p.get("glitch_time", c.glitch_time);
   c.glitch_ticks = static_cast<int64_t>(p.get("glitch_ticks", 100000.0));
   c.mocap_position_noise = p.nonNegative("mocap_position_noise", c.mocap_position_noise);

@@ -22,12 +22,6 @@ namespace wheelchair_nav {
 
 class CovarianceCalibratorNodelet : public nodelet::Nodelet {
  private:
-  struct Step {
-    double t0, t1;
-    Vector6d encoder, icp;
-    bool icp_valid;
-  };
-
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     const CovarianceCalibratorConfig config =
@@ -53,25 +47,20 @@ class CovarianceCalibratorNodelet : public nodelet::Nodelet {
 
   void onFusion(const IncrementFusion::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex_);
-    steps_.push_back({m->previous_stamp.toSec(), m->header.stamp.toSec(),
-                      incrementFromIsometry(toIsometry(m->encoder_increment)),
-                      incrementFromIsometry(toIsometry(m->icp_increment)), static_cast<bool>(m->icp_converged)});
+    steps_.push_back({incrementFromIsometry(toIsometry(m->encoder_increment)),
+                      incrementFromIsometry(toIsometry(m->icp_increment)),
+                      Vector6d::Zero(),  // the truth: ~finish computes it, once it has the trajectory
+                      static_cast<bool>(m->icp_converged), m->previous_stamp.toSec(), m->header.stamp.toSec()});
   }
 
   bool onFinish(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     try {
       std::vector<CalibrationSample> samples;
-      for (const Step& s : steps_) {
+      for (CalibrationSample s : steps_) {
         if (truth_.empty() || s.t0 < truth_.front().t || s.t1 > truth_.back().t) continue;
-        CalibrationSample c;
-        c.encoder = s.encoder;
-        c.icp = s.icp;
-        c.icp_valid = s.icp_valid;
-        c.t0 = s.t0;
-        c.t1 = s.t1;
-        c.truth = truthIncrement(truth_, s.t0, s.t1);
-        samples.push_back(c);
+        s.truth = truthIncrement(truth_, s.t0, s.t1);
+        samples.push_back(s);
       }
       const CovarianceCalibration cal = calibrateMotionCovariances(samples, options_);
       std::ostringstream counts;
@@ -96,7 +85,7 @@ class CovarianceCalibratorNodelet : public nodelet::Nodelet {
   CovarianceCalibrationOptions options_;
   std::mutex mutex_;
   std::vector<StampedPose2D> truth_;
-  std::vector<Step> steps_;
+  std::vector<CalibrationSample> steps_;  // the EKF steps, their truth still zero
   ros::Subscriber truth_sub_, fusion_sub_;
   ros::ServiceServer finish_srv_;
 };

@@ -66,9 +66,7 @@ EncoderOdometryNodeConfig readEncoderOdometryNodeConfig(const Params& p, const s
     p.fail("chair_file", e.what());
   }
   c.odometry = readEncoderOdometryConfig(p, encoderOdometryConfigFromChair(c.chair));
-  c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
-  c.base_frame = p.nonEmpty("base_frame", c.base_frame);
-  p.requireUniqueFrames({{"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
+  p.uniqueFrames({{"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
   c.publish_tf = p.get("publish_tf", c.publish_tf);
   c.stall_timeout = p.positive("stall_timeout", c.stall_timeout);
   c.ticks_per_revolution = c.chair.ticks_per_revolution;
@@ -77,10 +75,7 @@ EncoderOdometryNodeConfig readEncoderOdometryNodeConfig(const Params& p, const s
   if (c.input != "wheel_encoders" && c.input != "joint_states")
     p.fail("input", "must be wheel_encoders or joint_states, got '" + c.input + "'");
   c.joint_states = c.input == "joint_states";
-  c.left_wheel_joint = p.nonEmpty("left_wheel_joint", c.left_wheel_joint);
-  c.right_wheel_joint = p.nonEmpty("right_wheel_joint", c.right_wheel_joint);
-  if (c.left_wheel_joint == c.right_wheel_joint)
-    p.fail("right_wheel_joint", "must differ from left_wheel_joint (both '" + c.left_wheel_joint + "')");
+  p.differentNames("left_wheel_joint", c.left_wheel_joint, "right_wheel_joint", c.right_wheel_joint);
   if (c.joint_states && c.ticks_per_revolution == 0)
     p.fail("input", "joint_states needs the chair profile's ticks_per_revolution > 0 (the resolution to quantise to; "
                     "chair_file '" + c.chair_file + "')");

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "wheelchair_nav/localization/fusion/covariance_calibration.hpp"
+#include "wheelchair_nav/localization/fusion/motion_type_rule_config_reader.hpp"
 
 namespace wheelchair_nav {
 
@@ -27,8 +28,7 @@ CovarianceCalibratorConfig readCovarianceCalibratorConfig(const Params& p) {
   o.min_samples = p.get("min_samples", o.min_samples);
   o.include_bias = p.get("include_bias", o.include_bias);
   o.window = p.get("window", o.window);
-  o.motion_rule.rotation_threshold_rad_per_m = p.get("rotation_threshold_rad_per_m", o.motion_rule.rotation_threshold_rad_per_m);
-  o.motion_rule.min_rotation_rad = p.get("min_rotation_rad", o.motion_rule.min_rotation_rad);
+  o.motion_rule = readMotionTypeRule(p, o.motion_rule);
   p.require(o.validate());
   return c;
 }

@@ -6,6 +6,7 @@
 
 #include "wheelchair_nav/common/chair_profile.hpp"
 #include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
+#include "wheelchair_nav/localization/fusion/motion_type_rule_config_reader.hpp"
 #include "wheelchair_nav/localization/fusion/odometry_corrector.hpp"
 
 namespace wheelchair_nav {
@@ -45,8 +46,7 @@ IncrementEkfConfig readIncrementEkfConfig(const Params& p, std::string* calibrat
   e.adaptive_noise = p.get("adaptive_noise", e.adaptive_noise);
   e.adaptive_window = p.get("adaptive_window", e.adaptive_window);
   e.adaptive_min_samples = p.get("adaptive_min_samples", e.adaptive_min_samples);
-  e.motion_rule.rotation_threshold_rad_per_m = p.get("rotation_threshold_rad_per_m", e.motion_rule.rotation_threshold_rad_per_m);
-  e.motion_rule.min_rotation_rad = p.get("min_rotation_rad", e.motion_rule.min_rotation_rad);
+  e.motion_rule = readMotionTypeRule(p, e.motion_rule);
   p.require(e.validate());
   return e;
 }
@@ -82,11 +82,7 @@ template <typename Params>
 EkfCorrectionNodeConfig readEkfCorrectionNodeConfig(const Params& p) {
   EkfCorrectionNodeConfig c;
   c.ekf = readIncrementEkfConfig(p, &c.calibration_file, "", c.ekf);
-  c.map_frame = p.nonEmpty("map_frame", c.map_frame);
-  c.odom_frame = p.nonEmpty("odom_frame", c.odom_frame);
-  c.base_frame = p.nonEmpty("base_frame", c.base_frame);
-  p.requireUniqueFrames(
-      {{"map_frame", c.map_frame}, {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
+  p.uniqueFrames({{"map_frame", c.map_frame}, {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
   c.transform_tolerance = p.nonNegative("transform_tolerance", c.transform_tolerance);
   c.republish_period = p.positive("republish_period", c.republish_period);
   c.fallback_after = p.positive("fallback_after", c.fallback_after);
