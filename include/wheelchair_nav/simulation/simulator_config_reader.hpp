@@ -48,12 +48,8 @@ SimulatorConfig readSimulatorConfig(const Params& p, const std::string& package_
   c.lockstep_topics = p.template get<std::vector<std::string>>("lockstep_topics", {});
   c.lockstep_timeout = p.positive("lockstep_timeout", c.lockstep_timeout);
   if (c.lockstep && c.lockstep_topics.empty()) p.fail("lockstep_topics", "must name at least one topic when lockstep is on");
-  c.base_frame = p.nonEmpty("base_frame", c.base_frame);
-  c.mocap_frame = p.nonEmpty("mocap_frame", c.mocap_frame);
-  c.mocap_body_frame = p.nonEmpty("mocap_body_frame", c.mocap_body_frame);
-  c.map_frame = p.get("map_frame", c.map_frame);
-  p.requireUniqueFrames({{"base_frame", c.base_frame}, {"mocap_frame", c.mocap_frame},
-                          {"mocap_body_frame", c.mocap_body_frame}});
+  p.uniqueFrames({{"base_frame", c.base_frame}, {"mocap_frame", c.mocap_frame}, {"mocap_body_frame", c.mocap_body_frame}});
+  c.map_frame = p.get("map_frame", c.map_frame);  // empty: not published
   if (c.map_frame == c.base_frame || c.map_frame == c.mocap_frame || c.map_frame == c.mocap_body_frame)
     p.fail("map_frame", "'" + c.map_frame + "' is the same frame as another *_frame parameter");
   c.platform_file = p.nonEmpty("platform_file", package_dir + "/config/platform_paper.yaml");
