@@ -22,7 +22,7 @@
 
 #include "rostest_utils.hpp"
 #include "wheelchair_nav/IcpIncrement.h"
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/simulation/simulated_fakenect_recording.hpp"
 #include "wheelchair_nav/simulation/world.hpp"
 #include "wheelchair_nav/ros/common/transform_conversions.hpp"

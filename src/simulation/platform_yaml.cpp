@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "wheelchair_nav/simulation/platform_model.hpp"
-#include "wheelchair_nav/simulation/simulated_kinect.hpp"
+#include "wheelchair_nav/sensors/camera_mount.hpp"
 
 namespace wheelchair_nav {
 namespace {

@@ -2,30 +2,10 @@
 
 namespace wheelchair_nav {
 
-Eigen::Isometry3d linkToOptical() {
-  Eigen::Matrix3d R;  // columns: the optical axes expressed in the body frame
-  R << 0, 0, 1,
-      -1, 0, 0,
-       0, -1, 0;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = R;
-  return T;
-}
-
 Eigen::Isometry3d planarToIsometry(const Pose2D& pose) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(pose.x, pose.y, 0.0);
   T.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return T;
-}
-
-Eigen::Isometry3d poseFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = xyz;
-  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
   return T;
 }
 

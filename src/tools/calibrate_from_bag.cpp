@@ -33,7 +33,7 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/common/command_line.hpp"
 #include "wheelchair_nav/common/json_writer.hpp"
 #include "wheelchair_nav/common/percentile.hpp"

@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/common/command_line.hpp"
 #include "wheelchair_nav/simulation/simulated_fakenect_recording.hpp"
 #include "wheelchair_nav/evaluation/tum_io.hpp"

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/common/param_checks.hpp"
 #include "wheelchair_nav/common/yaml_param_reader.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/sensors/fakenect_dump_writer.hpp"
 #include "wheelchair_nav/simulation/simulated_fakenect_recording.hpp"
 #include "wheelchair_nav/simulation/world.hpp"

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "wheelchair_nav/common/yaml_param_reader.hpp"
-#include "wheelchair_nav/sensors/kinect_driver_config.hpp"
+#include "wheelchair_nav/sensors/kinect/kinect_driver_config.hpp"
 
 namespace wheelchair_nav {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 #include <utility>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/common/param_checks.hpp"
 #include "wheelchair_nav/control/base_controller_config.hpp"
 

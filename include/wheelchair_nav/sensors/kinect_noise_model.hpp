@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "wheelchair_nav/simulation/depth_renderer.hpp"
+#include "wheelchair_nav/sensors/depth_frame.hpp"
 
 namespace wheelchair_nav {
 

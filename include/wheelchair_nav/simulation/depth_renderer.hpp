@@ -5,17 +5,10 @@
 #include <vector>
 
 #include "wheelchair_nav/sensors/camera_intrinsics.hpp"
+#include "wheelchair_nav/sensors/depth_frame.hpp"
 #include "wheelchair_nav/simulation/triangle_mesh.hpp"
 
 namespace wheelchair_nav {
-
-/// One depth image, row-major, width * height pixels.
-struct DepthFrame {
-  int width = 0;
-  int height = 0;
-  std::vector<float> depth;          ///< metres along the optical z axis, 0 = no return
-  std::vector<float> cos_incidence;  ///< |n . ray_dir| of the surface hit, 0 where no hit
-};
 
 /// Renders depth as a camera at a given pose sees the mesh.
 ///

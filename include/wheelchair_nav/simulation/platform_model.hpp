@@ -3,12 +3,10 @@
 // geometry and disturbances (what the floor does), and the drive's limits. The `paper`
 // profile reproduces the uncalibrated platform of Mashali et al. (about 10 % of distance and
 // 7.5 % of rotation encoder drift per 2 x 2 m square loop).
-#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/sensors/camera_intrinsics.hpp"
-#include "wheelchair_nav/sensors/kinect_noise_model.hpp"
+#include "wheelchair_nav/sensors/camera_mount.hpp"
 
 namespace wheelchair_nav {
 
@@ -21,15 +19,6 @@ struct DriveLimits {
   double deadband_linear = 0.02;         // m/s, commands below this do not move the chair
   double deadband_angular = 0.03;        // rad/s
   double command_timeout = 0.5;          // s, the chair's own watchdog stops it without commands
-};
-
-/// A Kinect on the chair: its name (topic and frame prefix, e.g. "odom_camera"), its body
-/// frame `<name>_link` in base_link (x forward, z up), intrinsics and noise.
-struct CameraMount {
-  std::string name;
-  Eigen::Isometry3d T_base_link = Eigen::Isometry3d::Identity();
-  CameraIntrinsics intrinsics;
-  KinectNoiseParams noise;
 };
 
 struct PlatformModel {

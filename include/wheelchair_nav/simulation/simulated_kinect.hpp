@@ -7,21 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/simulation/depth_renderer.hpp"
-#include "wheelchair_nav/sensors/kinect_noise_model.hpp"
 #include "wheelchair_nav/common/pose2d.hpp"
+#include "wheelchair_nav/sensors/camera_mount.hpp"
+#include "wheelchair_nav/sensors/kinect_noise_model.hpp"
+#include "wheelchair_nav/simulation/depth_renderer.hpp"
 
 namespace wheelchair_nav {
 
-/// Rotation from a camera's body frame (x forward, y left, z up) to its optical frame
-/// (z forward, x right, y down), as in every ROS camera driver.
-Eigen::Isometry3d linkToOptical();
-
 /// Pose of the base frame in the world for a planar pose (z = 0 on the floor).
 Eigen::Isometry3d planarToIsometry(const Pose2D& pose);
-
-/// Camera body pose from translation and roll-pitch-yaw (fixed axes, as URDF).
-Eigen::Isometry3d poseFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy);
 
 class SimulatedKinect {
  public:

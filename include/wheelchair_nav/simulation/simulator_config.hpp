@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/simulation/fault_schedule.hpp"
 #include "wheelchair_nav/simulation/platform_model.hpp"
 #include "wheelchair_nav/simulation/simulation_scheduler.hpp"

@@ -3,7 +3,7 @@
 #include <ctime>
 #include <exception>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 
 namespace wheelchair_nav {
 

@@ -17,7 +17,7 @@
 #include <mutex>
 
 #include "wheelchair_nav/WheelEncoders.h"
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/package_directory.hpp"

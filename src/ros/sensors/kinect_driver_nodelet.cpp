@@ -25,8 +25,8 @@
 #include <string>
 #include <thread>
 
-#include "wheelchair_nav/sensors/kinect_driver_config.hpp"
-#include "wheelchair_nav/simulation/simulated_kinect.hpp"
+#include "wheelchair_nav/sensors/kinect/kinect_driver_config.hpp"
+#include "wheelchair_nav/sensors/camera_mount.hpp"
 #include "wheelchair_nav/sensors/kinect/freenect_depth_stream.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"

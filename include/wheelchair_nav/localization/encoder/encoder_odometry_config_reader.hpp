@@ -3,7 +3,7 @@
 #include <exception>
 #include <string>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry.hpp"
 
 namespace wheelchair_nav {

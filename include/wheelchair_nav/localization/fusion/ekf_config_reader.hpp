@@ -4,7 +4,7 @@
 #include <exception>
 #include <string>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
 #include "wheelchair_nav/localization/fusion/odometry_corrector.hpp"
 

@@ -12,9 +12,10 @@
 
 #include <unistd.h>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"
+#include "wheelchair_nav/simulation/platform_model.hpp"
 
 namespace wheelchair_nav {
 namespace {

@@ -3,7 +3,7 @@
 // launch/kinect.launch), read by readKinectDriverConfig for any `Params` as readIcpConfig().
 #include <string>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/common/param_checks.hpp"
 #include "wheelchair_nav/sensors/camera_calibration_yaml.hpp"
 #include "wheelchair_nav/sensors/kinect_depth.hpp"

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 
 namespace wheelchair_nav {
 

@@ -1,4 +1,4 @@
-#include "wheelchair_nav/common/chair_profile.hpp"
+#include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "wheelchair_nav/simulation/simulated_kinect.hpp"
+#include "wheelchair_nav/sensors/camera_mount.hpp"
 
 namespace wheelchair_nav {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "wheelchair_nav/localization/encoder/encoder_calibration.hpp"
-#include "wheelchair_nav/simulation/platform_model.hpp"
+#include "wheelchair_nav/sensors/camera_mount.hpp"
 
 namespace wheelchair_nav {
 
