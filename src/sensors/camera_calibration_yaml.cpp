@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "wheelchair_nav/common/yaml_map_reader.hpp"
+
 namespace wheelchair_nav {
 
 namespace {
@@ -41,12 +43,7 @@ std::vector<double> matrix(const YAML::Node& root, const std::string& key, int r
 }  // namespace
 
 CameraCalibration parseCameraCalibrationYaml(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(source + ": not YAML: " + e.what());
-  }
+  const YAML::Node root = parseYaml(yaml_text, source + ": not YAML: ");
   if (!root.IsMap()) throw std::runtime_error(source + ": not a camera calibration (a map)");
   CameraCalibration c;
   for (const char* key : {"image_width", "image_height"}) {

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "wheelchair_nav/common/param_checks.hpp"
+#include "wheelchair_nav/common/yaml_map_reader.hpp"
 
 namespace wheelchair_nav {
 
@@ -20,12 +21,7 @@ class YamlParamReader : public ParamChecks<YamlParamReader> {
   explicit YamlParamReader(const std::vector<std::string>& paths) {
     for (const std::string& path : paths) {
       if (path.empty()) continue;
-      YAML::Node root;
-      try {
-        root = YAML::LoadFile(path);
-      } catch (const YAML::Exception& e) {
-        throw std::runtime_error(path + ": " + e.what());
-      }
+      const YAML::Node root = parseYamlFile(path, path + ": ");
       if (!root.IsMap()) throw std::runtime_error(path + ": expected a map of parameters");
       files_.push_back({path, root});
     }

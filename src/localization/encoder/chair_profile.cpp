@@ -1,13 +1,12 @@
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "wheelchair_nav/common/yaml_map_reader.hpp"
 #include "wheelchair_nav/sensors/camera_mount.hpp"
 
 namespace wheelchair_nav {
@@ -16,25 +15,20 @@ namespace {
 
 bool inRange(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
-class ChairProfileReader {
+class ChairProfileReader : YamlMapReader {
  public:
-  ChairProfileReader(const YAML::Node& root, std::string source) : root_(root), source_(std::move(source)) {}
+  ChairProfileReader(const YAML::Node& root, const std::string& source) : YamlMapReader(root, "chair profile", source) {}
 
   ChairProfile read() {
-    if (!root_.IsMap()) fail("", "the file must be a YAML map");
     ChairProfile c;
-    c.name = str(root_, "name");
-    c.wheel_radius_m = num(root_, "wheel_radius");
-    c.wheelbase_m = num(root_, "wheelbase");
-    c.ticks_per_revolution = whole(root_, "ticks_per_revolution");
-    c.counter_bits = whole(root_, "counter_bits");
+    c.name = str("name");
+    readRequiredNumbers(root(), "", {{"wheel_radius", &c.wheel_radius_m}, {"wheelbase", &c.wheelbase_m}});
+    c.ticks_per_revolution = whole("ticks_per_revolution");
+    c.counter_bits = whole("counter_bits");
     readCameras(c);
     readController(c);
     readCalibration(c);
-    for (const auto& entry : root_) {
-      const std::string key = entry.first.as<std::string>();
-      if (!known_.count(key)) fail(key, "unknown key");
-    }
+    rejectUnknownTopLevelKeys();
     const std::string problem = c.validate();
     if (!problem.empty()) {
       const size_t colon = problem.find(':');
@@ -44,123 +38,84 @@ class ChairProfileReader {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& key, const std::string& why) const {
-    throw std::runtime_error("chair profile '" + source_ + "': key '" + key + "': " + why);
-  }
-
   YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& prefix) {
-    if (prefix.empty()) known_.insert(key);
-    const YAML::Node node = map[key];
-    if (!node.IsDefined() || node.IsNull()) fail(prefix + key, "missing");
+    const YAML::Node node = entry(map, key, prefix);
+    if (!present(node)) fail(prefix + key, "missing");
     return node;
   }
-  double num(const YAML::Node& map, const std::string& key, const std::string& prefix = "") {
-    return toNumber(required(map, key, prefix), prefix + key);
-  }
-  double toNumber(const YAML::Node& node, const std::string& full_key) const {
-    double v = 0.0;
-    if (!node.IsScalar()) fail(full_key, "expected a number");
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(full_key, "expected a number");
-    }
-    if (!std::isfinite(v)) fail(full_key, "must be finite");
-    return v;
-  }
-  int whole(const YAML::Node& map, const std::string& key) {
-    const double v = num(map, key);
+  int whole(const std::string& key) {
+    const double v = number(required(root(), key, ""), key);
     if (v != std::floor(v) || std::abs(v) > 1e9) fail(key, "must be a whole number");
     return static_cast<int>(v);
   }
-  std::string str(const YAML::Node& map, const std::string& key) {
-    const YAML::Node node = required(map, key, "");
+  std::string str(const std::string& key) {
+    const YAML::Node node = required(root(), key, "");
     if (!node.IsScalar()) fail(key, "expected a string");
     return node.as<std::string>();
   }
-  Eigen::Vector3d vec3(const YAML::Node& map, const std::string& key, const std::string& prefix) {
-    const YAML::Node node = required(map, key, prefix);
-    if (!node.IsSequence() || node.size() != 3) fail(prefix + key, "expected a list of 3 numbers");
-    Eigen::Vector3d v;
-    for (int i = 0; i < 3; ++i) v[i] = toNumber(node[i], prefix + key);
-    return v;
-  }
-  void noOtherKeys(const YAML::Node& map, const std::string& prefix, const std::set<std::string>& allowed) const {
-    for (const auto& entry : map) {
-      const std::string key = entry.first.as<std::string>();
-      if (!allowed.count(key)) fail(prefix + key, "unknown key");
-    }
-  }
 
   void readCameras(ChairProfile& c) {
-    const YAML::Node list = required(root_, "cameras", "");
+    const YAML::Node list = required(root(), "cameras", "");
     if (!list.IsSequence()) fail("cameras", "expected a list of camera names");
     for (const auto& item : list) {
       if (!item.IsScalar() || item.as<std::string>().empty()) fail("cameras", "expected a list of camera names");
       CameraMount cam;
       cam.name = item.as<std::string>();
       if (c.camera(cam.name)) fail("cameras", "'" + cam.name + "' is listed twice");
-      known_.insert(cam.name);
-      const YAML::Node node = root_[cam.name];
-      if (!node.IsDefined() || node.IsNull()) fail(cam.name, "missing (listed in 'cameras')");
+      const YAML::Node node = entry(root(), cam.name, "");
+      if (!present(node)) fail(cam.name, "missing (listed in 'cameras')");
       if (!node.IsMap()) fail(cam.name, "expected a map with xyz and rpy");
       const std::string prefix = cam.name + ".";
-      cam.T_base_link = poseFromXyzRpy(vec3(node, "xyz", prefix), vec3(node, "rpy", prefix));
-      noOtherKeys(node, prefix, {"xyz", "rpy"});
+      cam.T_base_link = poseFromXyzRpy(vector3(required(node, "xyz", prefix), prefix + "xyz", "expected a number"),
+                                       vector3(required(node, "rpy", prefix), prefix + "rpy", "expected a number"));
+      rejectUnknownKeys(node, prefix, {"xyz", "rpy"});
       c.cameras.push_back(cam);
     }
   }
 
   void readController(ChairProfile& c) {
-    const YAML::Node node = required(root_, "controller", "");
+    const YAML::Node node = required(root(), "controller", "");
     if (!node.IsMap()) fail("controller", "expected a map of the controller's limits");
-    const std::string prefix = "controller.";
     ChairControllerLimits& l = c.controller;
-    l.max_linear_velocity = num(node, "max_linear_velocity", prefix);
-    l.max_angular_velocity = num(node, "max_angular_velocity", prefix);
-    l.max_linear_acceleration = num(node, "max_linear_acceleration", prefix);
-    l.max_angular_acceleration = num(node, "max_angular_acceleration", prefix);
-    noOtherKeys(node, prefix,
-                {"max_linear_velocity", "max_angular_velocity", "max_linear_acceleration", "max_angular_acceleration"});
+    const std::vector<YamlNumber> limits = {{"max_linear_velocity", &l.max_linear_velocity},
+                                            {"max_angular_velocity", &l.max_angular_velocity},
+                                            {"max_linear_acceleration", &l.max_linear_acceleration},
+                                            {"max_angular_acceleration", &l.max_angular_acceleration}};
+    readRequiredNumbers(node, "controller.", limits);
+    rejectUnknownKeys(node, "controller.", keysOf(limits));
   }
 
   void readCalibration(ChairProfile& c) {
-    known_.insert("calibration");
-    const YAML::Node node = root_["calibration"];
-    if (!node.IsDefined() || node.IsNull()) return;  // nominal
+    const YAML::Node node = entry(root(), "calibration", "");
+    if (!present(node)) return;  // nominal
     if (!node.IsMap()) fail("calibration", "expected a map");
     const std::string prefix = "calibration.";
     EncoderCalibration& k = c.calibration;
-    k.wheelbase_scale = num(node, "wheelbase_scale", prefix);
-    k.left_radius_scale = num(node, "left_radius_scale", prefix);
-    k.right_radius_scale = num(node, "right_radius_scale", prefix);
-    const auto optional = [&](const char* key, double& out) {
-      const YAML::Node v = node[key];
-      if (v.IsDefined() && !v.IsNull()) out = toNumber(v, prefix + key);
-    };
-    optional("wheelbase_scale_sigma", k.wheelbase_scale_sigma);
-    optional("radius_ratio_sigma", k.radius_ratio_sigma);
-    optional("distance_scale_sigma", k.distance_scale_sigma);
-    optional("turn_onset_yaw", k.turn_onset_yaw_rad);
-    optional("turn_onset_yaw_sigma", k.turn_onset_yaw_sigma);
+    const std::vector<YamlNumber> factors = {{"wheelbase_scale", &k.wheelbase_scale},
+                                             {"left_radius_scale", &k.left_radius_scale},
+                                             {"right_radius_scale", &k.right_radius_scale}};
+    const std::vector<YamlNumber> uncertainties = {{"wheelbase_scale_sigma", &k.wheelbase_scale_sigma},
+                                                   {"radius_ratio_sigma", &k.radius_ratio_sigma},
+                                                   {"distance_scale_sigma", &k.distance_scale_sigma},
+                                                   {"turn_onset_yaw", &k.turn_onset_yaw_rad},
+                                                   {"turn_onset_yaw_sigma", &k.turn_onset_yaw_sigma}};
+    readRequiredNumbers(node, prefix, factors);
+    readOptionalNumbers(node, prefix, uncertainties);
     const YAML::Node meta = node["metadata"];
-    if (meta.IsDefined() && !meta.IsNull()) {
+    if (present(meta)) {
       if (!meta.IsMap()) fail(prefix + "metadata", "expected a map of strings");
-      for (const auto& entry : meta) {
-        const std::string key = entry.first.as<std::string>();
-        if (!entry.second.IsScalar()) fail(prefix + "metadata." + key, "expected a string");
-        c.calibration_metadata[key] = entry.second.as<std::string>();
+      for (const auto& item : meta) {
+        const std::string key = item.first.as<std::string>();
+        if (!item.second.IsScalar()) fail(prefix + "metadata." + key, "expected a string");
+        c.calibration_metadata[key] = item.second.as<std::string>();
       }
     }
-    noOtherKeys(node, prefix,
-                {"wheelbase_scale", "left_radius_scale", "right_radius_scale", "wheelbase_scale_sigma",
-                 "radius_ratio_sigma", "distance_scale_sigma", "turn_onset_yaw", "turn_onset_yaw_sigma", "metadata"});
+    std::set<std::string> allowed = keysOf(factors);
+    allowed.merge(keysOf(uncertainties));
+    allowed.insert("metadata");
+    rejectUnknownKeys(node, prefix, allowed);
     c.has_calibration = true;
   }
-
-  YAML::Node root_;
-  std::string source_;
-  std::set<std::string> known_;
 };
 
 }  // namespace
@@ -230,13 +185,7 @@ std::string ChairProfile::validate() const {
 }
 
 ChairProfile parseChairProfile(const std::string& yaml_text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("chair profile '" + source + "': not valid YAML: " + e.what());
-  }
-  return ChairProfileReader(root, source).read();
+  return ChairProfileReader(parseYaml(yaml_text, "chair profile '" + source + "': not valid YAML: "), source).read();
 }
 
 ChairProfile loadChairProfile(const std::string& path) { return parseChairProfile(readChairProfileText(path), path); }
