@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "wheelchair_nav/common/yaml_map_reader.hpp"
 
@@ -59,18 +61,22 @@ TEST(YamlMapReader, ReadsRequiredOptionalNestedAndVectors) {
 }
 
 TEST(YamlMapReader, ErrorsNameTheFileAndTheKey) {
-  EXPECT_EQ(errorOf("offset: 1\n"), "gain file 'g.yaml': key 'gain': missing");
-  EXPECT_EQ(errorOf("gain: ~\n"), "gain file 'g.yaml': key 'gain': missing");
-  EXPECT_EQ(errorOf("gain: abc\n"), "gain file 'g.yaml': key 'gain': expected a number");
-  EXPECT_EQ(errorOf("gain: [1]\n"), "gain file 'g.yaml': key 'gain': expected a number");
-  EXPECT_EQ(errorOf("gain: .inf\n"), "gain file 'g.yaml': key 'gain': must be finite");
-  EXPECT_EQ(errorOf("gain: 1\noffset: x\n"), "gain file 'g.yaml': key 'offset': expected a number");
-  EXPECT_EQ(errorOf("gain: 1\naxis: [1, 2]\n"), "gain file 'g.yaml': key 'axis': expected a list of 3 numbers");
-  EXPECT_EQ(errorOf("gain: 1\naxis: [1, 2, z]\n"), "gain file 'g.yaml': key 'axis': expected a number");
-  EXPECT_EQ(errorOf("gain: 1\nlimits: {low: 1}\n"), "gain file 'g.yaml': key 'limits.high': missing");
-  EXPECT_EQ(errorOf("gain: 1\nlimits: {low: 1, high: 2, wide: 3}\n"), "gain file 'g.yaml': key 'limits.wide': unknown key");
-  EXPECT_EQ(errorOf("gain: 1\ngian: 2\n"), "gain file 'g.yaml': key 'gian': unknown key");
-  EXPECT_EQ(errorOf("[1, 2]\n"), "gain file 'g.yaml': key '': the file must be a YAML map");
+  const std::string start = "gain file 'g.yaml': key ";
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"offset: 1\n", "'gain': missing"},
+      {"gain: ~\n", "'gain': missing"},
+      {"gain: abc\n", "'gain': expected a number"},
+      {"gain: [1]\n", "'gain': expected a number"},
+      {"gain: .inf\n", "'gain': must be finite"},
+      {"gain: 1\noffset: x\n", "'offset': expected a number"},
+      {"gain: 1\naxis: [1, 2]\n", "'axis': expected a list of 3 numbers"},
+      {"gain: 1\naxis: [1, 2, z]\n", "'axis': expected a number"},
+      {"gain: 1\nlimits: {low: 1}\n", "'limits.high': missing"},
+      {"gain: 1\nlimits: {low: 1, high: 2, wide: 3}\n", "'limits.wide': unknown key"},
+      {"gain: 1\ngian: 2\n", "'gian': unknown key"},
+      {"[1, 2]\n", "'': the file must be a YAML map"},
+  };
+  for (const auto& [yaml, error] : refused) EXPECT_EQ(errorOf(yaml), start + error) << yaml;
 }
 
 TEST(YamlMapReader, YamlErrorsKeepTheCallersPrefix) {
