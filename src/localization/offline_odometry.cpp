@@ -138,6 +138,7 @@ OfflineOdometryResult runOfflineOdometry(const RecordedRun& run, const EncoderOd
     trace.learned = step.learning.learned;
     trace.constrained_directions = step.fused.constrained_directions;
     trace.constrained_fraction = step.fused.constrained_fraction;
+    trace.axis_alone_sigma = step.fused.axis_alone_sigma;
     trace.encoder = step.encoder_increment;
     trace.icp = incrementFromIsometry(inc.increment);
     trace.fused = step.fused.increment;

@@ -159,8 +159,8 @@ int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& 
   m.learning.min_turning_rad = p.get("self_calibration_min_turning", m.learning.min_turning_rad);
   m.learning.min_straight_m = p.get("self_calibration_min_straight", m.learning.min_straight_m);
   m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
-  m.learning.min_constrained_fraction =
-      p.get("self_calibration_min_constrained_fraction", m.learning.min_constrained_fraction);
+  m.learning.max_turn_sigma_rad = p.get("self_calibration_max_turn_sigma", m.learning.max_turn_sigma_rad);
+  m.learning.max_distance_sigma_m = p.get("self_calibration_max_distance_sigma", m.learning.max_distance_sigma_m);
   std::cout << "self-calibration from " << chair.name << " (" << chair.calibrationSummary() << "), nominal wheelbase "
             << chair.wheelbase_m << " m; ground truth " << (run.truth.size() >= 2 ? "only for the comparison" : "none")
             << "\n";

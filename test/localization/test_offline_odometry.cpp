@@ -161,9 +161,6 @@ TEST_F(OfflineOdometryTest, SelfCalibrationLearnsTheWrongWheelbaseWithoutGroundT
   options.encoder_model.self_calibrate = true;
   options.encoder_model.odometry = encoder_.calibration;
   options.encoder_model.learning.nominal_wheelbase_m = encoder_.wheelbase_m;
-  // In this short run few views of the turn on the spot constrain the yaw to the shipped 99 %
-  // (0.3 rad of turning seen, short of the 1 rad convergence needs); at 90 % a third of them do.
-  options.encoder_model.learning.min_constrained_fraction = 0.9;
   const OfflineOdometryResult r = runOfflineOdometry(blind, encoder_, icp_, ekf_, options);
   const OfflineSelfCalibrationStats& st = r.self_calibration_stats;
   std::cout << "learned: wheelbase scale " << st.estimate.wheelbase_scale << " +- " << st.estimate.wheelbase_scale_sigma

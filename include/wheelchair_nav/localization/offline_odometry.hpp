@@ -53,6 +53,7 @@ struct OfflineStepTrace {
   bool registered = false, icp_used = false, learned = false;
   int constrained_directions = 0;
   Vector6d constrained_fraction = Vector6d::Zero();  ///< FusionResult::constrained_fraction
+  Vector6d axis_alone_sigma = Vector6d::Zero();      ///< FusionResult::axis_alone_sigma
   Vector6d encoder = Vector6d::Zero(), icp = Vector6d::Zero(), fused = Vector6d::Zero();
   std::optional<Vector6d> truth;                     ///< when the run's truth covers the interval
   double wheelbase_scale_in_use = 1.0;              ///< the encoder model the prediction used

@@ -21,7 +21,8 @@ std::string EncoderSelfCalibrationConfig::validate() const {
   if (!positive(min_yaw_sigma_rad)) return "min_yaw_sigma_rad: must be finite and > 0";
   if (!positive(min_distance_sigma_m)) return "min_distance_sigma_m: must be finite and > 0";
   if (window_observations < 1) return "window_observations: must be >= 1";
-  if (!(min_constrained_fraction > 0 && min_constrained_fraction <= 1)) return "min_constrained_fraction: must be in (0, 1]";
+  if (!positive(max_turn_sigma_rad)) return "max_turn_sigma_rad: must be finite and > 0";
+  if (!positive(max_distance_sigma_m)) return "max_distance_sigma_m: must be finite and > 0";
   return "";
 }
 

@@ -1,5 +1,7 @@
 #include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
 
+#include "wheelchair_nav/localization/fusion/axis_observation.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -242,6 +244,14 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
   const Matrix6d I_KH = Matrix6d::Identity() - K * H;
   Matrix6d P = I_KH * P_hat * I_KH.transpose() + K * Vc * K.transpose();
   P = 0.5 * (P + P.transpose());
+
+  // What the registration says of each axis without the encoders' say on it (the learning's teacher).
+  const Eigen::VectorXd measured = H * (predicted_state_ + incrementDifference(icp.increment, predicted_state_));
+  for (int a = 0; a < 6; ++a) {
+    const AxisObservation seen = observeAxisWithoutItsPrediction(predicted_state_, P_hat, H, measured, Vc, a);
+    r.axis_alone[a] = seen.value;
+    r.axis_alone_sigma[a] = seen.sigma;
+  }
 
   state_ = fused;
   covariance_ = P;

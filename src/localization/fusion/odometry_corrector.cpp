@@ -82,13 +82,16 @@ CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, c
 
 void OdometryCorrector::learn(CorrectionStep& step, double interval, const IcpMeasurement& icp) {
   // Only what the filter took without doubt (an inflated prediction means the encoders are
-  // suspect), and of ICP's figures only those its view constrained: a turn seeing one wall
-  // teaches the wheelbase, not the distance; the floor alone teaches nothing.
+  // suspect), and of ICP's figures only those its view fixed without the encoders' say on
+  // them: a turn seeing one wall teaches the wheelbase, not the distance; the floor alone
+  // teaches nothing.
   const FusionResult& f = step.fused;
-  const double enough = model_.learning.min_constrained_fraction;
   IcpObservability observable;
-  observable.yaw = f.constrained_fraction[kIncYaw] >= enough;
-  observable.distance = f.constrained_fraction[kIncX] >= enough;  // straight driving: the distance is x
+  observable.yaw = f.axis_alone_sigma[kIncYaw] <= model_.learning.max_turn_sigma_rad;
+  observable.distance = f.axis_alone_sigma[kIncX] <= model_.learning.max_distance_sigma_m;  // the distance is x
+  Vector6d seen = icp.increment;
+  if (observable.yaw) seen[kIncYaw] = f.axis_alone[kIncYaw];
+  if (observable.distance) seen[kIncX] = f.axis_alone[kIncX];
   if (!f.icp_used) step.learning.refusal = "ICP increment not used";
   else if (f.encoders_suspect) step.learning.refusal = "encoders suspect";
   else if (step.bridged || step.restarted) step.learning.refusal = "after a gap";
@@ -96,7 +99,7 @@ void OdometryCorrector::learn(CorrectionStep& step, double interval, const IcpMe
     calibration_->interrupt();
     return;
   }
-  step.learning = calibration_->add(step.encoder_increment, icp.increment, interval, observable, onset_share_);
+  step.learning = calibration_->add(step.encoder_increment, seen, interval, observable, onset_share_);
   if (step.learning.learned && calibration_->taken() % kRefreshEvery == 0 && calibration_->converged())
     model_in_use_ = calibration_->estimate();
 }

@@ -48,9 +48,13 @@ struct EncoderSelfCalibrationConfig {
   /// Consecutive observations summed into one before the fits: ICP's per-frame errors against
   /// a keyframe telescope (they cancel over a keyframe's frames), the sums' do much less.
   int window_observations = 10;
-  /// An increment axis counts as measured by ICP (IcpObservability) when at least this part
-  /// of it lies in the subspace the registration constrained (FusionResult::constrained_fraction).
-  double min_constrained_fraction = 0.99;
+  /// An increment's turn [rad] and distance [m] count as measured by ICP (IcpObservability)
+  /// when the registration fixes them this well with the encoders silent on them
+  /// (FusionResult::axis_alone_sigma: the encoders' other axes, e.g. no sideways motion, do
+  /// resolve a turn that a wall seen as a strip couples with a sideways shift). About a tenth
+  /// of a turning frame (0.5 rad/s at 30 Hz) and of a driving one (0.3 m/s).
+  double max_turn_sigma_rad = 2e-3;
+  double max_distance_sigma_m = 1e-3;
   /// "" when valid, else "name: why".
   std::string validate() const;
 };

@@ -106,8 +106,8 @@ EkfCorrectionNodeConfig readEkfCorrectionNodeConfig(const Params& p) {
   m.learning.min_turning_rad = p.get("self_calibration_min_turning", m.learning.min_turning_rad);
   m.learning.min_straight_m = p.get("self_calibration_min_straight", m.learning.min_straight_m);
   m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
-  m.learning.min_constrained_fraction =
-      p.get("self_calibration_min_constrained_fraction", m.learning.min_constrained_fraction);
+  m.learning.max_turn_sigma_rad = p.get("self_calibration_max_turn_sigma", m.learning.max_turn_sigma_rad);
+  m.learning.max_distance_sigma_m = p.get("self_calibration_max_distance_sigma", m.learning.max_distance_sigma_m);
   if (m.self_calibrate && c.chair_file.empty())
     p.fail("chair_file", "self_calibrate needs the chair profile (its nominal wheelbase, and where to save)");
   p.require(m.validate());
