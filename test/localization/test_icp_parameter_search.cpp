@@ -78,8 +78,8 @@ TEST(OfflineStepsCsv, OneRowPerStepTruthEmptyWhereMissing) {
   EXPECT_FALSE(std::getline(in, extra));
   std::remove(path.c_str());
   EXPECT_EQ(header.rfind("t0,t1,registered,icp_used,learned,", 0), 0u);
-  EXPECT_EQ(first, "1,1.5,1,1,0,0,0,0,0.25,0,0,0,0,0,0,0.125,1,0,1");
-  EXPECT_EQ(second, "1.5,2,0,0,0,0,0,0,0,0,0,0,0,0,,,1,0,1");
+  EXPECT_EQ(first, "1,1.5,1,1,0,0,0,0,0.25,0,0,0,0,0,0,0.125,1,0,1,inf,inf");
+  EXPECT_EQ(second, "1.5,2,0,0,0,0,0,0,0,0,0,0,0,0,,,1,0,1,inf,inf");
 }
 
 }  // namespace

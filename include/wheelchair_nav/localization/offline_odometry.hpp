@@ -4,6 +4,7 @@
 // EKF correction; the same core classes the nodelets wrap. The offline calibration tool
 // uses it to search the ICP parameters and to collect the increments for the covariances,
 // and to learn the chair's encoder calibration from a bag without ground truth.
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -53,7 +54,7 @@ struct OfflineStepTrace {
   bool registered = false, icp_used = false, learned = false;
   int constrained_directions = 0;
   Vector6d constrained_fraction = Vector6d::Zero();  ///< FusionResult::constrained_fraction
-  Vector6d axis_alone_sigma = Vector6d::Zero();      ///< FusionResult::axis_alone_sigma
+  Vector6d axis_alone_sigma = Vector6d::Constant(std::numeric_limits<double>::infinity());  ///< FusionResult's
   Vector6d encoder = Vector6d::Zero(), icp = Vector6d::Zero(), fused = Vector6d::Zero();
   std::optional<Vector6d> truth;                     ///< when the run's truth covers the interval
   double wheelbase_scale_in_use = 1.0;              ///< the encoder model the prediction used
