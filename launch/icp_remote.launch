@@ -16,6 +16,9 @@
     <machine if="$(eval env_loader != '' and user != '')" name="$(arg machine)" address="$(arg address)" env-loader="$(arg env_loader)" user="$(arg user)" default="true"/>
     <machine if="$(eval env_loader != '' and user == '')" name="$(arg machine)" address="$(arg address)" env-loader="$(arg env_loader)" default="true"/>
     <machine if="$(eval env_loader == '')" name="$(arg machine)" address="$(arg address)" default="true"/>
+    <!-- No bond heartbeat timeout: on a starved CPU a loader that misses heartbeats would unload its
+         nodelet mid-run (the odometry gone under a seated user); loaders still unload theirs on exit. -->
+    <param name="/bond_disable_heartbeat_timeout" value="true"/>
     <node pkg="nodelet" type="nodelet" name="icp_manager" args="manager" output="screen">
       <param name="num_worker_threads" value="2"/>
     </node>

@@ -17,6 +17,9 @@
   <arg name="fakenect" default="" doc="a fakenect recording directory to replay instead of the device (needs start_manager)"/>
   <arg name="fakenect_lib_dir" default="/usr/lib/x86_64-linux-gnu/fakenect" doc="where Debian's libfreenect-dev puts fakenect's libfreenect"/>
 
+  <!-- No bond heartbeat timeout: on a starved CPU a loader that misses heartbeats would unload its
+       nodelet mid-run (the odometry gone under a seated user); loaders still unload theirs on exit. -->
+  <param name="/bond_disable_heartbeat_timeout" value="true"/>
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <env if="$(eval fakenect != '')" name="FAKENECT_PATH" value="$(arg fakenect)"/>
     <env if="$(eval fakenect != '')" name="LD_LIBRARY_PATH" value="$(arg fakenect_lib_dir):$(optenv LD_LIBRARY_PATH)"/>

@@ -27,6 +27,9 @@
         args="--clock --rate $(arg rate) --start $(arg start) $(arg loop_flag) $(arg bag)">
     <remap from="/tf" to="recorded/tf"/>
   </node>
+  <!-- No bond heartbeat timeout: on a starved CPU a loader that misses heartbeats would unload its
+       nodelet mid-run (the odometry gone under a seated user); loaders still unload theirs on exit. -->
+  <param name="/bond_disable_heartbeat_timeout" value="true"/>
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="4"/>
   </node>

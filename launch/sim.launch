@@ -24,6 +24,9 @@
   <arg name="lockstep_timeout" default="1.0" doc="wall s to wait for the lockstep topics before going on"/>
 
   <param name="/use_sim_time" value="true"/>
+  <!-- No bond heartbeat timeout: on a starved CPU a loader that misses heartbeats would unload its
+       nodelet mid-run (the odometry gone under a seated user); loaders still unload theirs on exit. -->
+  <param name="/bond_disable_heartbeat_timeout" value="true"/>
   <node if="$(eval start_manager and use_nodelets)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
     <param name="num_worker_threads" value="4"/>
   </node>

@@ -42,6 +42,9 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rate" value="$(arg rate)"/>
   </include>
+  <!-- No bond heartbeat timeout: on a starved CPU a loader that misses heartbeats would unload its
+       nodelet mid-run (the odometry gone under a seated user); loaders still unload theirs on exit. -->
+  <param name="/bond_disable_heartbeat_timeout" value="true"/>
   <node if="$(eval not sim and use_nodelets)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <include if="$(eval not sim and depth_clouds)" file="$(find wheelchair_nav)/launch/depth_clouds.launch">
     <arg name="manager" value="$(arg manager)"/>
