@@ -1,7 +1,5 @@
 #include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
 
-#include "wheelchair_nav/localization/fusion/axis_observation.hpp"
-
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -9,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "wheelchair_nav/localization/fusion/axis_observation.hpp"
 
 namespace wheelchair_nav {
 namespace {

@@ -5,16 +5,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "six_dof_vectors.hpp"
 #include "wheelchair_nav/localization/fusion/axis_observation.hpp"
 
 namespace wheelchair_nav {
 namespace {
 
-Matrix6d diag6(double x, double y, double z, double roll, double pitch, double yaw) {
-  Vector6d d;
-  d << x, y, z, roll, pitch, yaw;
-  return d.asDiagonal();
-}
+using test::diag6;
 
 Vector6d increment(double x, double y, double yaw) {
   Vector6d v = Vector6d::Zero();

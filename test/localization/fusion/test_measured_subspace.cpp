@@ -3,16 +3,13 @@
 
 #include <cmath>
 
+#include "six_dof_vectors.hpp"
 #include "wheelchair_nav/localization/fusion/measured_subspace.hpp"
 
 namespace wheelchair_nav {
 namespace {
 
-Matrix6d diag6(double x, double y, double z, double roll, double pitch, double yaw) {
-  Vector6d d;
-  d << x, y, z, roll, pitch, yaw;
-  return d.asDiagonal();
-}
+using test::diag6;
 
 Vector6d fractions(const Eigen::MatrixXd& U) { return (U * U.transpose()).diagonal(); }
 
