@@ -245,9 +245,10 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
   Matrix6d P = I_KH * P_hat * I_KH.transpose() + K * Vc * K.transpose();
   P = 0.5 * (P + P.transpose());
 
-  // What the registration says of each axis without the encoders' say on it (the learning's teacher).
+  // What the registration says of the distance and the turn without the encoders' say on them
+  // (the learning's teacher; the other axes are not learned, so not computed on every frame).
   const Eigen::VectorXd measured = H * (predicted_state_ + incrementDifference(icp.increment, predicted_state_));
-  for (int a = 0; a < 6; ++a) {
+  for (int a : {kIncX, kIncYaw}) {
     const AxisObservation seen = observeAxisWithoutItsPrediction(predicted_state_, P_hat, H, measured, Vc, a);
     r.axis_alone[a] = seen.value;
     r.axis_alone_sigma[a] = seen.sigma;

@@ -93,9 +93,10 @@ struct FusionResult {
   /// Per increment axis (x y z roll pitch yaw), the part of it inside the measured subspace:
   /// 1 when ICP measured that axis, 0 when it did not (or the update was not reached).
   Vector6d constrained_fraction = Vector6d::Zero();
-  /// Per axis, when the ICP increment was used: the axis as the registration sees it with the
-  /// prediction silent on that axis alone (observeAxisWithoutItsPrediction), and its sigma
-  /// (+inf: the registration leaves it free). What the self-calibration may learn from.
+  /// For x (the distance) and yaw (the turn), when the ICP increment was used: the axis as the
+  /// registration sees it with the prediction silent on that axis alone
+  /// (observeAxisWithoutItsPrediction), and its sigma (+inf: the registration leaves it free;
+  /// the other axes stay 0 / +inf). What the self-calibration may learn from.
   Vector6d axis_alone = Vector6d::Zero();
   Vector6d axis_alone_sigma = Vector6d::Constant(std::numeric_limits<double>::infinity());
   MotionType motion = MotionType::kTranslation;
