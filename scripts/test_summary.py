@@ -1,12 +1,24 @@
 #!/usr/bin/python3
 """Summarises the JUnit XML files that catkin's run_tests leaves, for ./wheelchair test.
 
-Prints each failing test case and ends with the line 'N passed, N failed' (', N skipped').
+Prints each failing test case with the last lines of its failure message (so that a CI log says
+why, not only what), and ends with the line 'N passed, N failed' (', N skipped').
 Exit status 1 when anything failed or no test ran at all.
 """
 import pathlib
 import sys
 import xml.etree.ElementTree as ET
+
+
+MESSAGE_LINES = 12  # the end of a failure's message and traceback, where the assertion is
+
+
+def failure_lines(case):
+    node = case.find("failure")
+    if node is None:
+        node = case.find("error")
+    text = "\n".join(part for part in (node.get("message", ""), node.text or "") if part.strip())
+    return [line for line in text.splitlines() if line.strip()][-MESSAGE_LINES:]
 
 
 def main(results_dir):
@@ -28,7 +40,7 @@ def main(results_dir):
             found = True
             name = f"{case.get('classname', '')}.{case.get('name', '')}"
             if case.find("failure") is not None or case.find("error") is not None:
-                failed.append(f"{xml_file.stem}: {name}")
+                failed.append((f"{xml_file.stem}: {name}", failure_lines(case)))
             elif wrapper:
                 continue
             elif case.find("skipped") is not None:
@@ -36,9 +48,11 @@ def main(results_dir):
             else:
                 passed += 1
         if not found:
-            failed.append(f"{xml_file.stem}: no test case recorded (the test did not run or crashed)")
-    for item in failed:
+            failed.append((f"{xml_file.stem}: no test case recorded (the test did not run or crashed)", []))
+    for item, lines in failed:
         print(f"FAILED {item}")
+        for line in lines:
+            print(f"    {line}")
     line = f"{passed} passed, {len(failed)} failed"
     if skipped:
         line += f", {skipped} skipped"
