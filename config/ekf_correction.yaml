@@ -10,7 +10,7 @@ gate_probability: 0.999
 degeneracy_threshold: 1.0e-2
 fused_directions: all         # all | planar (x, y, yaw only; z, roll, pitch the registration's nuisance axes)
 encoder_suspect_after: 4     # registrations in a row beyond the gate: the encoders are suspect, ICP corrects them (0: never)
-adaptive_noise: true         # covariance matching: the recent innovations set the level of W and V (per motion type)
+adaptive_noise: true         # covariance matching: the recent innovations set the level of W and V (per motion type and number of constrained directions)
 adaptive_window: 300         # registrations (about 10 s) the level is the median over
 adaptive_min_samples: 30
 covariance_interval: 0.0333333   # s the encoder covariances are for (one frame); longer increments scale them

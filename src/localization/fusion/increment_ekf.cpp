@@ -72,7 +72,7 @@ IncrementEkf::IncrementEkf(const IncrementEkfConfig& config) : config_(config) {
   const std::string problem = config_.validate();
   if (!problem.empty()) throw std::invalid_argument("IncrementEkfConfig: " + problem);
   full_rank_ = config_.fused_directions == FusedDirections::kPlanar ? 3 : 6;
-  chi2_median_ = chiSquareQuantile(0.5, full_rank_);
+  for (int m = 1; m < static_cast<int>(chi2_median_.size()); ++m) chi2_median_[m] = chiSquareQuantile(0.5, m);
 }
 
 void IncrementEkf::reset() {
@@ -80,8 +80,8 @@ void IncrementEkf::reset() {
   covariance_.setZero();
   has_prediction_ = false;
   disagreements_ = 0;
-  recent_d2_[0].clear();
-  recent_d2_[1].clear();
+  for (auto& by_rank : recent_d2_)
+    for (auto& d2 : by_rank) d2.clear();
 }
 
 FusionResult IncrementEkf::predict(const Vector6d& encoder_increment, double intervals) {
@@ -140,14 +140,21 @@ std::string IncrementEkf::measurementCovariance(const IcpMeasurement& icp, Motio
   return "";
 }
 
-double IncrementEkf::noiseScale(MotionType motion) const {
-  const std::deque<double>& d2 = recent_d2_[motion == MotionType::kRotation ? 1 : 0];
-  if (!config_.adaptive_noise || d2.size() < static_cast<size_t>(config_.adaptive_min_samples)) return 1.0;
+double IncrementEkf::windowScale(MotionType motion, int directions) const {
+  const std::deque<double>& d2 = recent_d2_[motion == MotionType::kRotation ? 1 : 0][directions];
+  if (d2.size() < static_cast<size_t>(config_.adaptive_min_samples)) return 0.0;
   std::vector<double> sorted(d2.begin(), d2.end());
   const size_t mid = sorted.size() / 2;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(mid), sorted.end());
-  // Over the chi-square median of the full rank: a consistent filter has scale 1.
-  const double scale = sorted[mid] / chi2_median_;
+  // Over the chi-square median for that many dof: a consistent filter has scale 1.
+  return sorted[mid] / chi2_median_[directions];
+}
+
+double IncrementEkf::noiseScale(MotionType motion, int directions) const {
+  if (!config_.adaptive_noise || directions < 1 || directions > full_rank_) return 1.0;
+  double scale = windowScale(motion, directions);
+  if (scale == 0.0 && directions != full_rank_) scale = windowScale(motion, full_rank_);
+  if (scale == 0.0) return 1.0;
   return std::clamp(scale, 1.0 / config_.adaptive_max_scale, config_.adaptive_max_scale);
 }
 
@@ -206,9 +213,9 @@ FusionResult IncrementEkf::update(const IcpMeasurement& icp) {
   if (!std::isfinite(raw_d2)) return rejected("non-finite innovation");
   // Covariance matching: the level of W and V from the recent innovations (this one included
   // only after it is used, so that it is judged against the past).
-  const double scale = noiseScale(predicted_motion_);
-  if (config_.adaptive_noise && m == full_rank_) {
-    std::deque<double>& d2 = recent_d2_[predicted_motion_ == MotionType::kRotation ? 1 : 0];
+  const double scale = noiseScale(predicted_motion_, m);
+  if (config_.adaptive_noise) {
+    std::deque<double>& d2 = recent_d2_[predicted_motion_ == MotionType::kRotation ? 1 : 0][m];
     d2.push_back(raw_d2);
     if (d2.size() > static_cast<size_t>(config_.adaptive_window)) d2.pop_front();
   }

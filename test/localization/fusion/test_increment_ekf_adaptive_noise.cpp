@@ -1,6 +1,7 @@
 // IncrementEkf's covariance matching (adaptive_noise): the innovations set the level of W and V.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
@@ -63,6 +64,63 @@ TEST(IncrementEkfAdaptiveNoise, InnovationsSetTheLevel) {
   // Too large covariances are found as well.
   EXPECT_NEAR(meanNisPerDof(true, 0.1, &scale, &rejected), 1.0, 0.15);
   EXPECT_NEAR(scale, 0.1, 0.02);
+}
+
+/// Registrations alternating between full-rank views, drawn with the configured S, and
+/// floor-only views (the height, roll and pitch constrained), drawn with `floor_factor` times it.
+struct RankLevels {
+  double nis_full = 0, nis_floor = 0, scale_full = 0, scale_floor = 0;
+};
+RankLevels levelsByRank(double floor_factor, int floor_views) {
+  IncrementEkfConfig config;
+  config.adaptive_noise = true;
+  config.encoder_suspect_after = 0;
+  IncrementEkf ekf(config);
+  const Matrix6d S = config.covariances.encoder_translation + config.covariances.icp_translation;
+  const Eigen::LLT<Matrix6d> full(S), floor(floor_factor * S);
+  Matrix6d floor_information = Matrix6d::Zero();
+  for (int i : {kIncZ, kIncRoll, kIncPitch}) floor_information(i, i) = 1.0;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n01;
+  RankLevels out;
+  int n_full = 0, n_floor = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const bool is_floor = i % 2 == 1 && i / 2 < floor_views;
+    if (i % 2 == 1 && !is_floor) continue;
+    Vector6d encoder = Vector6d::Zero();
+    encoder[kIncX] = 0.01;
+    Vector6d noise;
+    for (int k = 0; k < 6; ++k) noise[k] = n01(rng);
+    IcpMeasurement icp;
+    icp.converged = true;
+    icp.inlier_ratio = 0.9;
+    icp.fitness = 1e-5;
+    icp.has_information = is_floor;
+    icp.information = is_floor ? floor_information : Matrix6d::Zero();
+    icp.increment = encoder + Vector6d((is_floor ? floor : full).matrixL() * noise);
+    const FusionResult r = ekf.fuse(encoder, icp);
+    if (i < 1000 || !r.icp_used) continue;  // the adaptation's warm-up; the gate's rejections
+    (is_floor ? out.nis_floor : out.nis_full) += r.mahalanobis2 / r.constrained_directions;
+    ++(is_floor ? n_floor : n_full);
+  }
+  out.nis_full /= std::max(n_full, 1);
+  out.nis_floor /= std::max(n_floor, 1);
+  out.scale_full = ekf.noiseScaleFor(MotionType::kTranslation);
+  out.scale_floor = ekf.noiseScaleFor(MotionType::kTranslation, 3);
+  return out;
+}
+
+TEST(IncrementEkfAdaptiveNoise, EachRankFindsItsOwnLevel) {
+  // Floor-only views 10x less noisy than their covariances say: their own level is found and
+  // both kinds of view are consistent, the full-rank level untouched by them.
+  const RankLevels both = levelsByRank(0.1, 1000);
+  EXPECT_NEAR(both.scale_floor, 0.1, 0.02);
+  EXPECT_NEAR(both.scale_full, 1.0, 0.15);
+  EXPECT_NEAR(both.nis_floor, 1.0, 0.2);
+  EXPECT_NEAR(both.nis_full, 1.0, 0.15);
+  // Too few floor-only views for a level of their own: they take the full rank's.
+  const RankLevels few = levelsByRank(0.1, 10);
+  EXPECT_DOUBLE_EQ(few.scale_floor, few.scale_full);
 }
 
 TEST(IncrementEkfAdaptiveNoise, GainIsUnchanged) {

@@ -4,6 +4,7 @@
 // state is the increment itself, so "the previous state has no effect on the current one".
 // Added to the paper: gating of bad registrations (the encoder prediction then stands, the
 // paper's worst case) and fusing only the directions a degenerate scene constrains.
+#include <array>
 #include <deque>
 #include <limits>
 #include <string>
@@ -55,11 +56,14 @@ struct IncrementEkfConfig {
   /// gate again. 0: never (every such registration is rejected, the paper's behaviour).
   int encoder_suspect_after = 4;
   /// Covariance matching (Mehra): the calibrated W and V set the shape of the innovation
-  /// covariance S, the innovations its level. Per motion type, the median squared Mahalanobis
-  /// distance of the last adaptive_window full-rank registrations (all fused axes measured) that
-  /// passed the quality gates (whatever the Mahalanobis gate said), over the chi-square median
-  /// for that many dof, scales W and V alike:
-  /// the gain is unchanged, the gate and the reported covariances become consistent.
+  /// covariance S, the innovations its level. Per motion type and per number m of constrained
+  /// directions, the median squared Mahalanobis distance of the last adaptive_window
+  /// registrations that passed the quality gates (whatever the Mahalanobis gate said), over the
+  /// chi-square median for m dof, scales W and V alike: the gain is unchanged, the gate and the
+  /// reported covariances become consistent. Per m because the level is wrong by how much
+  /// depends on what a view fixes: a floor alone fixes the height, roll and pitch, where
+  /// covariances fitted to full-rank views are far too large. A rank with fewer than
+  /// adaptive_min_samples samples takes the full rank's level.
   bool adaptive_noise = false;
   int adaptive_window = 300;
   int adaptive_min_samples = 30;  ///< fewer samples: scale 1
@@ -135,8 +139,11 @@ class IncrementEkf {
   const Matrix6d& covariance() const { return covariance_; }
   bool hasPrediction() const { return has_prediction_; }
 
-  /// The covariance-matching scale now in use for a motion type (1 without adaptive_noise).
-  double noiseScaleFor(MotionType motion) const { return noiseScale(motion); }
+  /// The covariance-matching scale now in use for a motion type and a registration
+  /// constraining `directions` of the fused axes (1 without adaptive_noise); by default the full rank.
+  double noiseScaleFor(MotionType motion, int directions = 0) const {
+    return noiseScale(motion, directions > 0 ? directions : full_rank_);
+  }
 
   /// Back to no estimate (zero state and covariance, no pending prediction, no disagreement,
   /// no adaptive-scale samples): as constructed.
@@ -154,11 +161,15 @@ class IncrementEkf {
   Matrix6d predicted_covariance_ = Matrix6d::Zero();
   MotionType predicted_motion_ = MotionType::kTranslation;
   int disagreements_ = 0;
-  /// Raw squared Mahalanobis distances of recent full-rank registrations, per motion type.
-  std::deque<double> recent_d2_[2];
-  double noiseScale(MotionType motion) const;
-  int full_rank_ = 6;               ///< fused axes: 6, or 3 when planar
-  double chi2_median_ = 5.348120627;  ///< chi-square median for full_rank_ dof
+  /// Raw squared Mahalanobis distances of recent registrations, per motion type and per
+  /// number of constrained directions (index m, 1..6).
+  std::array<std::array<std::deque<double>, 7>, 2> recent_d2_;
+  /// The level for one motion type and rank from its own window, else from the full rank's.
+  double noiseScale(MotionType motion, int directions) const;
+  /// recent_d2_'s median over the chi-square median, or 0 with too few samples.
+  double windowScale(MotionType motion, int directions) const;
+  int full_rank_ = 6;  ///< fused axes: 6, or 3 when planar
+  std::array<double, 7> chi2_median_{};  ///< chi-square median for m dof, index m
 };
 
 }  // namespace wheelchair_nav
