@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,18 @@ void expectProblemsName(const Config& valid, KeyAt where, const std::vector<Spoi
     const std::string problem = edited(valid, c.spoil).validate();
     const bool named = where == KeyAt::kStart ? problem.rfind(c.key, 0) == 0 : problem.find(c.key) != std::string::npos;
     EXPECT_TRUE(named) << "spoiled " << c.key << ", validate() says \"" << problem << "\"";
+  }
+}
+
+/// Expects read() to refuse `input` (std::invalid_argument) with a message naming
+/// "parameter '<parameter>'", as the YAML and ROS parameter readers' fatal errors do.
+template <typename Read>
+void expectReadRefusesNaming(Read&& read, const std::string& input, const std::string& parameter) {
+  try {
+    read(input);
+    ADD_FAILURE() << "accepted: " << input;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter '" + parameter + "'"), std::string::npos) << e.what();
   }
 }
 

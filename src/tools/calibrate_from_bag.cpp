@@ -100,10 +100,10 @@ Options parseOptions(int argc, char** argv) {
       .option("--encoder-params", o.encoder_params)
       .option("--chair", o.chair)
       .option("--calibration", o.calibration)
-      .option("--search-frames", [&o](const std::string& v) { o.search_frames = std::stoul(v); })
-      .option("--budget-ms", [&o](const std::string& v) { o.budget_ms = std::stod(v); })
-      .option("--window", [&o](const std::string& v) { o.window = std::stoi(v); })
-      .option("--min-samples", [&o](const std::string& v) { o.min_samples = std::stoi(v); })
+      .number("--search-frames", 1, 1e9, o.search_frames)
+      .number("--budget-ms", 0, 1e9, o.budget_ms)
+      .number("--window", 1, 1e9, o.window)
+      .number("--min-samples", 1, 1e9, o.min_samples)
       .option("--output-covariances", o.output_covariances)
       .option("--output-icp", o.output_icp)
       .option("--json", o.json_path)
@@ -113,7 +113,6 @@ Options parseOptions(int argc, char** argv) {
       .option("--encoder-input", o.encoder_input)
       .parseOrExit(argc, argv);
   if (o.bag.empty()) line.fail("no bag given");
-  if (o.window < 1) line.fail("--window must be >= 1");
   if (!(o.budget_ms > 0.0)) line.fail("--budget-ms must be > 0");
   if (!o.encoder_input.empty() && o.encoder_input != "wheel_encoders" && o.encoder_input != "joint_states")
     line.fail("--encoder-input must be wheel_encoders or joint_states");

@@ -8,6 +8,7 @@
 
 #include "wheelchair_nav/common/yaml_param_reader.hpp"
 #include "wheelchair_nav/control/base_controller_config_reader.hpp"
+#include "validation_expectations.hpp"
 
 namespace wheelchair_nav {
 namespace {
@@ -48,14 +49,8 @@ TEST(BaseControllerConfig, BadValuesNameTheParameter) {
            {"transform_timeout: -0.1\n", "transform_timeout"},
            {"obstacle_stride: 0\n", "obstacle_stride"},
            {"pose_frame: base_link\n", "base_frame"},
-           {"control_rate: 0\n", "control_rate"}}) {
-    try {
-      readYaml(yaml);
-      ADD_FAILURE() << "accepted: " << yaml;
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("'" + name + "'"), std::string::npos) << e.what();
-    }
-  }
+           {"control_rate: 0\n", "control_rate"}})
+    test::expectReadRefusesNaming([](const std::string& y) { readYaml(y); }, yaml, name);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "wheelchair_nav/common/yaml_param_reader.hpp"
 #include "wheelchair_nav/simulation/simulator_config_reader.hpp"
+#include "validation_expectations.hpp"
 
 namespace wheelchair_nav {
 namespace {
@@ -20,12 +21,7 @@ SimulatorConfig readYaml(const std::string& yaml) {
 }
 
 void expectFailureNaming(const std::string& yaml, const std::string& parameter) {
-  try {
-    readYaml(yaml);
-    FAIL() << "accepted: " << yaml;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("parameter '" + parameter + "'"), std::string::npos) << e.what();
-  }
+  test::expectReadRefusesNaming([](const std::string& y) { readYaml(y); }, yaml, parameter);
 }
 
 TEST(SimulatorConfig, DefaultsAreTheLaunchFilesDefaults) {

@@ -6,6 +6,7 @@
 
 #include "wheelchair_nav/common/yaml_param_reader.hpp"
 #include "wheelchair_nav/sensors/kinect/kinect_driver_config.hpp"
+#include "validation_expectations.hpp"
 
 namespace wheelchair_nav {
 namespace {
@@ -17,12 +18,7 @@ KinectDriverConfig readYaml(const std::string& yaml, bool under_fakenect = false
 }
 
 void expectFailureNaming(const std::string& yaml, const std::string& parameter, bool under_fakenect = false) {
-  try {
-    readYaml(yaml, under_fakenect);
-    FAIL() << "accepted: " << yaml;
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("parameter '" + parameter + "'"), std::string::npos) << e.what();
-  }
+  test::expectReadRefusesNaming([under_fakenect](const std::string& y) { readYaml(y, under_fakenect); }, yaml, parameter);
 }
 
 TEST(KinectDriverConfig, Defaults) {
