@@ -10,6 +10,27 @@ using namespace wheelchair_nav;
 
 namespace {
 
+/// 1 cm straight ahead by the encoders.
+Vector6d forwardStep() {
+  Vector6d encoder = Vector6d::Zero();
+  encoder[kIncX] = 0.01;
+  return encoder;
+}
+
+/// A registration passing the quality gates, its increment the encoder's plus a draw from
+/// the covariance `draw` factors (six normal samples from `rng`, in axis order).
+IcpMeasurement noisyRegistration(const Vector6d& encoder, const Eigen::LLT<Matrix6d>& draw, std::mt19937_64& rng) {
+  std::normal_distribution<double> n01;
+  Vector6d noise;
+  for (int k = 0; k < 6; ++k) noise[k] = n01(rng);
+  IcpMeasurement icp;
+  icp.converged = true;
+  icp.inlier_ratio = 0.9;
+  icp.fitness = 1e-5;
+  icp.increment = encoder + Vector6d(draw.matrixL() * noise);
+  return icp;
+}
+
 /// Innovations drawn with `true_factor` times the configured S = W + V (full rank, translation).
 double meanNisPerDof(bool adaptive, double true_factor, double* last_scale, int* rejected) {
   IncrementEkfConfig config;
@@ -19,20 +40,12 @@ double meanNisPerDof(bool adaptive, double true_factor, double* last_scale, int*
   const Matrix6d S = config.covariances.encoder_translation + config.covariances.icp_translation;
   const Eigen::LLT<Matrix6d> llt(true_factor * S);
   std::mt19937_64 rng(7);
-  std::normal_distribution<double> n01;
   double sum = 0;
   int used = 0;
   *rejected = 0;
   for (int i = 0; i < 1000; ++i) {
-    Vector6d encoder = Vector6d::Zero();
-    encoder[kIncX] = 0.01;
-    Vector6d noise;
-    for (int k = 0; k < 6; ++k) noise[k] = n01(rng);
-    IcpMeasurement icp;
-    icp.converged = true;
-    icp.inlier_ratio = 0.9;
-    icp.fitness = 1e-5;
-    icp.increment = encoder + Vector6d(llt.matrixL() * noise);
+    const Vector6d encoder = forwardStep();
+    const IcpMeasurement icp = noisyRegistration(encoder, llt, rng);
     const FusionResult r = ekf.fuse(encoder, icp);
     *last_scale = r.noise_scale;
     if (i < 300) continue;  // the adaptation's warm-up
@@ -81,23 +94,15 @@ RankLevels levelsByRank(double floor_factor, int floor_views) {
   Matrix6d floor_information = Matrix6d::Zero();
   for (int i : {kIncZ, kIncRoll, kIncPitch}) floor_information(i, i) = 1.0;
   std::mt19937_64 rng(11);
-  std::normal_distribution<double> n01;
   RankLevels out;
   int n_full = 0, n_floor = 0;
   for (int i = 0; i < 2000; ++i) {
     const bool is_floor = i % 2 == 1 && i / 2 < floor_views;
     if (i % 2 == 1 && !is_floor) continue;
-    Vector6d encoder = Vector6d::Zero();
-    encoder[kIncX] = 0.01;
-    Vector6d noise;
-    for (int k = 0; k < 6; ++k) noise[k] = n01(rng);
-    IcpMeasurement icp;
-    icp.converged = true;
-    icp.inlier_ratio = 0.9;
-    icp.fitness = 1e-5;
+    const Vector6d encoder = forwardStep();
+    IcpMeasurement icp = noisyRegistration(encoder, is_floor ? floor : full, rng);
     icp.has_information = is_floor;
     icp.information = is_floor ? floor_information : Matrix6d::Zero();
-    icp.increment = encoder + Vector6d((is_floor ? floor : full).matrixL() * noise);
     const FusionResult r = ekf.fuse(encoder, icp);
     if (i < 1000 || !r.icp_used) continue;  // the adaptation's warm-up; the gate's rejections
     (is_floor ? out.nis_floor : out.nis_full) += r.mahalanobis2 / r.constrained_directions;
