@@ -86,19 +86,35 @@ class RvizScreenshotTest(ControllerWatchingTest, unittest.TestCase):
     def grab(self, display):
         return ImageGrab.grab(xdisplay=display).convert("RGB")
 
+    def start_rviz(self, display, log_path):
+        """rviz on display, waited for until its window shows. rviz (its OGRE GL start-up under
+        Xvfb's software GL) can die before it draws, on a loaded machine: that is rviz's start,
+        not this stack, so one such death is printed and rviz started again; a second fails the
+        test with rviz's exit status and the end of its log."""
+        env = dict(os.environ, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
+        for attempt in (1, 2):
+            with open(log_path, "w") as log:
+                rviz = start_group(["rosrun", "rviz", "rviz", "-d", rospy.get_param("~rviz_config")], log, env=env)
+            self.procs.append(rviz)
+
+            # rviz is up when its window covers most of the (black) screen.
+            def rviz_shows():
+                return rviz.poll() is not None or \
+                    sum(1 for p in self.grab(display).resize((64, 40)).getdata() if max(p) > 20) > 0.8 * 64 * 40
+            self.wait(rviz_shows, 120, "the rviz window")
+            if rviz.poll() is None:
+                return
+            tail = "".join(pathlib.Path(log_path).read_text(errors="replace").splitlines(True)[-15:])
+            report = f"rviz exited with status {rviz.returncode} before its window showed " \
+                     f"(attempt {attempt}; log {log_path}), its log ends:\n{tail}"
+            print(report, flush=True)
+            self.assertLess(attempt, 2, report)
+
     def test_screenshot_shows_the_paths_and_the_map(self):
         out = pathlib.Path(rospy.get_param("~screenshot"))
         out.parent.mkdir(parents=True, exist_ok=True)
         display = self.start_display(out.with_suffix(".xvfb.log"))
-        env = dict(os.environ, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
-        log = open(out.with_suffix(".rviz.log"), "w")
-        self.procs.append(start_group(["rosrun", "rviz", "rviz", "-d", rospy.get_param("~rviz_config")], log, env=env))
-        rviz = self.procs[-1]
-        # rviz is up when its window covers most of the (black) screen.
-        def rviz_shows():
-            self.assertIsNone(rviz.poll(), f"rviz exited (log: {log.name})")
-            return sum(1 for p in self.grab(display).resize((64, 40)).getdata() if max(p) > 20) > 0.8 * 64 * 40
-        self.wait(rviz_shows, 120, "the rviz window")
+        self.start_rviz(display, out.with_suffix(".rviz.log"))
         self.wait(lambda: self.state is not None and not self.state.pose_stale, 60, "a fresh pose for the controller")
         time.sleep(5.0)  # the displays subscribe and draw their first messages
         before = self.grab(display)
