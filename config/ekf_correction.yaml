@@ -14,6 +14,17 @@ adaptive_noise: true         # covariance matching: the recent innovations set t
 adaptive_window: 300         # registrations (about 10 s) the level is the median over
 adaptive_min_samples: 30
 covariance_interval: 0.0333333   # s the encoder covariances are for (one frame); longer increments scale them
+# W, the encoders' covariance: calibrated (calibration_file's matrices, per motion type) or model
+# (EncoderNoiseModel, per increment: each wheel's slip and counter ticks, and how well the
+# geometry is known: the self-calibration's sigmas once it has them, these priors until then).
+encoder_covariance: calibrated
+encoder_noise_wheel_noise_per_sqrt_m: 0.002  # m per sqrt(m) a wheel rolls: white travel noise (slip)
+encoder_noise_wheelbase_scale_sigma: 0.05    # priors (1 sigma) of an uncalibrated chair's geometry
+encoder_noise_radius_ratio_sigma: 0.01
+encoder_noise_distance_scale_sigma: 0.02
+encoder_noise_turn_onset_sigma: 0.035        # rad, the casters' twist at a turn's start
+encoder_noise_systematic_correlation: 3.0    # s a systematic error keeps its sign (about one turn)
+encoder_noise_floor_sigma: 1.0e-4            # m, rad on every axis (z, roll, pitch, sideways slip)
 rotation_threshold_rad_per_m: 1.0
 min_rotation_rad: 1.0e-3
 map_frame: map

@@ -88,14 +88,21 @@ FusionResult IncrementEkf::predict(const Vector6d& encoder_increment, double int
   if (!encoder_increment.allFinite()) throw std::invalid_argument("IncrementEkf::predict: non-finite encoder increment");
   if (!(intervals >= 1.0) || !std::isfinite(intervals))
     throw std::invalid_argument("IncrementEkf::predict: intervals must be finite and >= 1");
+  // W is per calibrated interval; the encoders' errors add up over an interval `intervals` long.
+  return predictWith(encoder_increment,
+                     intervals * config_.covariances.encoder(config_.motion_rule.classify(encoder_increment)));
+}
+
+FusionResult IncrementEkf::predictWith(const Vector6d& encoder_increment, const Matrix6d& encoder_covariance) {
+  if (!encoder_increment.allFinite()) throw std::invalid_argument("IncrementEkf::predict: non-finite encoder increment");
+  if (!encoder_covariance.allFinite()) throw std::invalid_argument("IncrementEkf::predict: non-finite encoder covariance");
   predicted_motion_ = config_.motion_rule.classify(encoder_increment);
   // Eq. 6 with F = d f(0, u, 0) / dS: eq. 7 is a function of the wheel travels u alone, not of
   // the previous increment, so F = 0 and P^ = W. The general form is kept so that the step
   // reads as the paper's and a model with memory would only change F.
   const Matrix6d F = Matrix6d::Zero();
   predicted_state_ = encoder_increment;
-  // W is per calibrated interval; the encoders' errors add up over an interval `intervals` long.
-  predicted_covariance_ = F * covariance_ * F.transpose() + intervals * config_.covariances.encoder(predicted_motion_);
+  predicted_covariance_ = F * covariance_ * F.transpose() + 0.5 * (encoder_covariance + encoder_covariance.transpose());
   has_prediction_ = true;
   state_ = predicted_state_;
   covariance_ = predicted_covariance_;

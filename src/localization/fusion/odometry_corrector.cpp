@@ -21,6 +21,10 @@ std::string EncoderModelConfig::validate() const {
   if (!problem.empty()) return "odometry." + problem;
   problem = learning.validate();
   if (!problem.empty()) return "learning." + problem;
+  if (modelled_noise) {
+    problem = noise.validate();
+    if (!problem.empty()) return "noise." + problem;
+  }
   return "";
 }
 
@@ -29,6 +33,7 @@ OdometryCorrector::OdometryCorrector(const IncrementEkfConfig& config, const Enc
   const std::string problem = model_.validate();
   if (!problem.empty()) throw std::invalid_argument("EncoderModelConfig: " + problem);
   if (model_.self_calibrate) calibration_.emplace(model_.learning, model_.odometry);
+  if (model_.modelled_noise) noise_model_.emplace(model_.noise);
 }
 
 Vector6d OdometryCorrector::predicted(const Vector6d& encoder_increment, double t0, double t1) {
@@ -62,15 +67,16 @@ CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, c
   if (previous_stamp != fused_until_) {
     const std::optional<Eigen::Isometry3d> odom_gap = odom(fused_until_);
     if (odom_gap) {
-      accumulator_.add(ekf_.predict(predicted(incrementFromIsometry(odom_gap->inverse() * *odom_prev), fused_until_,
-                                              previous_stamp),
-                                    intervalsOf(fused_until_, previous_stamp, ekf_.config())));
+      accumulator_.add(predictOver(
+          predicted(incrementFromIsometry(odom_gap->inverse() * *odom_prev), fused_until_, previous_stamp),
+          fused_until_, previous_stamp));
       step.bridged = true;
     }
   }
   step.encoder_increment = incrementFromIsometry(odom_prev->inverse() * *odom_curr);
   step.predicted_increment = predicted(step.encoder_increment, previous_stamp, stamp);
-  step.fused = ekf_.fuse(step.predicted_increment, icp, intervalsOf(previous_stamp, stamp, ekf_.config()));
+  predictOver(step.predicted_increment, previous_stamp, stamp);
+  step.fused = ekf_.update(icp);
   accumulator_.add(step.fused);
   if (calibration_) learn(step, stamp - previous_stamp, icp);
   fused_until_ = stamp;
@@ -78,6 +84,13 @@ CorrectionStep OdometryCorrector::correct(double previous_stamp, double stamp, c
   map_to_odom_ = accumulator_.mapToOdom(*odom_curr);
   step.placed = true;
   return step;
+}
+
+FusionResult OdometryCorrector::predictOver(const Vector6d& increment, double t0, double t1) {
+  if (!noise_model_) return ekf_.predict(increment, intervalsOf(t0, t1, ekf_.config()));
+  // Not shorter than one covariance interval, as the calibrated W is never scaled below it.
+  const double interval = std::max(t1 - t0, ekf_.config().covariance_interval_s);
+  return ekf_.predictWith(increment, noise_model_->covariance(increment, interval, model_in_use_, onset_share_));
 }
 
 void OdometryCorrector::learn(CorrectionStep& step, double interval, const IcpMeasurement& icp) {

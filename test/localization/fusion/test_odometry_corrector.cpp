@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "good_registration.hpp"
 #include "wheelchair_nav/localization/fusion/odometry_corrector.hpp"
@@ -95,6 +96,33 @@ TEST_F(SetPose, AResetForgetsTheGivenPose) {
   const CorrectionStep early = corrector.correct(1.0, 1.1, test::goodRegistration(encoderIncrement(1.0, 1.1)), &arcOdometry);
   EXPECT_TRUE(early.placed);
   EXPECT_FALSE(early.superseded);
+}
+
+
+TEST(ModelledNoise, ThePredictionCarriesTheModelsCovariance) {
+  EncoderModelConfig model;
+  model.modelled_noise = true;
+  model.noise.ticks_per_revolution = 4096;
+  OdometryCorrector corrector{IncrementEkfConfig{}, model};
+  IcpMeasurement refused = test::goodRegistration(encoderIncrement(1.0, 1.1));
+  refused.converged = false;  // the prediction stands: its covariance is W
+  const CorrectionStep step = corrector.correct(1.0, 1.1, refused, &arcOdometry);
+  ASSERT_TRUE(step.placed);
+  ASSERT_FALSE(step.fused.icp_used);
+  const Matrix6d W = EncoderNoiseModel(model.noise).covariance(step.predicted_increment, 0.1, EncoderCalibration());
+  EXPECT_TRUE(step.fused.covariance.isApprox(W, 1e-12)) << step.fused.covariance << "\nvs\n" << W;
+  // Not the calibrated matrix of its motion type.
+  const Matrix6d calibrated = 3.0 * MotionCovariances().encoder(step.fused.motion);
+  EXPECT_FALSE(step.fused.covariance.isApprox(calibrated, 1e-3));
+}
+
+TEST(ModelledNoise, AnAbsurdNoiseConfigIsRefused) {
+  EncoderModelConfig model;
+  model.modelled_noise = true;
+  model.noise.systematic_correlation_s = -1.0;
+  EXPECT_THROW(OdometryCorrector(IncrementEkfConfig{}, model), std::invalid_argument);
+  model.modelled_noise = false;  // unused: not checked
+  EXPECT_NO_THROW(OdometryCorrector(IncrementEkfConfig{}, model));
 }
 
 }  // namespace

@@ -94,6 +94,9 @@ EkfCorrectionNodeConfig readEkfCorrectionNodeConfig(const Params& p) {
       const ChairProfile chair = loadChairProfile(c.chair_file);
       m.learning.nominal_wheelbase_m = chair.wheelbase_m;
       if (chair.has_calibration) m.odometry = chair.calibration;
+      m.noise.nominal_wheelbase_m = chair.wheelbase_m;
+      m.noise.wheel_radius_m = chair.wheel_radius_m;
+      m.noise.ticks_per_revolution = chair.ticks_per_revolution;
     } catch (const std::exception& e) {
       p.fail("chair_file", e.what());
     }
@@ -104,6 +107,23 @@ EkfCorrectionNodeConfig readEkfCorrectionNodeConfig(const Params& p) {
   m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
   m.learning.max_turn_sigma_rad = p.get("self_calibration_max_turn_sigma", m.learning.max_turn_sigma_rad);
   m.learning.max_distance_sigma_m = p.get("self_calibration_max_distance_sigma", m.learning.max_distance_sigma_m);
+  const std::string w_source = p.template get<std::string>("encoder_covariance", m.modelled_noise ? "model" : "calibrated");
+  if (w_source != "model" && w_source != "calibrated")
+    p.fail("encoder_covariance", "must be calibrated or model, got '" + w_source + "'");
+  m.modelled_noise = w_source == "model";
+  EncoderNoiseModelConfig& n = m.noise;
+  n.wheel_noise_per_sqrt_m = p.get("encoder_noise_wheel_noise_per_sqrt_m", n.wheel_noise_per_sqrt_m);
+  n.wheelbase_scale_sigma = p.get("encoder_noise_wheelbase_scale_sigma", n.wheelbase_scale_sigma);
+  n.radius_ratio_sigma = p.get("encoder_noise_radius_ratio_sigma", n.radius_ratio_sigma);
+  n.distance_scale_sigma = p.get("encoder_noise_distance_scale_sigma", n.distance_scale_sigma);
+  n.turn_onset_sigma_rad = p.get("encoder_noise_turn_onset_sigma", n.turn_onset_sigma_rad);
+  n.systematic_correlation_s = p.get("encoder_noise_systematic_correlation", n.systematic_correlation_s);
+  n.floor_sigma = p.get("encoder_noise_floor_sigma", n.floor_sigma);
+  if (m.modelled_noise) {
+    const std::string problem = n.validate();  // "key: why", the key without its prefix
+    const size_t colon = problem.find(": ");
+    if (colon != std::string::npos) p.fail("encoder_noise_" + problem.substr(0, colon), problem.substr(colon + 2));
+  }
   if (m.self_calibrate && c.chair_file.empty())
     p.fail("chair_file", "self_calibrate needs the chair profile (its nominal wheelbase, and where to save)");
   p.require(m.validate());

@@ -126,6 +126,10 @@ class IncrementEkf {
   /// Throws std::invalid_argument on a non-finite increment.
   /// `intervals` (>= 1): the increment's length in covariance intervals (W is scaled by it).
   FusionResult predict(const Vector6d& encoder_increment, double intervals = 1.0);
+  /// The same with W given for this increment (EncoderNoiseModel) instead of the calibrated
+  /// matrix of its motion type; the motion type still chooses the covariance-matching level.
+  /// Throws std::invalid_argument on a non-finite increment or covariance.
+  FusionResult predictWith(const Vector6d& encoder_increment, const Matrix6d& encoder_covariance);
 
   /// Update (eq. 8) of the last prediction with an ICP increment, or the prediction unchanged
   /// when a gate rejects it. Consumes the prediction: throws std::logic_error without one.

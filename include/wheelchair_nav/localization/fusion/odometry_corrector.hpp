@@ -12,6 +12,7 @@
 #include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
 #include "wheelchair_nav/localization/fusion/pose_accumulator.hpp"
 #include "wheelchair_nav/localization/encoder/turn_onset.hpp"
+#include "wheelchair_nav/localization/fusion/encoder_noise_model.hpp"
 
 namespace wheelchair_nav {
 
@@ -25,6 +26,10 @@ struct EncoderModelConfig {
   /// Learn the chair's systematic errors from the accepted registrations and predict with them.
   bool self_calibrate = false;
   EncoderSelfCalibrationConfig learning;  ///< its nominal_wheelbase_m is the profile's wheelbase
+  /// W from the chair's model and how well its geometry is known (EncoderNoiseModel), per
+  /// increment, instead of the calibrated matrices of IncrementEkfConfig::covariances.
+  bool modelled_noise = false;
+  EncoderNoiseModelConfig noise;
   /// "" when valid, else "name: why".
   std::string validate() const;
 };
@@ -77,11 +82,14 @@ class OdometryCorrector {
   /// call once per interval, in time order).
   Vector6d predicted(const Vector6d& encoder_increment, double t0, double t1);
   void learn(CorrectionStep& step, double interval, const IcpMeasurement& icp);
+  /// The EKF's prediction of `increment` over [t0, t1], with the modelled or the calibrated W.
+  FusionResult predictOver(const Vector6d& increment, double t0, double t1);
 
   IncrementEkf ekf_;
   EncoderModelConfig model_;
   EncoderCalibration model_in_use_;
   std::optional<EncoderSelfCalibration> calibration_;
+  std::optional<EncoderNoiseModel> noise_model_;  ///< when modelled_noise
   TurnOnsetTracker turn_onset_;
   double onset_share_ = 0.0;  ///< of the last predicted interval
   PoseAccumulator accumulator_;
