@@ -1,7 +1,9 @@
-# Increment EKF (paper eqs. 5-8): the gates and frames. The four covariance matrices come from
-# calibration_file, set by ekf_correction.launch's `calibration` arg (default
-# config/covariances_calibrated.yaml, written by `./wheelchair calibrate`).
-measurement_covariance: calibrated   # calibrated | registration | max
+# Increment EKF (paper eqs. 5-8): the covariances, gates and frames. By default neither
+# covariance is a fit: V is each registration's own (from its Hessian) and W the encoder model's
+# (encoder_covariance below); covariance matching sets their level from the innovations. The
+# `calibrated` choices take the four matrices of calibration_file instead (ekf_correction.launch's
+# `calibration` arg, default config/covariances_calibrated.yaml, written by `./wheelchair calibrate`).
+measurement_covariance: registration  # calibrated | registration | max
 registration_covariance_scale: 1.0
 min_inlier_ratio: 0.3
 max_fitness: 2.5e-3          # m^2 (5 cm rms)
@@ -17,7 +19,7 @@ covariance_interval: 0.0333333   # s the encoder covariances are for (one frame)
 # W, the encoders' covariance: calibrated (calibration_file's matrices, per motion type) or model
 # (EncoderNoiseModel, per increment: each wheel's slip and counter ticks, and how well the
 # geometry is known: the self-calibration's sigmas once it has them, these priors until then).
-encoder_covariance: calibrated
+encoder_covariance: model
 encoder_noise_wheel_noise_per_sqrt_m: 0.002  # m per sqrt(m) a wheel rolls: white travel noise (slip)
 encoder_noise_wheelbase_scale_sigma: 0.05    # priors (1 sigma) of an uncalibrated chair's geometry
 encoder_noise_radius_ratio_sigma: 0.01

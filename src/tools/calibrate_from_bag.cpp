@@ -149,17 +149,10 @@ JsonObject errorsJson(const TrajectoryErrors& e) {
 int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& chair, const EncoderOdometryConfig& enc,
                   const IcpConfig& icp, const IncrementEkfConfig& ekf) {
   OfflineOdometryOptions options;
+  // As ekf_correction reads the same file, learning whatever it says.
   EncoderModelConfig& m = options.encoder_model;
+  m = readEncoderModelConfig(YamlParamReader(o.ekf_params), chair, m);
   m.self_calibrate = true;
-  m.odometry = chair.has_calibration ? chair.calibration : EncoderCalibration{};
-  m.learning.nominal_wheelbase_m = chair.wheelbase_m;
-  // The keys ekf_correction reads from the same file.
-  const YamlParamReader p(o.ekf_params);
-  m.learning.min_turning_rad = p.get("self_calibration_min_turning", m.learning.min_turning_rad);
-  m.learning.min_straight_m = p.get("self_calibration_min_straight", m.learning.min_straight_m);
-  m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
-  m.learning.max_turn_sigma_rad = p.get("self_calibration_max_turn_sigma", m.learning.max_turn_sigma_rad);
-  m.learning.max_distance_sigma_m = p.get("self_calibration_max_distance_sigma", m.learning.max_distance_sigma_m);
   std::cout << "self-calibration from " << chair.name << " (" << chair.calibrationSummary() << "), nominal wheelbase "
             << chair.wheelbase_m << " m; ground truth " << (run.truth.size() >= 2 ? "only for the comparison" : "none")
             << "\n";

@@ -19,8 +19,10 @@ EkfCorrectionNodeConfig readYaml(const std::string& yaml) {
   return readEkfCorrectionNodeConfig(YamlParamReader(path));
 }
 
-TEST(EkfCorrectionConfig, CalibratedCovariancesUnlessTheModelIsAskedFor) {
-  EXPECT_FALSE(readYaml("").encoder_model.modelled_noise);
+TEST(EkfCorrectionConfig, NoFittedCovarianceUnlessOneIsAskedFor) {
+  const EkfCorrectionNodeConfig defaults = readYaml("");
+  EXPECT_TRUE(defaults.encoder_model.modelled_noise);
+  EXPECT_EQ(defaults.ekf.measurement_covariance, MeasurementCovarianceSource::kRegistration);
   EXPECT_FALSE(readYaml("encoder_covariance: calibrated\n").encoder_model.modelled_noise);
   const EkfCorrectionNodeConfig c = readYaml("encoder_covariance: model\nencoder_noise_wheelbase_scale_sigma: 0.03\n");
   EXPECT_TRUE(c.encoder_model.modelled_noise);

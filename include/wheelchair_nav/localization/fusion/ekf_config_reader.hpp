@@ -51,6 +51,43 @@ IncrementEkfConfig readIncrementEkfConfig(const Params& p, std::string* calibrat
   return e;
 }
 
+/// The encoder model the prediction uses (EncoderModelConfig): the chair's facts from `chair`,
+/// the learning's and the noise model's keys from `p`. Shared by the nodelet and
+/// calibrate_from_bag, so that both read the same file alike.
+template <typename Params>
+EncoderModelConfig readEncoderModelConfig(const Params& p, const ChairProfile& chair, EncoderModelConfig m) {
+  m.learning.nominal_wheelbase_m = chair.wheelbase_m;
+  if (chair.has_calibration) m.odometry = chair.calibration;
+  m.noise.nominal_wheelbase_m = chair.wheelbase_m;
+  m.noise.wheel_radius_m = chair.wheel_radius_m;
+  m.noise.ticks_per_revolution = chair.ticks_per_revolution;
+  m.self_calibrate = p.get("self_calibrate", m.self_calibrate);
+  m.learning.min_turning_rad = p.get("self_calibration_min_turning", m.learning.min_turning_rad);
+  m.learning.min_straight_m = p.get("self_calibration_min_straight", m.learning.min_straight_m);
+  m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
+  m.learning.max_turn_sigma_rad = p.get("self_calibration_max_turn_sigma", m.learning.max_turn_sigma_rad);
+  m.learning.max_distance_sigma_m = p.get("self_calibration_max_distance_sigma", m.learning.max_distance_sigma_m);
+  const std::string w_source = p.template get<std::string>("encoder_covariance", m.modelled_noise ? "model" : "calibrated");
+  if (w_source != "model" && w_source != "calibrated")
+    p.fail("encoder_covariance", "must be calibrated or model, got '" + w_source + "'");
+  m.modelled_noise = w_source == "model";
+  EncoderNoiseModelConfig& n = m.noise;
+  n.wheel_noise_per_sqrt_m = p.get("encoder_noise_wheel_noise_per_sqrt_m", n.wheel_noise_per_sqrt_m);
+  n.wheelbase_scale_sigma = p.get("encoder_noise_wheelbase_scale_sigma", n.wheelbase_scale_sigma);
+  n.radius_ratio_sigma = p.get("encoder_noise_radius_ratio_sigma", n.radius_ratio_sigma);
+  n.distance_scale_sigma = p.get("encoder_noise_distance_scale_sigma", n.distance_scale_sigma);
+  n.turn_onset_sigma_rad = p.get("encoder_noise_turn_onset_sigma", n.turn_onset_sigma_rad);
+  n.systematic_correlation_s = p.get("encoder_noise_systematic_correlation", n.systematic_correlation_s);
+  n.floor_sigma = p.get("encoder_noise_floor_sigma", n.floor_sigma);
+  if (m.modelled_noise) {
+    const std::string problem = n.validate();  // "key: why", the key without its prefix
+    const size_t colon = problem.find(": ");
+    if (colon != std::string::npos) p.fail("encoder_noise_" + problem.substr(0, colon), problem.substr(colon + 2));
+  }
+  p.require(m.validate());
+  return m;
+}
+
 /// The EKF correction nodelet's settings: the filter's, the self-calibration's, the node's own.
 struct EkfCorrectionNodeConfig {
   // What the chair runs, where it differs from the filter's library defaults.
@@ -58,6 +95,9 @@ struct EkfCorrectionNodeConfig {
     ekf.adaptive_noise = true;             // the recent innovations set the level of W and V
     ekf.covariance_interval_s = 0.0333333;  // s: one 30 Hz frame, as config/ekf_correction.yaml writes it
     encoder_model.self_calibrate = true;
+    // No fitted covariance: V from each registration, W from the encoder model.
+    ekf.measurement_covariance = MeasurementCovarianceSource::kRegistration;
+    encoder_model.modelled_noise = true;
   }
   IncrementEkfConfig ekf;
   std::string calibration_file;  // the four covariance matrices (offline calibration)
@@ -88,45 +128,17 @@ EkfCorrectionNodeConfig readEkfCorrectionNodeConfig(const Params& p) {
   c.fallback_after = p.positive("fallback_after", c.fallback_after);
   c.initial_pose_timeout = p.positive("initial_pose_timeout", c.initial_pose_timeout);
   c.chair_file = p.template get<std::string>("chair_file", "");
-  EncoderModelConfig& m = c.encoder_model;
+  ChairProfile chair;  // without a file: the nominal chair, no calibration
   if (!c.chair_file.empty()) {
     try {
-      const ChairProfile chair = loadChairProfile(c.chair_file);
-      m.learning.nominal_wheelbase_m = chair.wheelbase_m;
-      if (chair.has_calibration) m.odometry = chair.calibration;
-      m.noise.nominal_wheelbase_m = chair.wheelbase_m;
-      m.noise.wheel_radius_m = chair.wheel_radius_m;
-      m.noise.ticks_per_revolution = chair.ticks_per_revolution;
+      chair = loadChairProfile(c.chair_file);
     } catch (const std::exception& e) {
       p.fail("chair_file", e.what());
     }
   }
-  m.self_calibrate = p.get("self_calibrate", m.self_calibrate);
-  m.learning.min_turning_rad = p.get("self_calibration_min_turning", m.learning.min_turning_rad);
-  m.learning.min_straight_m = p.get("self_calibration_min_straight", m.learning.min_straight_m);
-  m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
-  m.learning.max_turn_sigma_rad = p.get("self_calibration_max_turn_sigma", m.learning.max_turn_sigma_rad);
-  m.learning.max_distance_sigma_m = p.get("self_calibration_max_distance_sigma", m.learning.max_distance_sigma_m);
-  const std::string w_source = p.template get<std::string>("encoder_covariance", m.modelled_noise ? "model" : "calibrated");
-  if (w_source != "model" && w_source != "calibrated")
-    p.fail("encoder_covariance", "must be calibrated or model, got '" + w_source + "'");
-  m.modelled_noise = w_source == "model";
-  EncoderNoiseModelConfig& n = m.noise;
-  n.wheel_noise_per_sqrt_m = p.get("encoder_noise_wheel_noise_per_sqrt_m", n.wheel_noise_per_sqrt_m);
-  n.wheelbase_scale_sigma = p.get("encoder_noise_wheelbase_scale_sigma", n.wheelbase_scale_sigma);
-  n.radius_ratio_sigma = p.get("encoder_noise_radius_ratio_sigma", n.radius_ratio_sigma);
-  n.distance_scale_sigma = p.get("encoder_noise_distance_scale_sigma", n.distance_scale_sigma);
-  n.turn_onset_sigma_rad = p.get("encoder_noise_turn_onset_sigma", n.turn_onset_sigma_rad);
-  n.systematic_correlation_s = p.get("encoder_noise_systematic_correlation", n.systematic_correlation_s);
-  n.floor_sigma = p.get("encoder_noise_floor_sigma", n.floor_sigma);
-  if (m.modelled_noise) {
-    const std::string problem = n.validate();  // "key: why", the key without its prefix
-    const size_t colon = problem.find(": ");
-    if (colon != std::string::npos) p.fail("encoder_noise_" + problem.substr(0, colon), problem.substr(colon + 2));
-  }
-  if (m.self_calibrate && c.chair_file.empty())
+  c.encoder_model = readEncoderModelConfig(p, chair, c.encoder_model);
+  if (c.encoder_model.self_calibrate && c.chair_file.empty())
     p.fail("chair_file", "self_calibrate needs the chair profile (its nominal wheelbase, and where to save)");
-  p.require(m.validate());
   c.calibration_output = p.template get<std::string>("calibration_output", "");
   c.save_calibration_on_shutdown = p.get("save_calibration_on_shutdown", c.save_calibration_on_shutdown);
   return c;
