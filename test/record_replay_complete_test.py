@@ -14,10 +14,12 @@ the mount from /tf, and the bag's own odom -> base_link does not collide with th
 import math
 import subprocess
 import unittest
+from pathlib import Path
 
 import rosbag
 import rospy
 import rostest
+import yaml
 from nav_msgs.msg import Odometry
 from rostest_helpers import ControllerWatchingTest, difference, run_replay, yaw_of
 from wheelchair_nav.json_file import read_json
@@ -79,6 +81,11 @@ class RecordReplayCompleteTest(ControllerWatchingTest, unittest.TestCase):
         print(log.read_text(), flush=True)
         self.assertEqual(rc, 0, f"calibrate_from_bag failed (log: {log})")
         r = read_json(out)
+        # Its ICP-updated line is the node's filter: the covariances and the learning as
+        # config/ekf_correction.yaml gives them to ekf_correction, not a mix the node never runs.
+        ekf = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "ekf_correction.yaml").read_text())
+        self.assertEqual(r["filter"], {k: ekf[k] for k in ("measurement_covariance", "encoder_covariance",
+                                                           "self_calibrate")})
         ratio = r["registered"] / r["frames"]
         print(f"calibrate_from_bag: {r['frames']} frames, {r['registered']} registered ({ratio:.3f}); final error "
               f"encoder {r['encoder']['final_pos_err_m']:.4f} m {r['encoder']['heading_err_deg']:.3f} deg, ICP-updated "

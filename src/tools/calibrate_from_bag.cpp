@@ -144,15 +144,35 @@ JsonObject errorsJson(const TrajectoryErrors& e) {
   return j;
 }
 
+/// The offline filter's encoder model as ekf_correction reads the same file: the prediction's W
+/// (encoder_covariance) and the learning (self_calibrate) as the node runs them beside the
+/// file's measurement covariance, never a mix the node does not run.
+OfflineOdometryOptions asTheNodeRuns(const Options& o, const ChairProfile& chair) {
+  OfflineOdometryOptions options;
+  options.encoder_model = readEncoderModelConfig(YamlParamReader(o.ekf_params), chair, options.encoder_model);
+  return options;
+}
+
+std::string filterSummary(const IncrementEkfConfig& ekf, const EncoderModelConfig& m) {
+  return std::string("V ") + measurementCovarianceSourceName(ekf.measurement_covariance) + ", W " +
+         (m.modelled_noise ? "model" : "calibrated") + ", learning " + (m.self_calibrate ? "on" : "off");
+}
+
+JsonObject filterJson(const IncrementEkfConfig& ekf, const EncoderModelConfig& m) {
+  JsonObject j;
+  j.add("measurement_covariance", measurementCovarianceSourceName(ekf.measurement_covariance))
+      .add("encoder_covariance", m.modelled_noise ? "model" : "calibrated")
+      .add("self_calibrate", m.self_calibrate);
+  return j;
+}
+
 /// --self-calibrate: the learning over the bag, without ground truth; the motion-capture fit
 /// beside it when the bag has truth. 0 when the learning converged (and --output-chair written).
 int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& chair, const EncoderOdometryConfig& enc,
                   const IcpConfig& icp, const IncrementEkfConfig& ekf) {
-  OfflineOdometryOptions options;
-  // As ekf_correction reads the same file, learning whatever it says.
+  OfflineOdometryOptions options = asTheNodeRuns(o, chair);
   EncoderModelConfig& m = options.encoder_model;
-  m = readEncoderModelConfig(YamlParamReader(o.ekf_params), chair, m);
-  m.self_calibrate = true;
+  m.self_calibrate = true;  // whatever the file says: learning is this mode's point
   std::cout << "self-calibration from " << chair.name << " (" << chair.calibrationSummary() << "), nominal wheelbase "
             << chair.wheelbase_m << " m; ground truth " << (run.truth.size() >= 2 ? "only for the comparison" : "none")
             << "\n";
@@ -234,7 +254,9 @@ int main(int argc, char** argv) {
 
     if (o.search) icp = searchIcpParameters(run, enc, icp, ekf, o.search_frames, o.budget_ms, std::cout);
 
-    const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf);
+    const OfflineOdometryOptions filter = asTheNodeRuns(o, chair);
+    std::cout << "the filter as ekf_correction runs it: " << filterSummary(ekf, filter.encoder_model) << "\n";
+    const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, filter);
     const OfflineEvaluation e = evaluateOffline(run, r);
     std::cout << "all " << r.frames << " frames" << frozenNote(r) << ", " << r.registered << " registered, " << r.fused_icp
               << " fused; ICP p50 " << percentile(r.icp_ms, 0.5) << " ms, p95 " << percentile(r.icp_ms, 0.95) << " ms\n"
@@ -275,7 +297,8 @@ int main(int argc, char** argv) {
       icp_times.add("ms_p50", JsonValue::number(percentile(r.icp_ms, 0.5)))
           .add("ms_p95", JsonValue::number(percentile(r.icp_ms, 0.95)));
       JsonObject j;
-      j.add("frames", r.frames)
+      j.add("filter", filterJson(ekf, filter.encoder_model))
+          .add("frames", r.frames)
           .add("registered", r.registered)
           .add("fused", r.fused_icp)
           .add("icp", icp_times)
