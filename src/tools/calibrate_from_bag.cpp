@@ -43,6 +43,7 @@
 #include "wheelchair_nav/localization/icp/icp_config_reader.hpp"
 #include "wheelchair_nav/localization/icp_parameter_search.hpp"
 #include "wheelchair_nav/localization/offline_odometry.hpp"
+#include "wheelchair_nav/localization/offline_run_report.hpp"
 #include "wheelchair_nav/localization/offline_steps_csv.hpp"
 #include "wheelchair_nav/localization/self_calibration_report.hpp"
 #include "wheelchair_nav/common/yaml_param_reader.hpp"
@@ -123,27 +124,6 @@ Options parseOptions(int argc, char** argv) {
   return o;
 }
 
-std::string describe(const char* name, const TrajectoryErrors& e) {
-  char line[200];
-  std::snprintf(line, sizeof line, "  %-12s final %.3f m (%.2f %%), heading %.2f deg (%.2f %%), RPE %.4f m/m %.3f deg/m\n",
-                name, e.final_pos_err_m, e.pos_err_pct, e.heading_err_deg, e.heading_err_pct, e.rpe_trans_per_m,
-                e.rpe_rot_deg_per_m);
-  return line;
-}
-
-std::string frozenNote(const OfflineOdometryResult& r) {  // the frozen-frame gate's refusals, if any
-  return r.frozen_frames == 0 ? "" : " (and " + std::to_string(r.frozen_frames) + " refused as identical to the previous frame: a frozen camera?)";
-}
-
-JsonObject errorsJson(const TrajectoryErrors& e) {
-  JsonObject j;
-  j.add("final_pos_err_m", JsonValue::number(e.final_pos_err_m))
-      .add("heading_err_deg", JsonValue::number(e.heading_err_deg))
-      .add("rpe_trans_per_m", JsonValue::number(e.rpe_trans_per_m))
-      .add("rpe_rot_deg_per_m", JsonValue::number(e.rpe_rot_deg_per_m));
-  return j;
-}
-
 /// The offline filter's encoder model as ekf_correction reads the same file: the prediction's W
 /// (encoder_covariance) and the learning (self_calibrate) as the node runs them beside the
 /// file's measurement covariance, never a mix the node does not run.
@@ -151,19 +131,6 @@ OfflineOdometryOptions asTheNodeRuns(const Options& o, const ChairProfile& chair
   OfflineOdometryOptions options;
   options.encoder_model = readEncoderModelConfig(YamlParamReader(o.ekf_params), chair, options.encoder_model);
   return options;
-}
-
-std::string filterSummary(const IncrementEkfConfig& ekf, const EncoderModelConfig& m) {
-  return std::string("V ") + measurementCovarianceSourceName(ekf.measurement_covariance) + ", W " +
-         (m.modelled_noise ? "model" : "calibrated") + ", learning " + (m.self_calibrate ? "on" : "off");
-}
-
-JsonObject filterJson(const IncrementEkfConfig& ekf, const EncoderModelConfig& m) {
-  JsonObject j;
-  j.add("measurement_covariance", measurementCovarianceSourceName(ekf.measurement_covariance))
-      .add("encoder_covariance", m.modelled_noise ? "model" : "calibrated")
-      .add("self_calibrate", m.self_calibrate);
-  return j;
 }
 
 /// --self-calibrate: the learning over the bag, without ground truth; the motion-capture fit
@@ -179,7 +146,7 @@ int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& 
 
   const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, options);
   if (!o.steps_csv.empty()) writeOfflineStepsCsv(o.steps_csv, r);
-  std::cout << "all " << r.frames << " frames" << frozenNote(r) << ", " << r.registered << " registered, " << r.fused_icp
+  std::cout << "all " << r.frames << " frames" << frozenFramesNote(r) << ", " << r.registered << " registered, " << r.fused_icp
             << " fused\n";
   const OfflineSelfCalibrationStats& learned = r.self_calibration_stats;
   size_t refused = 0;
@@ -194,7 +161,7 @@ int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& 
     // The same estimator on the true increments: every figure observable.
     mocap = selfCalibrationStats(fitCalibrationToTruth(r.samples, m.learning, m.odometry));
     const OfflineEvaluation e = evaluateOffline(run, r);
-    std::cout << describe("encoder", e.encoder) << describe("ICP+learning", e.fused);
+    std::cout << offlineErrorsLine("encoder", e.encoder) << offlineErrorsLine("ICP+learning", e.fused);
   }
   std::fputs(selfCalibrationTable(learned, have_truth ? &mocap : nullptr).c_str(), stdout);
   std::fflush(stdout);
@@ -255,12 +222,13 @@ int main(int argc, char** argv) {
     if (o.search) icp = searchIcpParameters(run, enc, icp, ekf, o.search_frames, o.budget_ms, std::cout);
 
     const OfflineOdometryOptions filter = asTheNodeRuns(o, chair);
-    std::cout << "the filter as ekf_correction runs it: " << filterSummary(ekf, filter.encoder_model) << "\n";
+    std::cout << "the filter as ekf_correction runs it: " << offlineFilterSummary(ekf, filter.encoder_model) << "\n";
     const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, filter);
     const OfflineEvaluation e = evaluateOffline(run, r);
-    std::cout << "all " << r.frames << " frames" << frozenNote(r) << ", " << r.registered << " registered, " << r.fused_icp
+    std::cout << "all " << r.frames << " frames" << frozenFramesNote(r) << ", " << r.registered << " registered, " << r.fused_icp
               << " fused; ICP p50 " << percentile(r.icp_ms, 0.5) << " ms, p95 " << percentile(r.icp_ms, 0.95) << " ms\n"
-              << describe("encoder", e.encoder) << describe("ICP alone", e.icp_only) << describe("ICP-updated", e.fused);
+              << offlineErrorsLine("encoder", e.encoder) << offlineErrorsLine("ICP alone", e.icp_only)
+              << offlineErrorsLine("ICP-updated", e.fused);
 
     CovarianceCalibrationOptions copt;
     copt.motion_rule = ekf.motion_rule;
@@ -297,14 +265,14 @@ int main(int argc, char** argv) {
       icp_times.add("ms_p50", JsonValue::number(percentile(r.icp_ms, 0.5)))
           .add("ms_p95", JsonValue::number(percentile(r.icp_ms, 0.95)));
       JsonObject j;
-      j.add("filter", filterJson(ekf, filter.encoder_model))
+      j.add("filter", offlineFilterJson(ekf, filter.encoder_model))
           .add("frames", r.frames)
           .add("registered", r.registered)
           .add("fused", r.fused_icp)
           .add("icp", icp_times)
-          .add("encoder", errorsJson(e.encoder))
-          .add("icp_only", errorsJson(e.icp_only))
-          .add("fused", errorsJson(e.fused));
+          .add("encoder", offlineErrorsJson(e.encoder))
+          .add("icp_only", offlineErrorsJson(e.icp_only))
+          .add("fused", offlineErrorsJson(e.fused));
       writeJsonFile(o.json_path, j);
     }
   } catch (const std::exception& ex) {
