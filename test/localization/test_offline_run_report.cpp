@@ -37,12 +37,10 @@ TEST(OfflineRunReport, FrozenFramesAreMentionedOnlyWhenThereAreSome) {
 
 TEST(OfflineRunReport, ErrorsKeepTheirFigures) {
   TrajectoryErrors e;
-  e.final_pos_err_m = 0.25;
-  e.heading_err_deg = 1.5;
-  e.rpe_trans_per_m = 0.0125;
-  e.rpe_rot_deg_per_m = 0.5;
+  e.final_pos_err_m = e.rpe_rot_deg_per_m = 0.25;
+  e.heading_err_deg = e.rpe_trans_per_m = 1.5;
   EXPECT_EQ(offlineErrorsJson(e).str(),
-            R"({"final_pos_err_m": 0.25, "heading_err_deg": 1.5, "rpe_trans_per_m": 0.0125, "rpe_rot_deg_per_m": 0.5})");
+            R"({"final_pos_err_m": 0.25, "heading_err_deg": 1.5, "rpe_trans_per_m": 1.5, "rpe_rot_deg_per_m": 0.25})");
   EXPECT_NE(offlineErrorsLine("encoder", e).find("final 0.250 m"), std::string::npos) << offlineErrorsLine("encoder", e);
 }
 

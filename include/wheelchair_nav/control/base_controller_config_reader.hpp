@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/common/param_checks.hpp"
 #include "wheelchair_nav/control/base_controller_config.hpp"
@@ -31,32 +32,23 @@ BaseControllerNodeConfig readBaseControllerConfig(const Params& p, const std::st
     const double given = p.get(name, value);
     if (given != value) c.ignored_limits.push_back({name, given, value});
   }
-  k.min_linear_velocity = p.get("min_linear_velocity", k.min_linear_velocity);
-  k.min_angular_velocity = p.get("min_angular_velocity", k.min_angular_velocity);
-  k.rotation_gain = p.get("rotation_gain", k.rotation_gain);
-  k.translation_gain = p.get("translation_gain", k.translation_gain);
-  k.heading_correction_gain = p.get("heading_correction_gain", k.heading_correction_gain);
-  k.rotate_tolerance = p.get("rotate_tolerance", k.rotate_tolerance);
-  k.realign_threshold = p.get("realign_threshold", k.realign_threshold);
-  k.position_tolerance = p.get("position_tolerance", k.position_tolerance);
-  k.final_heading_tolerance = p.get("final_heading_tolerance", k.final_heading_tolerance);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, k, min_linear_velocity, min_angular_velocity, rotation_gain, translation_gain,
+                                 heading_correction_gain, rotate_tolerance, realign_threshold, position_tolerance,
+                                 final_heading_tolerance);
   p.require(k.validate());
   p.uniqueFrames({{"pose_frame", c.pose_frame}, {"base_frame", c.base_frame}});
   c.control_rate = p.positive("control_rate", c.control_rate);
   SafetySupervisorConfig& s = c.safety;
   s.pose_timeout = p.positive("pose_timeout", s.pose_timeout);
   c.transform_timeout = p.nonNegative("transform_timeout", c.transform_timeout);
-  c.obstacle_points = p.get("obstacle_points", c.obstacle_points);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, c, obstacle_points, obstacle_stride);
   ObstacleStopConfig& o = c.obstacle;
   o.stop_distance = p.get("stop_distance", o.stop_distance);
   o.front_offset = p.get("footprint_front", o.front_offset);
   o.half_width = p.get("corridor_half_width", o.half_width);
-  o.height_min = p.get("obstacle_height_min", o.height_min);
-  o.height_max = p.get("obstacle_height_max", o.height_max);
-  o.min_points = p.get("obstacle_min_points", o.min_points);
+  WHEELCHAIR_NAV_READ_PREFIXED(p, "obstacle_", o, height_min, height_max, min_points);
   p.require(o.validate());
   s.obstacle_timeout = p.positive("obstacle_timeout", s.obstacle_timeout);
-  c.obstacle_stride = p.get("obstacle_stride", c.obstacle_stride);
   if (c.obstacle_stride < 1) p.fail("obstacle_stride", "must be >= 1");
   s.clock_timeout = p.positive("clock_timeout", s.clock_timeout);
   s.watch_obstacles = !c.obstacle_points.empty();

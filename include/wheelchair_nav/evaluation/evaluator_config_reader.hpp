@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/common/param_checks.hpp"
 
 namespace wheelchair_nav {
@@ -29,15 +30,10 @@ EvaluatorConfig readEvaluatorConfig(const Params& p) {
   EvaluatorConfig c;
   c.estimates = p.namedTopics("estimates", {"encoder:odom"});
   c.ground_truth_topic = p.nonEmpty("ground_truth_topic", c.ground_truth_topic);
-  c.output_dir = p.get("output_dir", c.output_dir);
   c.prefix = p.nonEmpty("prefix", c.prefix);
-  c.json_path = p.get("json_path", c.json_path);
   c.rpe_segment_m = p.positive("rpe_segment_m", c.rpe_segment_m);
-  c.metadata_json = p.get("metadata_json", c.metadata_json);
-  c.cloud_topic = p.get("cloud_topic", c.cloud_topic);
-  c.icp_increment_topic = p.get("icp_increment_topic", c.icp_increment_topic);
-  c.fusion_topic = p.get("fusion_topic", c.fusion_topic);
-  c.finish_on_shutdown = p.get("finish_on_shutdown", c.finish_on_shutdown);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, c, output_dir, json_path, metadata_json, cloud_topic, icp_increment_topic,
+                                 fusion_topic, finish_on_shutdown);
   return c;
 }
 

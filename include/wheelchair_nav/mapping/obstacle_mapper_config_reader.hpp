@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/mapping/grid_extent.hpp"
 #include "wheelchair_nav/mapping/obstacle_mapper.hpp"
 #include "wheelchair_nav/mapping/octomap_grid_projector.hpp"
@@ -34,16 +35,11 @@ ObstacleMapperNodeConfig readObstacleMapperNodeConfig(const Params& p) {
   ObstacleMapperNodeConfig c;
   ObstacleMapperConfig& m = c.mapper;
   m.resolution = p.positive("resolution", m.resolution);
-  m.max_range = p.get("max_range", m.max_range);
-  m.prob_hit = p.get("prob_hit", m.prob_hit);
-  m.prob_miss = p.get("prob_miss", m.prob_miss);
-  m.discretize = p.get("discretize", m.discretize);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, m, max_range, prob_hit, prob_miss, discretize);
   p.require(m.validate());
   GridProjectionConfig& g = c.projection;
-  g.height_min = p.get("height_min", g.height_min);
-  g.height_max = p.get("height_max", g.height_max);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, g, height_min, height_max, inflation_radius);
   g.resolution = m.resolution;
-  g.inflation_radius = p.get("inflation_radius", g.inflation_radius);
   p.require(g.validate());
   c.map_min = {p.get("map_min_x", c.map_min.x()), p.get("map_min_y", c.map_min.y())};
   c.map_max = {p.get("map_max_x", c.map_max.x()), p.get("map_max_y", c.map_max.y())};

@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/planning/astar_planner.hpp"
 #include "wheelchair_nav/planning/navigation_goal_tracker.hpp"
 #include "wheelchair_nav/planning/path_smoother.hpp"
@@ -34,8 +35,7 @@ template <typename Params>
 PathPlannerNodeConfig readPathPlannerNodeConfig(const Params& p) {
   PathPlannerNodeConfig c;
   CellTraversability t;
-  t.occupied_threshold = p.get("occupied_threshold", t.occupied_threshold);
-  t.unknown_is_free = p.get("unknown_is_free", t.unknown_is_free);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, t, occupied_threshold, unknown_is_free);
   c.astar.traversability = c.smoother.traversability = t;
   c.astar.unknown_cost_factor = p.get("unknown_cost_factor", c.astar.unknown_cost_factor);
   p.require(c.astar.validate());
@@ -45,10 +45,7 @@ PathPlannerNodeConfig readPathPlannerNodeConfig(const Params& p) {
   p.uniqueFrames({{"map_frame", c.map_frame}, {"base_frame", c.base_frame}});
   c.tf_timeout = p.nonNegative("tf_timeout", c.tf_timeout);
   NavigationGoalConfig& g = c.goal;
-  g.goal_tolerance = p.get("goal_tolerance", g.goal_tolerance);
-  g.controller_timeout = p.get("controller_timeout", g.controller_timeout);
-  g.stopped_timeout = p.get("stopped_timeout", g.stopped_timeout);
-  g.pose_timeout = p.get("pose_timeout", g.pose_timeout);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, g, goal_tolerance, controller_timeout, stopped_timeout, pose_timeout);
   p.require(g.validate());
   c.action_name = p.nonEmpty("action_name", c.action_name);
   c.feedback_rate = p.positive("feedback_rate", c.feedback_rate);

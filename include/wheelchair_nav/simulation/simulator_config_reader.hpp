@@ -22,14 +22,13 @@ SimulatorConfig readSimulatorConfig(const Params& p, const std::string& package_
   c.real_time_factor = p.nonNegative("rate", c.real_time_factor);
   SimulationRates& r = c.rates;
   r.physics = p.positive("physics_rate", r.physics);
-  r.encoder = p.positive("encoder_rate", r.encoder);
-  r.ground_truth = p.positive("ground_truth_rate", r.ground_truth);
-  r.camera = p.positive("camera_rate", r.camera);
-  r.clock = p.positive("clock_rate", r.clock);
-  for (const auto& [name, rate] : {std::pair<const char*, double>{"encoder_rate", r.encoder},
-                                   {"ground_truth_rate", r.ground_truth}, {"camera_rate", r.camera},
-                                   {"clock_rate", r.clock}})
-    if (rate > r.physics) p.fail(name, "must not exceed physics_rate");
+  // A physics step yields at most one sample of each stream.
+  for (const auto& [name, rate] : {std::pair<const char*, double*>{"encoder_rate", &r.encoder},
+                                   {"ground_truth_rate", &r.ground_truth}, {"camera_rate", &r.camera},
+                                   {"clock_rate", &r.clock}}) {
+    *rate = p.positive(name, *rate);
+    if (*rate > r.physics) p.fail(name, "must not exceed physics_rate");
+  }
   c.cameras_enabled = p.get("cameras_enabled", c.cameras_enabled);
   c.encoder_counter_bits = p.get("encoder_counter_bits", c.encoder_counter_bits);
   if (c.encoder_counter_bits < 8 || c.encoder_counter_bits > 32) p.fail("encoder_counter_bits", "must be in [8, 32]");

@@ -19,7 +19,6 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2/utils.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <cmath>
 #include <memory>
@@ -28,6 +27,7 @@
 #include "wheelchair_nav/ControllerState.h"
 #include "wheelchair_nav/control/base_controller_config_reader.hpp"
 #include "wheelchair_nav/control/safety_supervisor.hpp"
+#include "wheelchair_nav/ros/common/tf_listening.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/package_directory.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
@@ -59,15 +59,14 @@ class BaseControllerNodelet : public nodelet::Nodelet {
                  config_.control.max_angular_acceleration);
     controller_ = std::make_unique<RotateTranslateController>(config_.control);
     safety_ = std::make_unique<SafetySupervisor>(config_.safety);
-    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    tf_ = std::make_unique<TfListening>(nh);
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     state_pub_ = nh.advertise<ControllerState>("controller_state", 10, true);
     publishState(ros::Time::now());
     // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<BaseControllerConfig>>(pnh);
     reconfigure_->setCallback([this](BaseControllerConfig& c, uint32_t) { onReconfigure(c); });
-    static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, *tf_buffer_);
+    static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, tf_->buffer);
     goal_sub_ = nh.subscribe("waypoints", 2, &BaseControllerNodelet::onWaypoints, this);
     if (!config_.obstacle_points.empty())
       obstacle_sub_ = nh.subscribe(config_.obstacle_points, 1, &BaseControllerNodelet::onObstacleCloud, this);
@@ -107,7 +106,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     }
     std::vector<Waypoint> waypoints;
     try {
-      waypoints = waypointsInFrame(*path, config_.pose_frame, *tf_buffer_, config_.transform_timeout);
+      waypoints = waypointsInFrame(*path, config_.pose_frame, tf_->buffer, config_.transform_timeout);
     } catch (const std::exception& e) {
       NODELET_ERROR("base_controller: goal %u rejected: %s", goal_id_, e.what());
       controller_->cancel();
@@ -131,7 +130,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     }
     Eigen::Isometry3f T_base_cloud;
     try {  // the extrinsic: static
-      T_base_cloud = toIsometry(tf_buffer_->lookupTransform(config_.base_frame, msg->header.frame_id, ros::Time(0)).transform).cast<float>();
+      T_base_cloud = toIsometry(tf_->buffer.lookupTransform(config_.base_frame, msg->header.frame_id, ros::Time(0)).transform).cast<float>();
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(2.0, "base_controller: obstacle cloud not placed: %s", e.what());
       return;
@@ -148,7 +147,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     geometry_msgs::TransformStamped pose_tf;
     std::optional<double> pose_stamp;
     try {
-      pose_tf = tf_buffer_->lookupTransform(config_.pose_frame, config_.base_frame, ros::Time(0));
+      pose_tf = tf_->buffer.lookupTransform(config_.pose_frame, config_.base_frame, ros::Time(0));
       pose_stamp = pose_tf.header.stamp.toSec();
     } catch (const tf2::TransformException& e) {
       if (active) NODELET_WARN_THROTTLE(1.0, "base_controller: no pose %s -> %s: %s", config_.pose_frame.c_str(),
@@ -268,8 +267,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   BaseControllerNodeConfig config_;
   std::unique_ptr<RotateTranslateController> controller_;
   std::unique_ptr<SafetySupervisor> safety_;
-  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   std::unique_ptr<StaticTransformKeeper> static_keeper_;
   ros::Publisher cmd_pub_, state_pub_;
   ros::Subscriber goal_sub_, obstacle_sub_;

@@ -19,6 +19,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/IcpIncrement.h"
 #include "wheelchair_nav/IncrementFusion.h"
 #include "wheelchair_nav/TrajectoryEvaluation.h"
@@ -217,18 +218,9 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     TrajectoryEvaluation m;
     m.header.stamp = ros::Time::now();
     m.estimate = name;
-    m.distance_m = e.distance_m;
-    m.rotation_deg = e.rotation_deg;
-    m.final_pos_err_m = e.final_pos_err_m;
-    m.pos_err_pct = e.pos_err_pct;
-    m.max_pos_err_m = e.max_pos_err_m;
-    m.heading_err_deg = e.heading_err_deg;
-    m.heading_err_pct = e.heading_err_pct;
-    m.max_heading_err_deg = e.max_heading_err_deg;
-    m.ate_rmse_m = e.ate_rmse_m;
-    m.rpe_trans_per_m = e.rpe_trans_per_m;
-    m.rpe_rot_deg_per_m = e.rpe_rot_deg_per_m;
-    m.samples = e.samples;
+    WHEELCHAIR_NAV_COPY_SAME_NAMED(e, m, distance_m, rotation_deg, final_pos_err_m, pos_err_pct, max_pos_err_m,
+                                   heading_err_deg, heading_err_pct, max_heading_err_deg, ate_rmse_m, rpe_trans_per_m,
+                                   rpe_rot_deg_per_m, samples);
     return m;
   }
 

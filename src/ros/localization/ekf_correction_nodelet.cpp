@@ -15,7 +15,6 @@
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <std_srvs/Trigger.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <cmath>
 #include <memory>
@@ -25,6 +24,7 @@
 
 #include "wheelchair_nav/localization/fusion/ekf_config_reader.hpp"
 #include "wheelchair_nav/localization/encoder/self_calibration_saving.hpp"
+#include "wheelchair_nav/ros/common/tf_listening.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/common/transform_conversions.hpp"
@@ -38,15 +38,14 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     config_ = readConfigOrFail(getPrivateNodeHandle(), "ekf_correction", &readEkfCorrectionNodeConfig<ParamReader>);
     corrector_ = std::make_unique<OdometryCorrector>(config_.ekf, config_.encoder_model);
-    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    tf_ = std::make_unique<TfListening>(nh);
     broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
     fusion_pub_ = nh.advertise<IncrementFusion>("ekf_correction/fusion", 10);
     corrected_pub_ = nh.advertise<nav_msgs::Odometry>("odom_corrected", 50);
     // Increments wait in a tf2_ros::MessageFilter until odom covers their stamp, rather than
     // blocking a manager thread on tf (which deadlocks in lockstep).
     increment_filter_sub_.subscribe(nh, "icp_odometry/increment", 10);
-    increment_filter_ = std::make_unique<tf2_ros::MessageFilter<IcpIncrement>>(increment_filter_sub_, *tf_buffer_,
+    increment_filter_ = std::make_unique<tf2_ros::MessageFilter<IcpIncrement>>(increment_filter_sub_, tf_->buffer,
                                                                              config_.odom_frame, 10, nh);
     increment_filter_->registerCallback(&EkfCorrectionNodelet::onIncrement, this);
     odom_sub_ = nh.subscribe("odom", 50, &EkfCorrectionNodelet::onOdom, this);
@@ -97,7 +96,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
 
   std::optional<Eigen::Isometry3d> odomPose(const ros::Time& stamp) {
     try {
-      return toIsometry(tf_buffer_->lookupTransform(config_.odom_frame, config_.base_frame, stamp,
+      return toIsometry(tf_->buffer.lookupTransform(config_.odom_frame, config_.base_frame, stamp,
                                                     ros::Duration(0)).transform);
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(2.0, "ekf_correction: no %s -> %s at %.3f: %s", config_.odom_frame.c_str(),
@@ -121,7 +120,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
       // No stamp: "now", i.e. at the odometry's latest pose.
       try {
         pending_initial_pose_->header.stamp =
-            tf_buffer_->lookupTransform(config_.odom_frame, config_.base_frame, ros::Time(0)).header.stamp;
+            tf_->buffer.lookupTransform(config_.odom_frame, config_.base_frame, ros::Time(0)).header.stamp;
       } catch (const tf2::TransformException&) {
         pending_initial_pose_->header.stamp = ros::Time::now();
       }
@@ -137,7 +136,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     Eigen::Isometry3d T_map_frame = Eigen::Isometry3d::Identity();
     if (m.header.frame_id != config_.map_frame) {
       try {
-        T_map_frame = toIsometry(tf_buffer_->lookupTransform(config_.map_frame, m.header.frame_id, m.header.stamp,
+        T_map_frame = toIsometry(tf_->buffer.lookupTransform(config_.map_frame, m.header.frame_id, m.header.stamp,
                                                              ros::Duration(0)).transform);
       } catch (const tf2::TransformException& e) {
         *why = e.what();
@@ -280,8 +279,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   size_t reported_restarts_ = 0;  // stats_.restarts at the last diagnostics report
   EncoderCalibration model_logged_;  // the learned geometry last logged
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
-  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   ros::Publisher fusion_pub_, corrected_pub_;
   ros::Subscriber odom_sub_, initial_pose_sub_;

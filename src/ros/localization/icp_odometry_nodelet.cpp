@@ -13,7 +13,6 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <dynamic_reconfigure/server.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <chrono>
 #include <memory>
@@ -28,6 +27,7 @@
 #include "wheelchair_nav/common/rolling_window.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_validation.hpp"
 #include "wheelchair_nav/ros/sensors/filtered_cloud_subscriber.hpp"
+#include "wheelchair_nav/ros/common/tf_listening.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/common/static_transform_keeper.hpp"
@@ -40,9 +40,8 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     config_ = readConfigOrFail(getPrivateNodeHandle(), "icp_odometry", &readIcpOdometryNodeConfig<ParamReader>);
-    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
-    static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, *tf_buffer_);
+    tf_ = std::make_unique<TfListening>(nh);
+    static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, tf_->buffer);
     increment_pub_ = nh.advertise<IcpIncrement>("icp_odometry/increment", 10);
     // Before the subscriptions: their callbacks tick the rate checks and use the tuning.
     // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
@@ -63,7 +62,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
       cloud_sub_ = nh.subscribe("points", static_cast<uint32_t>(config_.cloud_queue_size), &IcpOdometryNodelet::onCloud, this);
     } else {
       clouds_ = std::make_unique<FilteredCloudSubscriber>(
-          nh, "points", *tf_buffer_, config_.odom_frame, static_cast<uint32_t>(config_.cloud_queue_size),
+          nh, "points", tf_->buffer, config_.odom_frame, static_cast<uint32_t>(config_.cloud_queue_size),
           config_.future_stamp_tolerance,
           [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); },
           [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
@@ -143,7 +142,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     // The extrinsic: static, but it may appear after start-up.
     Eigen::Isometry3d T_base_camera;
     try {
-      T_base_camera = toIsometry(tf_buffer_->lookupTransform(config_.base_frame, msg->header.frame_id, ros::Time(0)).transform);
+      T_base_camera = toIsometry(tf_->buffer.lookupTransform(config_.base_frame, msg->header.frame_id, ros::Time(0)).transform);
     } catch (const tf2::TransformException& e) {
       ++stats_.failed;
       stats_.last_failure = "no camera extrinsic " + config_.base_frame + " -> " + msg->header.frame_id + " yet";
@@ -213,7 +212,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     if (config_.odom_frame.empty()) return std::nullopt;
     try {
       // The message filter let the cloud through once odom covered its stamp: no waiting here.
-      return toIsometry(tf_buffer_->lookupTransform(config_.odom_frame, config_.base_frame, stamp).transform);
+      return toIsometry(tf_->buffer.lookupTransform(config_.odom_frame, config_.base_frame, stamp).transform);
     } catch (const tf2::TransformException&) {
       return std::nullopt;
     }
@@ -269,8 +268,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
   diagnostic_updater::FrequencyStatus* cloud_rate_ = nullptr;         // owned by diagnostics_
   diagnostic_updater::FrequencyStatus* registration_rate_ = nullptr;  // owned by diagnostics_
   std::unique_ptr<BaseFrameIcpOdometry> icp_;
-  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   std::unique_ptr<StaticTransformKeeper> static_keeper_;
   ros::Publisher increment_pub_;
   ros::Subscriber cloud_sub_, info_sub_;

@@ -13,7 +13,6 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <wheelchair_nav/SaveMap.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <chrono>
@@ -30,6 +29,7 @@
 #include "wheelchair_nav/ros/sensors/filtered_cloud_subscriber.hpp"
 #include "wheelchair_nav/ros/mapping/grid_conversions.hpp"
 #include "wheelchair_nav/common/rolling_window.hpp"
+#include "wheelchair_nav/ros/common/tf_listening.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/common/static_transform_keeper.hpp"
@@ -60,9 +60,8 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     const Eigen::AlignedBox2d extent = config_.extent.mode == GridMode::kRolling || !known.isEmpty()
         ? extent_policy_->next(start, known_xy, start.center()) : start;
     grids_ = projector_->project(mapper_->tree(), extent.min(), extent.max());
-    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
-    static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, *tf_buffer_);
+    tf_ = std::make_unique<TfListening>(nh);
+    static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, tf_->buffer);
     occupancy_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_map/occupancy", 1, true);
     inflated_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_map/inflated", 1, true);
     voxels_pub_ = nh.advertise<visualization_msgs::MarkerArray>("obstacle_map/occupied_voxels", 1, true);
@@ -74,7 +73,7 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       clouds_ = std::make_unique<FilteredCloudSubscriber>(
-          nh, "points", *tf_buffer_, config_.map_frame, static_cast<uint32_t>(config_.tf_queue_size),
+          nh, "points", tf_->buffer, config_.map_frame, static_cast<uint32_t>(config_.tf_queue_size),
           config_.future_stamp_tolerance, [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); },
           [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
             std::lock_guard<std::mutex> lock(mutex_);
@@ -102,7 +101,7 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     Eigen::Isometry3d T_map_cloud;
     try {
       // The message filter let the cloud through once tf covered its stamp: no waiting here.
-      T_map_cloud = toIsometry(tf_buffer_->lookupTransform(config_.map_frame, msg->header.frame_id, msg->header.stamp).transform);
+      T_map_cloud = toIsometry(tf_->buffer.lookupTransform(config_.map_frame, msg->header.frame_id, msg->header.stamp).transform);
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(2.0, "obstacle_mapper: cloud not placed (no %s -> %s at %.3f): %s", config_.map_frame.c_str(),
                             msg->header.frame_id.c_str(), msg->header.stamp.toSec(), e.what());
@@ -231,8 +230,7 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
   bool capped_ = false;
   ros::Time stamp_;
   bool dirty_ = false, published_once_ = false;
-  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   std::unique_ptr<StaticTransformKeeper> static_keeper_;
   ros::Publisher occupancy_pub_, inflated_pub_, voxels_pub_;
   ros::ServiceServer save_srv_;

@@ -18,7 +18,6 @@
 #include <std_msgs/String.h>
 #include <wheelchair_nav/ControllerState.h>
 #include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
 
 #include <memory>
 #include <mutex>
@@ -26,6 +25,7 @@
 #include "wheelchair_nav/planning/global_planner.hpp"
 #include "wheelchair_nav/planning/navigation_goal_tracker.hpp"
 #include "wheelchair_nav/ros/mapping/grid_conversions.hpp"
+#include "wheelchair_nav/ros/common/tf_listening.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/planning/path_messages.hpp"
@@ -40,8 +40,7 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     config_ = readConfigOrFail(getPrivateNodeHandle(), "path_planner", &readPathPlannerNodeConfig<ParamReader>);
     planner_ = std::make_unique<GlobalPlanner>(config_);
-    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    tf_ = std::make_unique<TfListening>(nh);
     waypoints_pub_ = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
     path_pub_ = nh.advertise<nav_msgs::Path>("planned_path", 1, true);
     status_pub_ = nh.advertise<std_msgs::String>("planner/status", 1, true);
@@ -74,7 +73,7 @@ class PathPlannerNodelet : public nodelet::Nodelet {
   /// The chair's latest pose in the map frame, waiting up to `wait` s for one.
   std::optional<ChairPosition> chairPosition(double wait) {
     std::string why;
-    const std::optional<ChairPosition> chair = latestPlanarPose(*tf_buffer_, config_.map_frame, config_.base_frame, wait, &why);
+    const std::optional<ChairPosition> chair = latestPlanarPose(tf_->buffer, config_.map_frame, config_.base_frame, wait, &why);
     if (!chair)
       NODELET_WARN_THROTTLE(2.0, "path_planner: no pose of the chair (%s -> %s): %s", config_.map_frame.c_str(),
                             config_.base_frame.c_str(), why.c_str());
@@ -83,7 +82,7 @@ class PathPlannerNodelet : public nodelet::Nodelet {
 
   /// The goal in the map frame (goalInFrame), or nothing (logged, why in *why).
   std::optional<Eigen::Vector3d> goalInMap(const geometry_msgs::PoseStamped& goal, std::string* why) {
-    const std::optional<Eigen::Vector3d> in_map = goalInFrame(*tf_buffer_, goal, config_.map_frame, config_.tf_timeout, why);
+    const std::optional<Eigen::Vector3d> in_map = goalInFrame(tf_->buffer, goal, config_.map_frame, config_.tf_timeout, why);
     if (!in_map) NODELET_ERROR_THROTTLE(1.0, "path_planner: %s", why->c_str());
     return in_map;
   }
@@ -281,8 +280,7 @@ class PathPlannerNodelet : public nodelet::Nodelet {
   std::optional<Grid2D> grid_;
   std::optional<Eigen::Vector3d> goal_;
   std::optional<std::vector<Eigen::Vector2d>> active_;
-  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   ros::Publisher waypoints_pub_, path_pub_, status_pub_;
   ros::Subscriber grid_sub_, goal_sub_, controller_sub_;
   ros::ServiceServer plan_srv_;

@@ -3,6 +3,7 @@
 #include <exception>
 #include <string>
 
+#include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry.hpp"
 
@@ -26,10 +27,7 @@ template <typename Params>
 EncoderOdometryConfig readEncoderOdometryConfig(const Params& p, EncoderOdometryConfig o = EncoderOdometryConfig{}) {
   for (const char* moved : {"wheel_radius", "wheelbase", "ticks_per_revolution"})
     if (p.has(moved)) p.fail(moved, "is a chair fact: set it in the chair profile (chair_file), not here");
-  o.counter_bits = p.get("counter_bits", o.counter_bits);
-  o.max_wheel_speed = p.get("max_wheel_speed", o.max_wheel_speed);
-  o.max_consecutive_rejections = p.get("max_consecutive_rejections", o.max_consecutive_rejections);
-  o.wheel_noise_coeff = p.get("wheel_noise_coeff", o.wheel_noise_coeff);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, o, counter_bits, max_wheel_speed, max_consecutive_rejections, wheel_noise_coeff);
   o.max_reorder_s = p.get("max_reorder", o.max_reorder_s);
   o.stuck_wheel_travel_m = p.get("stuck_wheel_travel", o.stuck_wheel_travel_m);
   p.require(o.validate());

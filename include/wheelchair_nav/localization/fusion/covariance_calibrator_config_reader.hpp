@@ -3,6 +3,7 @@
 // estimated (CovarianceCalibrationOptions).
 #include <string>
 
+#include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/localization/fusion/covariance_calibration.hpp"
 #include "wheelchair_nav/localization/fusion/motion_type_rule_config_reader.hpp"
 
@@ -25,9 +26,7 @@ CovarianceCalibratorConfig readCovarianceCalibratorConfig(const Params& p) {
   CovarianceCalibratorConfig c;
   CovarianceCalibrationOptions& o = c.options;
   c.output_file = p.nonEmpty("output_file", c.output_file);
-  o.min_samples = p.get("min_samples", o.min_samples);
-  o.include_bias = p.get("include_bias", o.include_bias);
-  o.window = p.get("window", o.window);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, o, min_samples, include_bias, window);
   o.motion_rule = readMotionTypeRule(p, o.motion_rule);
   p.require(o.validate());
   return c;

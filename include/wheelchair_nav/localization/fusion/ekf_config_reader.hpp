@@ -4,6 +4,7 @@
 #include <exception>
 #include <string>
 
+#include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/localization/fusion/increment_ekf.hpp"
 #include "wheelchair_nav/localization/fusion/motion_type_rule_config_reader.hpp"
@@ -32,20 +33,13 @@ IncrementEkfConfig readIncrementEkfConfig(const Params& p, std::string* calibrat
       p.template get<std::string>("measurement_covariance", measurementCovarianceSourceName(e.measurement_covariance));
   if (!parseMeasurementCovarianceSource(source, &e.measurement_covariance))
     p.fail("measurement_covariance", "must be calibrated, registration or max, got '" + source + "'");
-  e.registration_covariance_scale = p.get("registration_covariance_scale", e.registration_covariance_scale);
-  e.min_inlier_ratio = p.get("min_inlier_ratio", e.min_inlier_ratio);
-  e.max_fitness = p.get("max_fitness", e.max_fitness);
-  e.mahalanobis_gate = p.get("mahalanobis_gate", e.mahalanobis_gate);
-  e.gate_probability = p.get("gate_probability", e.gate_probability);
-  e.degeneracy_threshold = p.get("degeneracy_threshold", e.degeneracy_threshold);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, e, registration_covariance_scale, min_inlier_ratio, max_fitness, mahalanobis_gate,
+                                 gate_probability, degeneracy_threshold, encoder_suspect_after, adaptive_noise,
+                                 adaptive_window, adaptive_min_samples);
   const std::string fused = p.template get<std::string>("fused_directions", fusedDirectionsName(e.fused_directions));
   if (!parseFusedDirections(fused, &e.fused_directions))
     p.fail("fused_directions", "must be all or planar, got '" + fused + "'");
   e.covariance_interval_s = p.get("covariance_interval", e.covariance_interval_s);
-  e.encoder_suspect_after = p.get("encoder_suspect_after", e.encoder_suspect_after);
-  e.adaptive_noise = p.get("adaptive_noise", e.adaptive_noise);
-  e.adaptive_window = p.get("adaptive_window", e.adaptive_window);
-  e.adaptive_min_samples = p.get("adaptive_min_samples", e.adaptive_min_samples);
   e.motion_rule = readMotionTypeRule(p, e.motion_rule);
   p.require(e.validate());
   return e;
@@ -72,13 +66,10 @@ EncoderModelConfig readEncoderModelConfig(const Params& p, const ChairProfile& c
     p.fail("encoder_covariance", "must be calibrated or model, got '" + w_source + "'");
   m.modelled_noise = w_source == "model";
   EncoderNoiseModelConfig& n = m.noise;
-  n.wheel_noise_per_sqrt_m = p.get("encoder_noise_wheel_noise_per_sqrt_m", n.wheel_noise_per_sqrt_m);
-  n.wheelbase_scale_sigma = p.get("encoder_noise_wheelbase_scale_sigma", n.wheelbase_scale_sigma);
-  n.radius_ratio_sigma = p.get("encoder_noise_radius_ratio_sigma", n.radius_ratio_sigma);
-  n.distance_scale_sigma = p.get("encoder_noise_distance_scale_sigma", n.distance_scale_sigma);
+  WHEELCHAIR_NAV_READ_PREFIXED(p, "encoder_noise_", n, wheel_noise_per_sqrt_m, wheelbase_scale_sigma, radius_ratio_sigma,
+                               distance_scale_sigma, floor_sigma);
   n.turn_onset_sigma_rad = p.get("encoder_noise_turn_onset_sigma", n.turn_onset_sigma_rad);
   n.systematic_correlation_s = p.get("encoder_noise_systematic_correlation", n.systematic_correlation_s);
-  n.floor_sigma = p.get("encoder_noise_floor_sigma", n.floor_sigma);
   if (m.modelled_noise) {
     const std::string problem = n.validate();  // "key: why", the key without its prefix
     const size_t colon = problem.find(": ");

@@ -3,6 +3,7 @@
 // tools (the same YAML file read directly), so a file tuned offline loads unchanged online.
 #include <string>
 
+#include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/localization/icp/icp_config.hpp"
 
 namespace wheelchair_nav {
@@ -20,23 +21,13 @@ IcpConfig readIcpConfig(const Params& p) {
   const std::string downsample = p.template get<std::string>("downsample", std::string(toString(pre.downsample)));
   if (!parseDownsampleMode(downsample, pre.downsample))
     p.fail("downsample", "must be stride, voxel or none, got '" + downsample + "'");
-  pre.stride = p.get("stride", pre.stride);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, pre, stride, compute_normals);
   pre.voxel_size_m = p.get("voxel_size", pre.voxel_size_m);
-  pre.compute_normals = p.get("compute_normals", pre.compute_normals);
-  CameraIntrinsics& K = pre.intrinsics;
-  K.width = p.get("width", K.width);
-  K.height = p.get("height", K.height);
-  K.fx = p.get("fx", K.fx);
-  K.fy = p.get("fy", K.fy);
-  K.cx = p.get("cx", K.cx);
-  K.cy = p.get("cy", K.cy);
-  k.max_iterations = p.get("max_iterations", k.max_iterations);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, pre.intrinsics, width, height, fx, fy, cx, cy);
+  WHEELCHAIR_NAV_READ_SAME_NAMED(p, k, max_iterations, transformation_epsilon, min_inlier_ratio, min_correspondences);
   k.max_correspondence_distance_m = p.get("max_correspondence_distance", k.max_correspondence_distance_m);
-  k.transformation_epsilon = p.get("transformation_epsilon", k.transformation_epsilon);
   k.convergence_translation_m = p.get("convergence_translation", k.convergence_translation_m);
   k.convergence_rotation_rad = p.get("convergence_rotation", k.convergence_rotation_rad);
-  k.min_inlier_ratio = p.get("min_inlier_ratio", k.min_inlier_ratio);
-  k.min_correspondences = p.get("min_correspondences", k.min_correspondences);
   const std::string target = p.template get<std::string>("target", std::string(toString(k.target)));
   if (!parseIcpTarget(target, k.target)) p.fail("target", "must be previous or keyframe, got '" + target + "'");
   k.keyframe_distance_m = p.get("keyframe_distance", k.keyframe_distance_m);

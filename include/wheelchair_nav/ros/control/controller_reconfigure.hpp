@@ -2,6 +2,7 @@
 // The base controller's live tuning (cfg/BaseController.cfg) onto its RotateTranslateConfig.
 #include <ros/node_handle.h>
 
+#include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/BaseControllerConfig.h"
 #include "wheelchair_nav/control/rotate_translate_controller.hpp"
 
@@ -18,19 +19,10 @@ inline void setReconfigureLimits(ros::NodeHandle& private_nh, const RotateTransl
 
 /// `k` with the reconfigured limits and gains.
 inline RotateTranslateConfig reconfigured(RotateTranslateConfig k, const BaseControllerConfig& c) {
-  k.max_linear_velocity = c.max_linear_velocity;
-  k.max_angular_velocity = c.max_angular_velocity;
-  k.max_linear_acceleration = c.max_linear_acceleration;
-  k.max_angular_acceleration = c.max_angular_acceleration;
-  k.min_linear_velocity = c.min_linear_velocity;
-  k.min_angular_velocity = c.min_angular_velocity;
-  k.rotation_gain = c.rotation_gain;
-  k.translation_gain = c.translation_gain;
-  k.heading_correction_gain = c.heading_correction_gain;
-  k.rotate_tolerance = c.rotate_tolerance;
-  k.realign_threshold = c.realign_threshold;
-  k.position_tolerance = c.position_tolerance;
-  k.final_heading_tolerance = c.final_heading_tolerance;
+  WHEELCHAIR_NAV_COPY_SAME_NAMED(c, k, max_linear_velocity, max_angular_velocity, max_linear_acceleration,
+                                 max_angular_acceleration, min_linear_velocity, min_angular_velocity, rotation_gain,
+                                 translation_gain, heading_correction_gain, rotate_tolerance, realign_threshold,
+                                 position_tolerance, final_heading_tolerance);
   return k;
 }
 
