@@ -48,7 +48,8 @@ const char* toString(ControllerPhase phase) {
   return "unknown";
 }
 
-RotateTranslateController::RotateTranslateController(RotateTranslateConfig config) : config_(config) {}
+RotateTranslateController::RotateTranslateController(RotateTranslateConfig config)
+    : config_(validated(config, "RotateTranslateController")) {}
 
 void RotateTranslateController::setConfig(const RotateTranslateConfig& config) {
   config_ = validated(config, "RotateTranslateController");

@@ -207,8 +207,8 @@ int main(int argc, char** argv) {
     // As encoder_odometry reads its readings: the same keys of the same file.
     topics.encoder_input = parseEncoderInput(
         o.encoder_input.empty() ? encoder_params.get<std::string>("input", "wheel_encoders") : o.encoder_input);
-    topics.left_wheel_joint = encoder_params.get("left_wheel_joint", topics.left_wheel_joint);
-    topics.right_wheel_joint = encoder_params.get("right_wheel_joint", topics.right_wheel_joint);
+    encoder_params.differentNames("left_wheel_joint", topics.left_wheel_joint, "right_wheel_joint",
+                                  topics.right_wheel_joint);  // as the nodelet checks them
     topics.joint_ticks_per_revolution = static_cast<uint32_t>(chair.ticks_per_revolution);
     const RecordedRun run = readBagRun(o.bag, topics);
     const bool joint_states = topics.encoder_input == EncoderInput::kJointStates;

@@ -121,6 +121,17 @@ TEST(RotateTranslateController, LiveRetuningKeepsTheGoalAndRefusesBadLimits) {
   EXPECT_DOUBLE_EQ(c.config().max_linear_velocity, 0.1);  // the old ones kept
 }
 
+TEST(RotateTranslateController, RefusesAnInvalidConfigAtConstructionNamingTheMember) {
+  RotateTranslateConfig bad;
+  bad.rotate_tolerance = 0.0;
+  try {
+    RotateTranslateController c(bad);
+    FAIL() << "constructed with rotate_tolerance 0";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("rotate_tolerance"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace wheelchair_nav
 

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
+#include <regex>
 
 #include "wheelchair_nav/common/yaml_param_reader.hpp"
 #include "wheelchair_nav/simulation/simulator_config_reader.hpp"
@@ -27,7 +29,7 @@ void expectFailureNaming(const std::string& yaml, const std::string& parameter) 
 TEST(SimulatorConfig, DefaultsAreTheLaunchFilesDefaults) {
   const SimulatorConfig c = readSimulatorConfig(YamlParamReader(std::vector<std::string>{}), kPackage);
   // launch/sim.launch: world mocap_lab, platform paper, chair paper, seed 1, rate 1, cameras on,
-  // 32-bit counters from 0, wheel_encoders, no glitch, no faults, no lockstep (1 s timeout).
+  // 32-bit counters from 0, wheel_encoders, no glitch, no faults, no lockstep (1 s timeout, both clouds).
   EXPECT_EQ(c.world_file, kPackage + "/worlds/mocap_lab.yaml");
   EXPECT_EQ(c.platform_file, kPackage + "/config/platform_paper.yaml");
   EXPECT_EQ(c.chair_file, kPackage + "/config/chairs/paper.yaml");
@@ -43,6 +45,14 @@ TEST(SimulatorConfig, DefaultsAreTheLaunchFilesDefaults) {
   EXPECT_TRUE(c.faults.empty());
   EXPECT_FALSE(c.lockstep);
   EXPECT_EQ(c.lockstep_timeout, 1.0);
+  // The topics lockstep waits for, as sim.launch's arg lists them.
+  std::ifstream launch(kPackage + "/launch/sim.launch");
+  const std::string text((std::istreambuf_iterator<char>(launch)), std::istreambuf_iterator<char>());
+  std::smatch arg;
+  ASSERT_TRUE(std::regex_search(text, arg, std::regex(R"(<arg name="lockstep_topics" default="\[([^\]]*)\]")")));
+  std::string listed;
+  for (const std::string& topic : c.lockstep_topics) listed += (listed.empty() ? "" : ", ") + topic;
+  EXPECT_EQ(listed, arg[1].str());
   EXPECT_EQ(c.rates.physics, 600.0);
   EXPECT_EQ(c.rates.camera, 30.0);
   EXPECT_EQ(c.platform.cameras.size(), 2u);  // the paper platform's two Kinects, both in the chair profile
@@ -71,7 +81,7 @@ TEST(SimulatorConfig, BadValuesNameTheParameter) {
   expectFailureNaming("encoder_counter_bits: 40\n", "encoder_counter_bits");
   expectFailureNaming("encoder_output: counters\n", "encoder_output");
   expectFailureNaming("right_wheel_joint: left_wheel_joint\n", "right_wheel_joint");
-  expectFailureNaming("lockstep: true\n", "lockstep_topics");
+  expectFailureNaming("lockstep: true\nlockstep_topics: []\n", "lockstep_topics");
   expectFailureNaming("mocap_frame: base_link\n", "mocap_frame");
   expectFailureNaming("map_frame: mocap\n", "map_frame");
   expectFailureNaming("extrinsics_on_tf: [rear_camera]\n", "extrinsics_on_tf");

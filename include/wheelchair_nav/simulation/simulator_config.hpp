@@ -47,7 +47,7 @@ struct SimulatorConfig {
   // Lockstep (LockstepGate): after each camera frame, wait up to lockstep_timeout wall seconds
   // for every topic in lockstep_topics.
   bool lockstep = false;
-  std::vector<std::string> lockstep_topics;
+  std::vector<std::string> lockstep_topics{"odom_camera/depth/points", "obstacle_camera/depth/points"};  // as sim.launch
   double lockstep_timeout = 1.0;
   FaultSchedule faults;
 

@@ -44,7 +44,7 @@ SimulatorConfig readSimulatorConfig(const Params& p, const std::string& package_
   c.mocap_position_noise = p.nonNegative("mocap_position_noise", c.mocap_position_noise);
   c.mocap_yaw_noise = p.nonNegative("mocap_yaw_noise", c.mocap_yaw_noise);
   c.lockstep = p.get("lockstep", c.lockstep);
-  c.lockstep_topics = p.template get<std::vector<std::string>>("lockstep_topics", {});
+  c.lockstep_topics = p.get("lockstep_topics", c.lockstep_topics);
   c.lockstep_timeout = p.positive("lockstep_timeout", c.lockstep_timeout);
   if (c.lockstep && c.lockstep_topics.empty()) p.fail("lockstep_topics", "must name at least one topic when lockstep is on");
   p.uniqueFrames({{"base_frame", c.base_frame}, {"mocap_frame", c.mocap_frame}, {"mocap_body_frame", c.mocap_body_frame}});
