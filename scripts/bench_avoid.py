@@ -103,6 +103,14 @@ def run_seeds(results, schemes, seeds_text, world, platform):
     return 0 if not failed else 1
 
 
+def print_run(scheme, seed, f):
+    """One run's figures, as a line."""
+    print(f"avoid, {scheme} scheme, seed {seed}: {'reached' if f['reached'] else 'NOT reached'}; "
+          f"goal error {fmt(f['goal_err_m'], 3)} m, min clearance {fmt(f['min_clearance_m'], 3)} m"
+          f"{' COLLIDED' if f['collided'] else ''}, obstacle map error {fmt(f['obstacle_map_err_m'], 3)} m, "
+          f"plan {fmt(f['plan_ms'], 1)} ms, {f['replans']} replans")
+
+
 def main():
     parser = results_parser(__doc__)
     parser.add_argument("--scheme", choices=["encoder", "fused"], default="fused")
@@ -121,10 +129,7 @@ def main():
     f, run_dir = run_avoid(a.results, a.scheme, a.seed, a.world, a.platform, json_path, trace=a.trace)
     if f is None:
         return 1
-    print(f"avoid, {a.scheme} scheme, seed {a.seed}: {'reached' if f['reached'] else 'NOT reached'}; "
-          f"goal error {fmt(f['goal_err_m'], 3)} m, min clearance {fmt(f['min_clearance_m'], 3)} m"
-          f"{' COLLIDED' if f['collided'] else ''}, obstacle map error {fmt(f['obstacle_map_err_m'], 3)} m, "
-          f"plan {fmt(f['plan_ms'], 1)} ms, {f['replans']} replans")
+    print_run(a.scheme, a.seed, f)
     print(f"  figures: {json_path}; plot and CSVs: {run_dir}")
     return 0
 

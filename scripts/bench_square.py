@@ -83,6 +83,13 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
     return figures, run_dir
 
 
+def print_errors(label, e):
+    """One estimate's final errors, as a line of the summary."""
+    print(f"  {label} final position error {e['final_pos_err_m']:.3f} m ({fmt(e['pos_err_pct'])} % of distance), "
+          f"heading error {e['heading_err_deg']:.1f} deg ({fmt(e['heading_err_pct'])} % of rotation), "
+          f"ATE {e['ate_rmse_m']:.3f} m")
+
+
 def main():
     parser = results_parser(__doc__)
     parser.add_argument("--loops", type=int, default=1)
@@ -108,17 +115,11 @@ def main():
                                   record=a.record, chair=a.chair)
     if figures is None:
         return 1
-    e = figures["encoder"]
     print(f"square: {a.loops} {a.direction.upper()} loop(s), seed {a.seed}: distance {figures['distance_m']:.2f} m, "
           f"rotation {figures['rotation_deg']:.0f} deg")
-    print(f"  encoder-only: final position error {e['final_pos_err_m']:.3f} m ({fmt(e['pos_err_pct'])} % of distance), "
-          f"heading error {e['heading_err_deg']:.1f} deg ({fmt(e['heading_err_pct'])} % of rotation), "
-          f"ATE {e['ate_rmse_m']:.3f} m")
+    print_errors("encoder-only:", figures["encoder"])
     if "fused" in figures:
-        f = figures["fused"]
-        print(f"  ICP-updated:  final position error {f['final_pos_err_m']:.3f} m ({fmt(f['pos_err_pct'])} % of distance), "
-              f"heading error {f['heading_err_deg']:.1f} deg ({fmt(f['heading_err_pct'])} % of rotation), "
-              f"ATE {f['ate_rmse_m']:.3f} m")
+        print_errors("ICP-updated: ", figures["fused"])
         imp = figures["improvement"]
         print(f"  improvement: position x{fmt(imp['position'], 1)}, heading x{fmt(imp['heading'], 1)}; "
               f"frames received {figures.get('frames_received')}, registered {figures.get('frames_registered')}, "

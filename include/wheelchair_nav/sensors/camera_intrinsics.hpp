@@ -6,12 +6,9 @@ namespace wheelchair_nav {
 
 /// Pinhole intrinsics; the defaults are the usual Kinect v1 depth camera values.
 struct CameraIntrinsics {
-  int width = 640;
-  int height = 480;
-  double fx = 525.0;
-  double fy = 525.0;
-  double cx = 319.5;
-  double cy = 239.5;
+  int width = 640, height = 480;  // pixels
+  double fx = 525.0, fy = 525.0;  // focal lengths, pixels
+  double cx = 319.5, cy = 239.5;  // principal point, pixels
 };
 
 }  // namespace wheelchair_nav
