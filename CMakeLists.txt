@@ -27,6 +27,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common io filters features registratio
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 find_package(octomap REQUIRED)  # OCTOMAP_INCLUDE_DIRS, OCTOMAP_LIBRARIES
 find_package(ompl REQUIRED)     # OMPL_INCLUDE_DIRS, OMPL_LIBRARIES (Debian's omplConfig.cmake)
+find_package(Boost REQUIRED)    # header-only: Boost.Preprocessor (common/same_named_members.hpp)
 
 # The Python library the scripts and the Python tests share (setup.py: src/wheelchair_nav), first:
 # the generated wheelchair_nav.msg, .srv and .cfg modules then join it (catkin's order).
@@ -42,10 +43,10 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wheelchair_nav_core wheelchair_nav_nodelets
   CATKIN_DEPENDS ${ROS_COMPONENTS} message_runtime
-  DEPENDS EIGEN3 PCL OCTOMAP OMPL)
+  DEPENDS EIGEN3 PCL OCTOMAP OMPL Boost)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
-include_directories(SYSTEM ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+include_directories(SYSTEM ${Boost_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 add_definitions(${PCL_DEFINITIONS})
 
 # ROS-free core: algorithms only (Eigen, yaml-cpp, PCL, OpenCV, OctoMap, OMPL), time as seconds.

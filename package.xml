@@ -45,6 +45,7 @@
   <depend>move_base_msgs</depend>
   <depend>roslib</depend>
   <depend>eigen</depend>
+  <depend>boost</depend>
   <depend>yaml-cpp</depend>
   <depend>libpcl-all-dev</depend>
   <depend>pcl_conversions</depend>

@@ -23,8 +23,8 @@ PKGS=(
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libactionlib-dev libactionlib-msgs-dev libmove-base-msgs-dev python3-actionlib python3-move-base-msgs
   libpcl-conversions-dev liboctomap-dev libompl-dev
-  # <depend>: system libraries (eigen, yaml-cpp, libpcl-all-dev, libopencv-dev, libfreenect-dev)
-  libeigen3-dev libyaml-cpp-dev libpcl-dev libopencv-dev libfreenect-dev
+  # <depend>: system libraries (eigen, boost, yaml-cpp, libpcl-all-dev, libopencv-dev, libfreenect-dev)
+  libeigen3-dev libboost-dev libyaml-cpp-dev libpcl-dev libopencv-dev libfreenect-dev
   # <exec_depend>: launch files and scripts (robot_state_publisher, rviz, roslaunch, rospy,
   # python3-numpy, python3-matplotlib, python3-yaml)
   ros-robot-state-publisher rviz python3-roslaunch python3-rosmaster python3-rosgraph rosout

@@ -3,6 +3,8 @@
 // struct and its message), listed once: a key cannot drift from the member it sets (a reader's
 // classic slip: one member read from another's key). Members whose names differ (a unit
 // suffix, a checked read) are written one by one.
+#include <string>
+
 #include <boost/preprocessor/seq/elem.hpp>
 #include <boost/preprocessor/seq/for_each.hpp>
 #include <boost/preprocessor/stringize.hpp>
