@@ -26,19 +26,15 @@ std::string frozenFramesNote(const OfflineOdometryResult& r) {
   return " (and " + std::to_string(r.frozen_frames) + " refused as identical to the previous frame: a frozen camera?)";
 }
 
-namespace {
-const char* encoderCovarianceName(const EncoderModelConfig& m) { return m.modelled_noise ? "model" : "calibrated"; }
-}  // namespace
-
 std::string offlineFilterSummary(const IncrementEkfConfig& ekf, const EncoderModelConfig& m) {
   return std::string("V ") + measurementCovarianceSourceName(ekf.measurement_covariance) + ", W " +
-         encoderCovarianceName(m) + ", learning " + (m.self_calibrate ? "on" : "off");
+         m.encoderCovarianceName() + ", learning " + (m.self_calibrate ? "on" : "off");
 }
 
 JsonObject offlineFilterJson(const IncrementEkfConfig& ekf, const EncoderModelConfig& m) {
   JsonObject j;
   j.add("measurement_covariance", measurementCovarianceSourceName(ekf.measurement_covariance))
-      .add("encoder_covariance", encoderCovarianceName(m))
+      .add("encoder_covariance", m.encoderCovarianceName())
       .add("self_calibrate", m.self_calibrate);
   return j;
 }

@@ -124,20 +124,10 @@ Options parseOptions(int argc, char** argv) {
   return o;
 }
 
-/// The offline filter's encoder model as ekf_correction reads the same file: the prediction's W
-/// (encoder_covariance) and the learning (self_calibrate) as the node runs them beside the
-/// file's measurement covariance, never a mix the node does not run.
-OfflineOdometryOptions asTheNodeRuns(const Options& o, const ChairProfile& chair) {
-  OfflineOdometryOptions options;
-  options.encoder_model = readEncoderModelConfig(YamlParamReader(o.ekf_params), chair, options.encoder_model);
-  return options;
-}
-
 /// --self-calibrate: the learning over the bag, without ground truth; the motion-capture fit
 /// beside it when the bag has truth. 0 when the learning converged (and --output-chair written).
 int selfCalibrate(const Options& o, const RecordedRun& run, const ChairProfile& chair, const EncoderOdometryConfig& enc,
-                  const IcpConfig& icp, const IncrementEkfConfig& ekf) {
-  OfflineOdometryOptions options = asTheNodeRuns(o, chair);
+                  const IcpConfig& icp, const IncrementEkfConfig& ekf, OfflineOdometryOptions options) {
   EncoderModelConfig& m = options.encoder_model;
   m.self_calibrate = true;  // whatever the file says: learning is this mode's point
   std::cout << "self-calibration from " << chair.name << " (" << chair.calibrationSummary() << "), nominal wheelbase "
@@ -200,7 +190,13 @@ int main(int argc, char** argv) {
     const EncoderOdometryConfig enc = readEncoderOdometryConfig(encoder_params, encoderOdometryConfigFromChair(chair));
     // As icp_odometry.launch loads them: the defaults, then the calibrated registration keys.
     IcpConfig icp = readIcpConfig(YamlParamReader(std::vector<std::string>{o.icp_params, o.icp_calibrated}));
-    const IncrementEkfConfig ekf = readIncrementEkfConfig(YamlParamReader(o.ekf_params), nullptr, o.calibration);
+    const YamlParamReader ekf_params(o.ekf_params);
+    const IncrementEkfConfig ekf = readIncrementEkfConfig(ekf_params, nullptr, o.calibration);
+    // The offline filter's encoder model as ekf_correction reads the same file: W
+    // (encoder_covariance) and the learning (self_calibrate) beside the file's measurement
+    // covariance, never a mix the node does not run.
+    OfflineOdometryOptions filter;
+    filter.encoder_model = readEncoderModelConfig(ekf_params, chair, filter.encoder_model);
     std::cout << "reading " << o.bag << " ...\n";
     BagRunTopics topics;
     topics.truth = o.truth_topic;
@@ -215,13 +211,12 @@ int main(int argc, char** argv) {
     std::cout << "  " << run.encoders.size() << " encoder readings (" << (joint_states ? topics.joint_states : topics.encoders)
               << "), " << run.frames.size() << " depth frames "
               << run.intrinsics.width << "x" << run.intrinsics.height << ", " << run.truth.size() << " truth poses\n";
-    if (o.self_calibrate) return selfCalibrate(o, run, chair, enc, icp, ekf);
+    if (o.self_calibrate) return selfCalibrate(o, run, chair, enc, icp, ekf, filter);
     if (run.truth.size() < 2)
       throw std::runtime_error(o.bag + ": no ground truth: nothing to calibrate against (--self-calibrate needs none)");
 
     if (o.search) icp = searchIcpParameters(run, enc, icp, ekf, o.search_frames, o.budget_ms, std::cout);
 
-    const OfflineOdometryOptions filter = asTheNodeRuns(o, chair);
     std::cout << "the filter as ekf_correction runs it: " << offlineFilterSummary(ekf, filter.encoder_model) << "\n";
     const OfflineOdometryResult r = runOfflineOdometry(run, enc, icp, ekf, filter);
     const OfflineEvaluation e = evaluateOffline(run, r);

@@ -61,7 +61,7 @@ EncoderModelConfig readEncoderModelConfig(const Params& p, const ChairProfile& c
   m.learning.max_wheelbase_sigma = p.get("self_calibration_max_wheelbase_sigma", m.learning.max_wheelbase_sigma);
   m.learning.max_turn_sigma_rad = p.get("self_calibration_max_turn_sigma", m.learning.max_turn_sigma_rad);
   m.learning.max_distance_sigma_m = p.get("self_calibration_max_distance_sigma", m.learning.max_distance_sigma_m);
-  const std::string w_source = p.template get<std::string>("encoder_covariance", m.modelled_noise ? "model" : "calibrated");
+  const std::string w_source = p.template get<std::string>("encoder_covariance", m.encoderCovarianceName());
   if (w_source != "model" && w_source != "calibrated")
     p.fail("encoder_covariance", "must be calibrated or model, got '" + w_source + "'");
   m.modelled_noise = w_source == "model";

@@ -32,6 +32,9 @@ struct EncoderModelConfig {
   EncoderNoiseModelConfig noise;
   /// "" when valid, else "name: why".
   std::string validate() const;
+  /// Where W comes from, as config/ekf_correction.yaml's encoder_covariance spells it:
+  /// "model" (modelled_noise) or "calibrated".
+  const char* encoderCovarianceName() const { return modelled_noise ? "model" : "calibrated"; }
 };
 
 struct CorrectionStep {
