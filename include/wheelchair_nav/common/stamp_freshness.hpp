@@ -1,0 +1,38 @@
+#pragma once
+// The one freshness rule for every stamped input the chair acts on (poses, clouds, paths,
+// commands): older than its timeout, or newer than a small tolerance (a clock that disagrees,
+// a reading stamped ahead), is stale. A stamp from the future must never count as fresh: it
+// would stay "the newest" for as long as it is ahead.
+#include <cmath>
+#include <string>
+
+namespace wheelchair_nav {
+
+struct StampFreshness {
+  double timeout = 0.5;           ///< s: older is stale
+  double future_tolerance = 0.05; ///< s: newer than now + this is stale
+  /// Empty when valid, else "name: why".
+  std::string validate() const {
+    if (!(timeout > 0.0) || !std::isfinite(timeout)) return "timeout: must be finite and > 0";
+    if (!(future_tolerance >= 0.0) || !std::isfinite(future_tolerance))
+      return "future_tolerance: must be finite and >= 0";
+    return "";
+  }
+};
+
+enum class StampAge { kFresh, kOld, kFuture };
+
+/// How `stamp` (s) reads at `now` (s) under `rule`; a non-finite stamp or clock is kOld.
+inline StampAge stampAge(double now, double stamp, const StampFreshness& rule) {
+  const double age = now - stamp;
+  if (!std::isfinite(age)) return StampAge::kOld;
+  if (age > rule.timeout) return StampAge::kOld;
+  if (-age > rule.future_tolerance) return StampAge::kFuture;
+  return StampAge::kFresh;
+}
+
+inline bool isFresh(double now, double stamp, const StampFreshness& rule) {
+  return stampAge(now, stamp, rule) == StampAge::kFresh;
+}
+
+}  // namespace wheelchair_nav
