@@ -27,3 +27,8 @@ TEST(StampFreshness, ValidateNamesTheBadMember) {
 }
 
 }  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
