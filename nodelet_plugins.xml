@@ -9,6 +9,9 @@
   <class name="wheelchair_nav/base_controller" type="wheelchair_nav::BaseControllerNodelet" base_class_type="nodelet::Nodelet">
     <description>Rotate-then-translate waypoint controller closed on a tf pose source; stops on stale pose.</description>
   </class>
+  <class name="wheelchair_nav/drive_watchdog" type="wheelchair_nav::DriveWatchdogNodelet" base_class_type="nodelet::Nodelet">
+    <description>Between the controller's cmd_vel and the drive's drive/cmd_vel: zero after a timeout without commands. Run standalone, in a process of its own, so that a crash of the stack's manager cannot take it down.</description>
+  </class>
   <class name="wheelchair_nav/evaluator" type="wheelchair_nav::EvaluatorNodelet" base_class_type="nodelet::Nodelet">
     <description>Records estimates and ground truth; evaluates them on ~finish (JSON, TUM, CSV, TrajectoryEvaluation).</description>
   </class>

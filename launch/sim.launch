@@ -22,6 +22,7 @@
   <arg name="lockstep" default="false" doc="wait after each camera frame until lockstep_topics caught up"/>
   <arg name="lockstep_topics" default="[odom_camera/depth/points, obstacle_camera/depth/points]"/>
   <arg name="lockstep_timeout" default="1.0" doc="wall s to wait for the lockstep topics before going on"/>
+  <arg name="drive_topic" default="drive/cmd_vel" doc="what the simulated drive obeys: the drive watchdog's output (base_controller.launch runs it)"/>
 
   <param name="/use_sim_time" value="true"/>
   <!-- No bond heartbeat timeout: on a starved CPU a loader that misses heartbeats would unload its
@@ -46,6 +47,7 @@
     <rosparam param="faults" subst_value="true">$(arg faults)</rosparam>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
+    <remap from="cmd_vel" to="$(arg drive_topic)"/>
     <rosparam param="lockstep_topics" subst_value="true">$(arg lockstep_topics)</rosparam>
   </node>
 

@@ -17,9 +17,12 @@
   <arg name="pose_frame" default="odom"/>
   <arg name="obstacle_points" default="" doc="the controller's obstacle stop on this cloud (needs cameras)"/>
   <arg name="lockstep" default="false" doc="with fused: the simulator waits for each frame's EKF verdict (every frame registered, however loaded the machine)"/>
+  <arg name="sim_manager" default="wheelchair_nav_manager" doc="the simulator's nodelet manager; another name runs the simulated chair in a process apart from the stack's manager (a manager crash then leaves the drive and its clock running)"/>
   <arg name="calibration_output" default="" doc="with fused: where the EKF's ~save_calibration writes the chair profile with its learned calibration"/>
 
+  <node if="$(eval sim_manager != 'wheelchair_nav_manager')" pkg="nodelet" type="nodelet" name="wheelchair_nav_manager" args="manager" output="screen"/>
   <include file="$(find wheelchair_nav)/launch/sim.launch">
+    <arg name="manager" value="$(arg sim_manager)"/>
     <arg name="chair" value="$(arg chair)"/>
     <arg name="rate" value="$(arg rate)"/>
     <arg name="seed" value="$(arg seed)"/>
