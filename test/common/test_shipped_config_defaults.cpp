@@ -16,6 +16,7 @@
 #include "wheelchair_nav/common/param_checks.hpp"
 #include "wheelchair_nav/common/yaml_param_reader.hpp"
 #include "wheelchair_nav/control/base_controller_config_reader.hpp"
+#include "wheelchair_nav/control/drive_watchdog_config_reader.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"
 #include "wheelchair_nav/localization/fusion/ekf_config_reader.hpp"
 #include "wheelchair_nav/localization/icp/icp_config_reader.hpp"
@@ -107,6 +108,7 @@ INSTANTIATE_TEST_SUITE_P(
                   [](const DefaultsChecker& p) { readEncoderOdometryNodeConfig(p, kChair); }},
         Component{"obstacle_mapper.yaml", "{}", [](const DefaultsChecker& p) { readObstacleMapperNodeConfig(p); }},
         Component{"path_planner.yaml", "{}", [](const DefaultsChecker& p) { readPathPlannerNodeConfig(p); }},
+        Component{"drive_watchdog.yaml", "{}", [](const DefaultsChecker& p) { readDriveWatchdogConfig(p); }},
         // The limits' fallbacks are the chair profile's: a limit the YAML sets differently is a difference.
         Component{"base_controller.yaml", "{}",
                   [](const DefaultsChecker& p) { readBaseControllerConfig(p, WHEELCHAIR_NAV_SOURCE_DIR); }}),
