@@ -57,6 +57,7 @@ catkin_install_python(PROGRAMS
   scripts/bench_soak.py
   scripts/bench_square.py
   scripts/chair_urdf.py
+  scripts/crash_node.py
   scripts/demo.py
   scripts/plot_avoid.py
   scripts/plot_trajectories.py

@@ -37,16 +37,23 @@
   <arg name="encoder_initial_ticks" default="0"/>
   <arg name="save_calibration" default="false" doc="with fused: at the end the square driver asks the EKF to save its learned encoder calibration (ekf_correction/save_calibration, before evaluator/finish; the run fails when it has not converged)"/>
   <arg name="calibration_output" default="" doc="where the EKF saves it; empty: into the chair profile itself"/>
+  <arg name="obstacle_points" default="" doc="the controller's obstacle stop on this cloud (e.g. obstacle_camera/depth/points; needs cameras)"/>
+  <arg name="sim_manager" default="$(arg manager)" doc="the simulator's manager; another name runs the simulated chair apart from the stack (crash_manager_at)"/>
+  <arg name="crash_manager_at" default="-1" doc="sim s at which the stack's manager is killed (bench faults manager_crash; needs sim_manager apart); the launch ends crash_watch_s later"/>
+  <arg name="crash_watch_s" default="5.0"/>
+  <arg name="crash_report" default="" doc="where the crash's time is written (JSON)"/>
   <arg name="pose_frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
+
+  <node if="$(eval sim_manager != manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
 
   <include file="$(find wheelchair_nav)/launch/sim.launch">
     <arg name="chair" value="$(arg chair)"/>
-    <arg name="manager" value="$(arg manager)"/>
+    <arg name="manager" value="$(arg sim_manager)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="platform_file" value="$(arg platform_file)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="rate" value="$(arg rate)"/>
-    <arg name="cameras" value="$(arg fused)"/>
+    <arg name="cameras" value="$(eval fused or obstacle_points != '')"/>
     <arg name="lockstep" value="$(eval fused and mode == 'offline')"/>
     <arg name="lockstep_topics" value="[ekf_correction/fusion]"/>
     <!-- offline: every frame registered, however loaded the machine is -->
@@ -78,6 +85,7 @@
     <arg name="chair" value="$(arg chair)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="pose_frame" value="$(arg pose_frame)"/>
+    <arg name="obstacle_points" value="$(arg obstacle_points)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/evaluator.launch">
     <arg name="manager" value="$(arg manager)"/>
@@ -99,7 +107,14 @@
   </include>
 
   <node if="$(eval diagnostics_bag != '')" pkg="rosbag" type="record" name="diagnostics_recorder"
-        args="-O $(arg diagnostics_bag) /diagnostics /rosout_agg ekf_correction/fusion" output="log"/>
+        args="-O $(arg diagnostics_bag) /diagnostics /rosout_agg ekf_correction/fusion /controller_state /drive/cmd_vel /ground_truth" output="log"/>
+
+  <node if="$(eval float(crash_manager_at) >= 0)" pkg="wheelchair_nav" type="crash_node.py" name="crash_node" required="true" output="screen">
+    <param name="node" value="/$(arg manager)"/>
+    <param name="at" value="$(arg crash_manager_at)"/>
+    <param name="watch_s" value="$(arg crash_watch_s)"/>
+    <param name="report" value="$(arg crash_report)"/>
+  </node>
 
   <node pkg="wheelchair_nav" type="square_driver" name="square_driver" required="true" output="screen">
     <rosparam param="finish_services" subst_value="true">$(eval '[' + ('ekf_correction/save_calibration, ' if save_calibration and fused else '') + 'evaluator/finish' + (', covariance_calibrator/finish' if calibrate_to != '' else '') + ']')</rosparam>

@@ -22,7 +22,7 @@ import signal
 import sys
 
 from wheelchair_nav.figures import fmt
-from wheelchair_nav.json_file import write_json
+from wheelchair_nav.json_file import read_json, write_json
 from wheelchair_nav.launch import processes_died
 from wheelchair_nav.options import json_output, results_parser
 from wheelchair_nav.processes import process_group
@@ -52,7 +52,20 @@ ROWS = {
     "clock_back": ({"faults": f"[clock_back:{START}:0]"}, "sim time jumps back 8 s (a looping bag)"),
     "clock_pause": ({"faults": f"[clock_pause:{START}:3]"}, "the simulation stops for 3 s of wall time"),
     "cpu_load": ({}, "another process keeps one of the two cores busy all along"),
+    "encoder_future_stamp": ({"faults": f"[encoder_future_stamp:{START}:{LENGTH}]"},
+                             "encoder readings stamped 5 s ahead for 5 s"),
+    "obstacle_camera_blind": ({"faults": f"[obstacle_camera_blind:{START}:{LENGTH}]",
+                               "obstacle_points": "obstacle_camera/depth/points"},
+                              "the obstacle Kinect sees nothing valid (all-NaN images) for 5 s; obstacle stop on"),
+    "manager_crash": ({"sim_manager": "simulated_chair_manager", "crash_manager_at": 1.0 + START},
+                      "the stack's nodelet manager killed (SIGKILL) while driving; the simulated chair runs apart"),
 }
+# Rows whose fault must stop the chair while it lasts: (s after the fault's start by which it
+# is at rest: the timeout plus braking from 0.3 m/s).
+STOPS_THE_CHAIR = {"encoder_future_stamp": 0.5 + 1.5, "obstacle_camera_blind": 0.5 + 1.5}
+# The watchdog's timeout (config/drive_watchdog.yaml) and rate: zero at the drive after a crash
+# within timeout + one period + delivery.
+WATCHDOG_LIMIT_S = 0.2 + 1.0 / 50.0 + 0.05
 # Rows that are not faults of the stack's input: nothing has to be reported for them.
 NOT_FAULTS = {"none", "encoder_wrap", "cpu_load"}
 REPORT_AFTER_S = 10.0  # reports counted until this long after the fault ends
@@ -68,6 +81,40 @@ def fault_window(name):
         return SIM_T0 + START - CLOCK_LAG_S, float("inf")
     duration = 3.0 if name == "clock_pause" else (0.0 if name in ("encoder_jump", "clock_back") else LENGTH)
     return SIM_T0 + START - CLOCK_LAG_S, SIM_T0 + START + duration + REPORT_AFTER_S
+
+
+def motion(bag_path):
+    """([(t, speed)] of the ground truth, [(t, linear, angular)] of drive/cmd_vel), by bag time (sim)."""
+    import rosbag
+    truth, drive = [], []
+    with rosbag.Bag(str(bag_path)) as bag:
+        for topic, msg, t in bag.read_messages(topics=["/ground_truth", "/drive/cmd_vel", "ground_truth", "drive/cmd_vel"]):
+            if topic.lstrip("/") == "ground_truth":
+                truth.append((t.to_sec(), abs(msg.twist.twist.linear.x) + abs(msg.twist.twist.angular.z)))
+            else:
+                drive.append((t.to_sec(), msg.linear.x, msg.angular.z))
+    return truth, drive
+
+
+def stop_figures(row, bag_path, killed_at=None):
+    """What the chair did under a fault that must stop it: the fastest speed while it should be
+    at rest; after a crash, how soon the drive got zero and whether it stayed zero."""
+    if not bag_path.exists():
+        return
+    truth, drive = motion(bag_path)
+    name = row["fault"]
+    if name in STOPS_THE_CHAIR:
+        start = SIM_T0 + START
+        at_rest = [v for t, v in truth if start + STOPS_THE_CHAIR[name] <= t <= start + LENGTH]
+        row["speed_while_stopped_max"] = max(at_rest) if at_rest else None
+    if killed_at is not None:
+        after = [(t, v, w) for t, v, w in drive if t >= killed_at]
+        first_zero = next((t for t, v, w in after if v == 0.0 and w == 0.0), None)
+        row["drive_zero_after_s"] = None if first_zero is None else round(first_zero - killed_at, 3)
+        row["drive_nonzero_after_zero"] = sum(1 for t, v, w in after if first_zero is not None and t > first_zero
+                                              and (v != 0.0 or w != 0.0))
+        rest = [v for t, v in truth if t >= killed_at + 3.0]
+        row["speed_3s_after_crash_max"] = max(rest) if rest else None
 
 
 def reports(bag_path, window):
@@ -100,7 +147,7 @@ def reports(bag_path, window):
                         text = f"{status.name}: {levels[status.level]} {status.message}"
                         if text not in diagnostics:
                             diagnostics.append(text)
-            elif msg.level in log_levels and not msg.msg.startswith("simulator: fault"):
+            elif msg.level in log_levels and not msg.msg.startswith(("simulator: fault", "crash_node:")):
                 text = f"{log_levels[msg.level]} {msg.msg}"
                 if text not in log:
                     log.append(text)
@@ -130,6 +177,10 @@ def run_row(results, name, seed):
     tag = f"faults_{name}_seed{seed}"
     bag = (pathlib.Path(results) / tag).resolve() / "diagnostics.bag"  # run_square empties run_dir before it starts
     launch_args = dict(launch_args, diagnostics_bag=bag)
+    crash_report = None
+    if "crash_manager_at" in launch_args:
+        crash_report = bag.parent / "crash.json"
+        launch_args["crash_report"] = crash_report
     with busy_core() if name == "cpu_load" else contextlib.nullcontext():
         figures, run_dir = bench_square.run_square(results, 1, seed, "ccw", mode="online", scheme="encoder",
                                                    tag=tag, plots=False, launch_args=launch_args)
@@ -148,10 +199,38 @@ def run_row(results, name, seed):
     if died:
         row["died"] = died[:3]
     row["diagnostics"], row["log"] = reports(bag, fault_window(name))
+    killed_at = None
+    if crash_report is not None:
+        row["crash"] = read_json(crash_report) if crash_report.exists() else None
+        killed_at = row["crash"]["killed_at"] if row["crash"] else None
+        # The injected crash is the fault; any other process dying is a crash of the stack.
+        row["crashed"] = bool([d for d in (died or []) if "wheelchair_nav_manager" not in d])
+    stop_figures(row, bag, killed_at)
     return row
 
 
+def crash_verdict(row):
+    """manager_crash: the crash itself is the fault; the drive must get zero in time and keep it."""
+    if not row.get("crash"):
+        return "no crash"
+    if row["crashed"]:
+        return "CRASH"
+    zero = row.get("drive_zero_after_s")
+    if zero is None or zero > WATCHDOG_LIMIT_S:
+        return "drive not zeroed"
+    if row.get("drive_nonzero_after_zero") or (row.get("speed_3s_after_crash_max") or 1.0) > 0.01:
+        return "moved after the crash"
+    if not (row.get("diagnostics_fault_specific") and row.get("log_fault_specific")):
+        return "not reported"
+    return "ok"
+
+
 def verdict(row):
+    if row["fault"] == "manager_crash":
+        return crash_verdict(row)
+    if row["fault"] in STOPS_THE_CHAIR and (row.get("speed_while_stopped_max") is None
+                                            or row["speed_while_stopped_max"] > 0.01):
+        return "kept moving"
     if row["crashed"]:
         return "CRASH"
     if row["nan_published"]:
