@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "wheelchair_nav/common/validated.hpp"
 
 namespace wheelchair_nav {
 namespace {
-double clampAbs(double v, double limit) { return std::max(-limit, std::min(limit, v)); }
+// NaN-safe: std::min/std::max pass a NaN through as the limit (a NaN heading would be a full
+// speed turn); a non-finite value is no command at all.
+double clampAbs(double v, double limit) { return std::isnan(v) ? 0.0 : std::max(-limit, std::min(limit, v)); }
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 }  // namespace
 
@@ -30,6 +33,7 @@ std::string RotateTranslateConfig::validate() const {
   check(positive(realign_threshold), "realign_threshold", realign_threshold);
   check(positive(position_tolerance), "position_tolerance", position_tolerance);
   check(positive(final_heading_tolerance), "final_heading_tolerance", final_heading_tolerance);
+  check(positive(max_time_step), "max_time_step", max_time_step);
   if (why.tellp() == 0 && !(min_linear_velocity >= 0 && min_linear_velocity < max_linear_velocity))
     why << "min_linear_velocity must be in [0, max_linear_velocity), got " << min_linear_velocity;
   if (why.tellp() == 0 && !(min_angular_velocity >= 0 && min_angular_velocity < max_angular_velocity))
@@ -56,6 +60,15 @@ void RotateTranslateController::setConfig(const RotateTranslateConfig& config) {
 }
 
 void RotateTranslateController::setWaypoints(std::vector<Waypoint> waypoints) {
+  for (size_t i = 0; i < waypoints.size(); ++i) {
+    const Waypoint& wp = waypoints[i];
+    if (std::isfinite(wp.x) && std::isfinite(wp.y) && (!wp.yaw || std::isfinite(*wp.yaw))) continue;
+    cancel();  // a refused goal supersedes the previous one all the same
+    std::ostringstream why;
+    why << "waypoint " << i << " of " << waypoints.size() << " is not finite (" << wp.x << ", " << wp.y << ", yaw "
+        << (wp.yaw ? std::to_string(*wp.yaw) : "any") << ")";
+    throw std::invalid_argument(why.str());
+  }
   waypoints_ = std::move(waypoints);
   index_ = 0;
   phase_ = waypoints_.empty() ? ControllerPhase::kIdle : ControllerPhase::kRotating;
@@ -84,6 +97,9 @@ VelocityCommand RotateTranslateController::rotateTowards(double heading_error, d
 }
 
 VelocityCommand RotateTranslateController::limit(VelocityCommand wanted, double dt) {
+  if (!std::isfinite(wanted.linear)) wanted.linear = 0.0;
+  if (!std::isfinite(wanted.angular)) wanted.angular = 0.0;
+  dt = std::isfinite(dt) ? std::clamp(dt, 0.0, config_.max_time_step) : 0.0;
   // Deceleration is limited too, except towards zero from the rotation/translation switch:
   // the phases already command zero of the other axis, so the ramp keeps motion smooth.
   const double dv = config_.max_linear_acceleration * dt;
@@ -95,6 +111,9 @@ VelocityCommand RotateTranslateController::limit(VelocityCommand wanted, double 
 
 VelocityCommand RotateTranslateController::update(const Pose2D& pose, double dt) {
   VelocityCommand wanted;
+  // No heading, no bearing: NaN would pass std::min as "full speed" (the supervisor stops on a
+  // non-finite pose first; this is the core's own guard).
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw)) return limit(wanted, dt);
   // Loop so that a finished phase hands over to the next one within the same step.
   for (int guard = 0; guard < 4; ++guard) {
     if (phase_ == ControllerPhase::kIdle || phase_ == ControllerPhase::kDone) {

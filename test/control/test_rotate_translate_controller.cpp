@@ -121,6 +121,56 @@ TEST(RotateTranslateController, LiveRetuningKeepsTheGoalAndRefusesBadLimits) {
   EXPECT_DOUBLE_EQ(c.config().max_linear_velocity, 0.1);  // the old ones kept
 }
 
+// A NaN goal heading would be a turn that never ends at full angular speed (std::min and the
+// clamps pass NaN through as the limit): the goal is refused, and nothing else is driven.
+TEST(RotateTranslateController, RefusesANonFiniteWaypoint) {
+  RotateTranslateController c{RotateTranslateConfig{}};
+  c.setWaypoints({{1.0, 0.0, std::nullopt}});
+  ASSERT_EQ(c.phase(), ControllerPhase::kRotating);
+  try {
+    c.setWaypoints({{1.0, 0.0, std::nullopt}, {2.0, 0.0, std::nan("")}});
+    FAIL() << "a NaN goal heading was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("waypoint 1 of 2 is not finite"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(c.phase(), ControllerPhase::kIdle) << "the refused goal must not leave the previous one driving";
+  EXPECT_EQ(c.waypointCount(), 0u);
+  EXPECT_THROW(c.setWaypoints({{std::nan(""), 0.0, 0.0}}), std::invalid_argument);
+  EXPECT_THROW(c.setWaypoints({{1.0, INFINITY, std::nullopt}}), std::invalid_argument);
+}
+
+// Whatever reaches the clamps as NaN (here a NaN heading) is a zero command, never the limit.
+TEST(RotateTranslateController, ANaNHeadingCommandsZeroNotTheLimit) {
+  RotateTranslateController c{RotateTranslateConfig{}};
+  c.setWaypoints({{0.0, 1.0, std::nullopt}});  // to the left: a rotation first
+  for (int i = 0; i < 60; ++i) {
+    const VelocityCommand cmd = c.update(Pose2D{0.0, 0.0, std::nan("")}, 0.05);
+    ASSERT_TRUE(std::isfinite(cmd.linear) && std::isfinite(cmd.angular)) << "step " << i;
+    EXPECT_EQ(cmd.angular, 0.0) << "step " << i;
+    EXPECT_EQ(cmd.linear, 0.0) << "step " << i;
+  }
+}
+
+// A tick 1 s late (a loaded machine, a stalled queue) must not skip the acceleration limit:
+// the step counts as at most max_time_step (two control periods at 20 Hz).
+TEST(RotateTranslateController, ALateTickDoesNotSkipTheAccelerationLimit) {
+  RotateTranslateConfig k;  // 0.3 m/s^2, 0.8 rad/s^2
+  const double kTwoPeriods = 0.1;  // s: the default max_time_step
+  RotateTranslateController c{k};
+  c.setWaypoints({{5.0, 0.0, std::nullopt}});  // straight ahead: translation at once
+  const VelocityCommand first = c.update(Pose2D{}, 0.05);
+  ASSERT_EQ(c.phase(), ControllerPhase::kTranslating);
+  EXPECT_NEAR(first.linear, k.max_linear_acceleration * 0.05, 1e-9);
+  const VelocityCommand late = c.update(Pose2D{}, 1.0);
+  EXPECT_LE(late.linear - first.linear, k.max_linear_acceleration * kTwoPeriods + 1e-9)
+      << "a 1 s late tick jumped the velocity from " << first.linear << " to " << late.linear;
+  EXPECT_GT(late.linear, first.linear);
+  c.setWaypoints({{0.0, 5.0, std::nullopt}});  // to the left: a rotation
+  c.stop();
+  const VelocityCommand turn = c.update(Pose2D{}, 1.0);
+  EXPECT_LE(std::abs(turn.angular), k.max_angular_acceleration * kTwoPeriods + 1e-9);
+}
+
 TEST(RotateTranslateController, RefusesAnInvalidConfigAtConstructionNamingTheMember) {
   RotateTranslateConfig bad;
   bad.rotate_tolerance = 0.0;

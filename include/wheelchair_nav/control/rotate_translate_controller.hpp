@@ -24,6 +24,9 @@ struct RotateTranslateConfig {
   double realign_threshold = 0.35;    // rad: while translating, stop and rotate again past this
   double position_tolerance = 0.02;   // m: waypoint reached
   double final_heading_tolerance = 0.01;  // rad
+  /// s: a longer step (a late tick) counts as this long, so that it cannot skip the
+  /// acceleration limit; the nodelet sets two control periods.
+  double max_time_step = 0.1;
   std::string validate() const;
 };
 
@@ -44,10 +47,13 @@ class RotateTranslateController {
  public:
   explicit RotateTranslateController(RotateTranslateConfig config);
 
+  /// Throws std::invalid_argument naming the waypoint when one is not finite (x, y, or a goal
+  /// heading that is NaN: a turn that would never end); the previous goal is cancelled then too.
   void setWaypoints(std::vector<Waypoint> waypoints);
   void cancel();
-  /// One control step at pose `pose`, dt after the previous one; the command it returns
-  /// respects the configured velocity and acceleration limits.
+  /// One control step at pose `pose`, dt after the previous one (at most max_time_step counts);
+  /// the command it returns respects the configured velocity and acceleration limits, and
+  /// is zero where a non-finite value (a NaN heading) would have reached it.
   VelocityCommand update(const Pose2D& pose, double dt);
   /// Command to stop now (still acceleration-limited is NOT wanted here: safety stops are
   /// immediate), and the limiter forgets its state.
