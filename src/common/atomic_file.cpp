@@ -21,24 +21,8 @@ namespace {
 
 std::string systemReason(int error) { return std::strerror(error); }
 
-/// `path` for a message: control characters (a NUL would end what()) as \xNN.
-std::string printable(const std::string& path) {
-  std::string out;
-  for (const char ch : path) {
-    const unsigned char u = static_cast<unsigned char>(ch);
-    if (u >= 0x20 && u != 0x7f) {
-      out += ch;
-      continue;
-    }
-    char code[8];
-    std::snprintf(code, sizeof(code), "\\x%02x", u);
-    out += code;
-  }
-  return out;
-}
-
 FileSaveError saveError(const std::string& path, const std::string& why) {
-  return FileSaveError("cannot save '" + printable(path) + "': " + why);
+  return FileSaveError("cannot save '" + printablePath(path) + "': " + why);
 }
 
 /// The directory part of `path` ("." when it has none).
@@ -139,6 +123,21 @@ void syncDirectory(const std::string& dir, const std::string& requested) {
 
 }  // namespace
 
+std::string printablePath(const std::string& path) {
+  std::string out;
+  for (const char ch : path) {
+    const unsigned char u = static_cast<unsigned char>(ch);
+    if (u >= 0x20 && u != 0x7f) {
+      out += ch;
+      continue;
+    }
+    char code[8];
+    std::snprintf(code, sizeof(code), "\\x%02x", u);
+    out += code;
+  }
+  return out;
+}
+
 std::string savePathProblem(const std::string& path) {
   if (path.empty()) return "the path is empty";
   if (path.find('\0') != std::string::npos) return "the path contains a NUL character";
@@ -158,7 +157,7 @@ std::string savePathProblem(const std::string& path) {
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) return "'" + path + "' is a directory";
   const std::string parent = parentOf(path);
   if (::stat(parent.c_str(), &st) != 0) return "its directory '" + parent + "' cannot be used: " + systemReason(errno);
-  if (!S_ISDIR(st.st_mode)) return "'" + parent + "' is not a directory: " + systemReason(ENOTDIR);
+  if (!S_ISDIR(st.st_mode)) return "its directory '" + parent + "' cannot be used: " + systemReason(ENOTDIR);
   return "";
 }
 

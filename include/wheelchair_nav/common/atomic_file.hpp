@@ -38,4 +38,7 @@ void writeFilesAtomically(const std::vector<FileContent>& files);
 /// a parent directory that does not exist or is not a directory (with the system's reason).
 std::string savePathProblem(const std::string& path);
 
+/// `path` fit for a message: control characters (a NUL would end what()) as \xNN.
+std::string printablePath(const std::string& path);
+
 }  // namespace wheelchair_nav
