@@ -2,7 +2,8 @@
 // corridor, far beyond the obstacle map's start extent; the grid grows as the chair drives
 // and the planner copes with its changing origin and size. Checks: SUCCEEDED, the chair at the
 // goal by the truth and stopped, every true pose of the drive on the last grid, no contact
-// with the world, and ~save_map's OctoMap loading back over the whole drive.
+// with the world, and ~save_map's OctoMap loading back over the whole drive; ~save_map refuses
+// bad prefixes with the reason (success false) and leaves the map saved before intact.
 #include <actionlib/client/simple_action_client.h>
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
@@ -16,9 +17,13 @@
 #include <wheelchair_nav/SaveMap.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <mutex>
 #include <vector>
 
@@ -182,6 +187,56 @@ TEST_F(CorridorDrive, ReachesAGoalFarBeyondTheStartMapOnAGrowingGrid) {
     if (f) std::fclose(f);
     std::remove((prefix + ext).c_str());
   }
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A prefix that names a directory, lies under a missing or a non-directory parent, or holds a
+// NUL or a control character is refused with the reason; the map saved before stays intact.
+TEST_F(CorridorDrive, SaveMapRefusesBadPrefixesAndKeepsTheSavedMap) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("wheelchair_nav_save_map_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "maps");
+  std::ofstream(dir / "plain_file") << "x";
+  const std::string good = (dir / "map").string();
+  SaveMap save;
+  save.request.prefix = good;
+  ASSERT_TRUE(ros::service::call("obstacle_mapper/save_map", save)) << "no obstacle_mapper/save_map";
+  ASSERT_TRUE(save.response.success) << save.response.message;
+  const std::string bt = fileBytes(good + ".bt"), yaml = fileBytes(good + ".yaml"), pgm = fileBytes(good + ".pgm");
+  ASSERT_FALSE(bt.empty() || yaml.empty() || pgm.empty());
+
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {(dir / "maps").string(), "is a directory"},
+      {(dir / "maps").string() + "/", "directory"},
+      {(dir / "missing" / "map").string(), "No such file or directory"},
+      {(dir / "plain_file" / "map").string(), "Not a directory"},
+      {good + std::string(1, '\0') + "x", "NUL"},
+      {good + "\n", "control character"},
+  };
+  for (const auto& [prefix, reason] : refused) {
+    SaveMap bad;
+    bad.request.prefix = prefix;
+    ASSERT_TRUE(ros::service::call("obstacle_mapper/save_map", bad)) << "no obstacle_mapper/save_map";
+    EXPECT_FALSE(bad.response.success) << "saved under a bad prefix: " << bad.response.message;
+    EXPECT_NE(bad.response.message.find(reason), std::string::npos)
+        << "the reason '" << reason << "' is missing from: " << bad.response.message;
+  }
+  EXPECT_EQ(fileBytes(good + ".bt"), bt);
+  EXPECT_EQ(fileBytes(good + ".yaml"), yaml);
+  EXPECT_EQ(fileBytes(good + ".pgm"), pgm);
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"map.bt", "map.pgm", "map.yaml", "maps", "plain_file"}));
+  EXPECT_TRUE(fs::is_empty(dir / "maps"));
+  fs::remove_all(dir);
 }
 
 }  // namespace

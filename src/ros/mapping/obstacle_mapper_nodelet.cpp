@@ -212,9 +212,14 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
   bool onSave(SaveMap::Request& req, SaveMap::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::string prefix = req.prefix.empty() ? config_.save_prefix : req.prefix;
-    const std::string bt = prefix + ".bt";
-    res.success = mapper_->tree().writeBinaryConst(bt) && saveMapServerFiles(grids_.occupancy, prefix);
-    res.message = res.success ? "wrote " + bt + ", " + prefix + ".yaml and .pgm" : "could not write " + prefix + ".*";
+    // All three files or none (atomic); a bad prefix or a full disk is refused with the reason.
+    try {
+      res.message = "wrote " + saveObstacleMapFiles(mapper_->tree(), grids_.occupancy, prefix);
+      res.success = true;
+    } catch (const std::exception& e) {
+      res.message = e.what();
+      res.success = false;
+    }
     if (res.success) NODELET_INFO("obstacle_mapper: %s", res.message.c_str());
     else NODELET_ERROR("obstacle_mapper: %s", res.message.c_str());
     return true;
