@@ -1,17 +1,12 @@
 // Writing the learned calibration into a chair profile (saveChairCalibration): the profile's
-// lines kept byte for byte, the block replaced atomically.
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
+// lines kept byte for byte, the block replaced; the file is written atomically
+// (common/atomic_file.hpp), so a failed save leaves the file saved before intact.
 #include <charconv>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "wheelchair_nav/common/atomic_file.hpp"
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 
 namespace wheelchair_nav {
@@ -52,10 +47,11 @@ bool isTopLevelKeyLine(const std::string& line) {
   return !line.empty() && line[0] != ' ' && line[0] != '\t' && line[0] != '#' && line[0] != '\r' && line[0] != '\n';
 }
 
-}  // namespace
-
-void saveChairCalibration(const std::string& path, const EncoderCalibration& calibration,
-                          const std::map<std::string, std::string>& metadata) {
+/// The profile `text` (read from `source`) with `calibration` as its block; throws naming `path`
+/// (the file it goes to).
+std::string profileWithCalibration(const std::string& text, const std::string& source, const std::string& path,
+                                   const EncoderCalibration& calibration,
+                                   const std::map<std::string, std::string>& metadata) {
   const auto fail = [&path](const std::string& why) -> std::runtime_error {
     return std::runtime_error("chair profile '" + path + "': cannot save the calibration: " + why);
   };
@@ -66,8 +62,7 @@ void saveChairCalibration(const std::string& path, const EncoderCalibration& cal
                            std::string::npos)
       throw fail("metadata key '" + key + "' must be letters, digits, '_' or '-'");
   }
-  const std::string text = readChairProfileText(path);
-  parseChairProfile(text, path);  // the profile must be good before we touch it
+  parseChairProfile(text, source);  // the profile must be good before we touch it
 
   // Everything before the `calibration:` line is kept byte for byte; the block must be last.
   std::string header;
@@ -119,49 +114,24 @@ void saveChairCalibration(const std::string& path, const EncoderCalibration& cal
     throw fail(std::string("the result would not load: ") + e.what());
   }
   if (!check.has_calibration || check.calibration_metadata != metadata) throw fail("the written block does not read back");
+  return updated;
+}
 
-  // Atomically: a temporary file beside the profile, flushed, then renamed over it.
-  std::string tmp = path + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) throw fail(std::string("cannot create a temporary file beside it: ") + std::strerror(errno));
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0) (void)::fchmod(fd, st.st_mode & 07777);
-  size_t written = 0;
-  while (written < updated.size()) {
-    const ssize_t n = ::write(fd, updated.data() + written, updated.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw fail("cannot write the temporary file " + tmp + ": " + why);
-    }
-    written += static_cast<size_t>(n);
-  }
-  const bool synced = ::fsync(fd) == 0;
-  const std::string sync_why = synced ? "" : std::strerror(errno);
-  if (::close(fd) != 0 || !synced) {
-    const std::string why = synced ? std::strerror(errno) : sync_why;
-    ::unlink(tmp.c_str());
-    throw fail("cannot flush the temporary file " + tmp + ": " + why);
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw fail("cannot rename the temporary file over it: " + why);
-  }
+}  // namespace
+
+void saveChairCalibration(const std::string& path, const EncoderCalibration& calibration,
+                          const std::map<std::string, std::string>& metadata) {
+  const std::string text = readChairProfileText(path);
+  writeFileAtomically(path, profileWithCalibration(text, path, path, calibration, metadata));
 }
 
 void saveChairCalibrationAs(const std::string& chair_file, const std::string& output,
                             const EncoderCalibration& calibration, const std::map<std::string, std::string>& metadata) {
-  if (!output.empty() && output != chair_file) {
-    // A new file: the profile's lines, then the calibration block.
-    std::ifstream in(chair_file);
-    std::ofstream out(output);
-    out << in.rdbuf();
-    if (!out) throw std::runtime_error("cannot write '" + output + "'");
-  }
-  saveChairCalibration(output.empty() ? chair_file : output, calibration, metadata);
+  if (output.empty() || output == chair_file) return saveChairCalibration(chair_file, calibration, metadata);
+  // Another file: the profile's lines, then the calibration block, composed before the output
+  // is touched (a profile that cannot be read leaves the output as it was).
+  const std::string text = readChairProfileText(chair_file);
+  writeFileAtomically(output, profileWithCalibration(text, chair_file, output, calibration, metadata));
 }
 
 }  // namespace wheelchair_nav

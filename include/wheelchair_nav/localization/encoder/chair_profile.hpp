@@ -56,14 +56,16 @@ ChairProfile parseChairProfile(const std::string& yaml_text, const std::string& 
 
 /// Rewrites only the `calibration:` block of the profile at `path` (always the file's last
 /// block, after the marker comment line), keeping every line before it byte for byte; adds
-/// the marker and the block when the file has none. Atomic (a temporary file renamed over
-/// the profile), and the result is checked to load before it replaces the file. Throws
-/// std::runtime_error naming the file on failure (the file is then unchanged).
+/// the marker and the block when the file has none. Atomic (writeFileAtomically: a temporary
+/// file, fsync'ed, renamed over the profile), and the result is checked to load before it
+/// replaces the file. Throws std::runtime_error naming the file and why on failure (the file
+/// is then unchanged).
 void saveChairCalibration(const std::string& path, const EncoderCalibration& calibration,
                           const std::map<std::string, std::string>& metadata);
 
 /// saveChairCalibration() into `output`, a copy of the profile at `chair_file` (the profile
-/// itself when `output` is empty or the same path).
+/// itself when `output` is empty or the same path); as atomic: a failed save leaves an
+/// existing `output` as it was.
 void saveChairCalibrationAs(const std::string& chair_file, const std::string& output,
                             const EncoderCalibration& calibration, const std::map<std::string, std::string>& metadata);
 
