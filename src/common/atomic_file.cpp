@@ -21,9 +21,7 @@ namespace {
 
 std::string systemReason(int error) { return std::strerror(error); }
 
-FileSaveError saveError(const std::string& path, const std::string& why) {
-  return FileSaveError("cannot save '" + printablePath(path) + "': " + why);
-}
+FileSaveError saveError(const std::string& path, const std::string& why) { return FileSaveError(path, why); }
 
 /// The directory part of `path` ("." when it has none).
 std::string parentOf(const std::string& path) {
@@ -122,6 +120,9 @@ void syncDirectory(const std::string& dir, const std::string& requested) {
 }
 
 }  // namespace
+
+FileSaveError::FileSaveError(const std::string& path, const std::string& reason)
+    : std::runtime_error("cannot save '" + printablePath(path) + "': " + reason), path_(path), reason_(reason) {}
 
 std::string printablePath(const std::string& path) {
   std::string out;

@@ -2,9 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
+
+#include "wheelchair_nav/common/atomic_file.hpp"
 
 namespace wheelchair_nav {
 
@@ -79,9 +80,11 @@ std::string JsonObject::multiLine() const {
 }
 
 void writeJsonFile(const std::string& path, const JsonObject& object, bool multi_line) {
-  std::ofstream out(path);
-  if (out) out << (multi_line ? object.multiLine() : object.str()) << "\n";
-  if (!out) throw std::runtime_error("cannot write " + path);
+  try {
+    writeFileAtomically(path, (multi_line ? object.multiLine() : object.str()) + "\n");
+  } catch (const FileSaveError& e) {
+    throw std::runtime_error("cannot write " + printablePath(path) + ": " + e.reason());
+  }
 }
 
 bool writeJsonFileOrReport(const std::string& program, const std::string& path, const JsonObject& object,

@@ -8,6 +8,8 @@
 #include <system_error>
 #include <utility>
 
+#include "wheelchair_nav/common/atomic_file.hpp"
+
 namespace wheelchair_nav {
 
 namespace {
@@ -28,21 +30,11 @@ bool parseNumber(const std::string& token, double* value) {
   return result.ec == std::errc() && result.ptr == end;
 }
 
-std::ofstream openForWriting(const std::string& path, const char* what) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(std::string(what) + ": cannot open '" + path + "' for writing");
-  return out;
-}
-
-void finishWriting(std::ofstream& out, const std::string& path, const char* what) {
-  out.flush();
-  if (!out) throw std::runtime_error(std::string(what) + ": write to '" + path + "' failed");
-}
 
 }  // namespace
 
 void writeTumTrajectory(const std::string& path, const std::vector<StampedPose2D>& trajectory) {
-  std::ofstream out = openForWriting(path, "writeTumTrajectory");
+  std::ostringstream out;
   out << "# timestamp tx ty tz qx qy qz qw\n";
   for (const StampedPose2D& s : trajectory) {
     const double half_yaw = 0.5 * s.pose.yaw;
@@ -50,7 +42,7 @@ void writeTumTrajectory(const std::string& path, const std::vector<StampedPose2D
         << " 0 0 0 " << formatNumber(std::sin(half_yaw)) << ' ' << formatNumber(std::cos(half_yaw))
         << '\n';
   }
-  finishWriting(out, path, "writeTumTrajectory");
+  writeFileAtomically(path, out.str());  // FileSaveError (a std::runtime_error) saying why
 }
 
 std::vector<StampedPose2D> readTumTrajectory(const std::string& path) {
@@ -94,13 +86,13 @@ std::vector<StampedPose2D> readTumTrajectory(const std::string& path) {
 }
 
 void writeErrorSeriesCsv(const std::string& path, const std::vector<ErrorSample>& series) {
-  std::ofstream out = openForWriting(path, "writeErrorSeriesCsv");
+  std::ostringstream out;
   out << "t,distance_m,pos_err_m,heading_err_deg\n";
   for (const ErrorSample& s : series) {
     out << formatNumber(s.t) << ',' << formatNumber(s.distance_m) << ',' << formatNumber(s.pos_err_m)
         << ',' << formatNumber(s.heading_err_deg) << '\n';
   }
-  finishWriting(out, path, "writeErrorSeriesCsv");
+  writeFileAtomically(path, out.str());
 }
 
 std::string trajectoryErrorsToJson(const TrajectoryErrors& errors, int indent) {

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
+#include "wheelchair_nav/common/atomic_file.hpp"
 #include "wheelchair_nav/common/percentile.hpp"
 #include "wheelchair_nav/localization/offline_odometry.hpp"
 
@@ -72,8 +73,7 @@ IcpConfig searchIcpParameters(const RecordedRun& run, const EncoderOdometryConfi
 }
 
 void writeIcpCalibrationYaml(const std::string& path, const IcpConfig& c, const std::string& source) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
+  std::ostringstream f;
   f << "# ICP odometry parameters from calibrate_from_bag (" << source << ").\n"
     << "# Loaded after config/icp_odometry.yaml (icp_odometry.launch arg calibrated), overriding its keys.\n"
     << "method: " << toString(c.method) << "\n"
@@ -86,6 +86,7 @@ void writeIcpCalibrationYaml(const std::string& path, const IcpConfig& c, const 
     << "min_inlier_ratio: " << c.min_inlier_ratio << "\nmin_correspondences: " << c.min_correspondences << "\n"
     << "target: " << toString(c.target) << "\nkeyframe_distance: " << c.keyframe_distance_m << "\n"
     << "keyframe_angle_deg: " << c.keyframe_angle_deg << "\n";
+  writeFileAtomically(path, f.str());  // FileSaveError saying why
 }
 
 }  // namespace wheelchair_nav

@@ -1,12 +1,13 @@
 #include "wheelchair_nav/localization/offline_steps_csv.hpp"
 
-#include <fstream>
-#include <stdexcept>
+#include <sstream>
+
+#include "wheelchair_nav/common/atomic_file.hpp"
 
 namespace wheelchair_nav {
 
 void writeOfflineStepsCsv(const std::string& path, const OfflineOdometryResult& r) {
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "t0,t1,registered,icp_used,learned,constrained_directions,fraction_x,fraction_yaw,encoder_x,encoder_yaw,"
          "icp_x,icp_yaw,fused_x,fused_yaw,truth_x,truth_yaw,wheelbase_scale_in_use,mahalanobis2,noise_scale,x_alone_sigma,yaw_alone_sigma\n";
   out.precision(9);
@@ -20,7 +21,7 @@ void writeOfflineStepsCsv(const std::string& path, const OfflineOdometryResult& 
     out << ',' << s.wheelbase_scale_in_use << ',' << s.mahalanobis2 << ',' << s.noise_scale << ',' << s.axis_alone_sigma[kIncX]
         << ',' << s.axis_alone_sigma[kIncYaw] << '\n';
   }
-  if (!out) throw std::runtime_error("cannot write " + path);
+  writeFileAtomically(path, out.str());  // FileSaveError saying why
 }
 
 }  // namespace wheelchair_nav

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <ctime>
-#include <fstream>
 #include <stdexcept>
 
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
@@ -80,21 +79,16 @@ JsonObject selfCalibrationJson(const OfflineSelfCalibrationStats& st) {
 void saveSelfCalibratedChair(const std::string& chair_path, const std::string& output_path,
                              const EncoderCalibration& calibration, const OfflineSelfCalibrationStats& learned,
                              const std::string& bag) {
-  if (output_path != chair_path) {
-    // A new profile: the source profile's lines, then the calibration block.
-    std::ifstream in(chair_path, std::ios::binary);
-    std::ofstream out(output_path, std::ios::binary);
-    out << in.rdbuf();
-    if (!in || !out) throw std::runtime_error("cannot copy " + chair_path + " to " + output_path);
-  }
   char date[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S", std::gmtime(&now));
-  saveChairCalibration(output_path, calibration,
-                       {{"source", "calibrate_from_bag --self-calibrate"}, {"bag", bag}, {"date", date},
-                        {"observations", std::to_string(learned.observations)},
-                        {"distance_observations", std::to_string(learned.distance_observations)},
-                        {"outliers", std::to_string(learned.outliers)}});
+  // A copy of the profile's lines unless the same file, written atomically (the output saved
+  // before stays when it fails).
+  saveChairCalibrationAs(chair_path, output_path, calibration,
+                         {{"source", "calibrate_from_bag --self-calibrate"}, {"bag", bag}, {"date", date},
+                          {"observations", std::to_string(learned.observations)},
+                          {"distance_observations", std::to_string(learned.distance_observations)},
+                          {"outliers", std::to_string(learned.outliers)}});
 }
 
 }  // namespace wheelchair_nav

@@ -36,8 +36,7 @@ std::vector<FileContent> mapServerFiles(const Grid2D& grid, const std::string& p
 
 void checkPrefix(const std::string& prefix) {
   if (const std::string problem = savePathProblem(prefix); !problem.empty())
-    throw FileSaveError("cannot save the map: prefix '" + printablePath(prefix) +
-                        "': " + problem);
+    throw FileSaveError(prefix, "refused as the map's prefix: " + problem);
 }
 
 }  // namespace
@@ -50,7 +49,7 @@ void saveMapServerFiles(const Grid2D& grid, const std::string& prefix) {
 std::string saveObstacleMapFiles(const octomap::OcTree& tree, const Grid2D& grid, const std::string& prefix) {
   checkPrefix(prefix);
   std::ostringstream bt;
-  if (!tree.writeBinaryConst(bt)) throw FileSaveError("cannot save '" + prefix + ".bt': the OctoMap did not serialise");
+  if (!tree.writeBinaryConst(bt)) throw FileSaveError(prefix + ".bt", "the OctoMap did not serialise");
   std::vector<FileContent> files = mapServerFiles(grid, prefix);
   files.insert(files.begin(), FileContent{prefix + ".bt", bt.str()});
   writeFilesAtomically(files);

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "wheelchair_nav/common/atomic_file.hpp"
+
 namespace wheelchair_nav {
 
 FakenectDumpWriter::FakenectDumpWriter(std::string directory) : directory_(std::move(directory)) {
@@ -26,11 +28,14 @@ void FakenectDumpWriter::addDepth(double time_s, uint32_t device_timestamp, cons
   char name[96];
   std::snprintf(name, sizeof(name), "d-%.6f-%u.pgm", time_s, device_timestamp);
   const std::string path = directory_ + "/" + name;
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  const std::string header = "P5 " + std::to_string(width) + " " + std::to_string(height) + " 65535\n";
-  file.write(header.data(), static_cast<std::streamsize>(header.size()));
-  file.write(reinterpret_cast<const char*>(raw.data()), static_cast<std::streamsize>(raw.size() * sizeof(uint16_t)));
-  if (!file) throw std::runtime_error("fakenect dump: cannot write " + path);
+  std::string frame = "P5 " + std::to_string(width) + " " + std::to_string(height) + " 65535\n";
+  frame.append(reinterpret_cast<const char*>(raw.data()), raw.size() * sizeof(uint16_t));
+  // Whole or not at all, and listed in INDEX.txt only once it is on the disk.
+  try {
+    writeFileAtomically(path, frame);
+  } catch (const FileSaveError& e) {
+    throw std::runtime_error(std::string("fakenect dump: ") + e.what());
+  }
   index_ << name << '\n';
   index_.flush();
   if (!index_) throw std::runtime_error("fakenect dump: cannot write " + directory_ + "/INDEX.txt");

@@ -79,7 +79,9 @@ TEST(JsonWriter, WritesTheFileOrSaysItCannot) {
     writeJsonFile(std::string(directory) + "/missing/out.json", o);
     FAIL() << "no error for an unwritable path";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "cannot write " + std::string(directory) + "/missing/out.json");
+    // The path and why (atomic_file's reason, with the system's text).
+    EXPECT_EQ(std::string(e.what()), "cannot write " + std::string(directory) + "/missing/out.json: its directory '" +
+                                         std::string(directory) + "/missing' cannot be used: No such file or directory");
   }
 }
 
@@ -88,7 +90,9 @@ TEST(JsonWriter, AToolReportsWhatItCannotWrite) {
   o.add("frames", 3);
   testing::internal::CaptureStderr();
   EXPECT_FALSE(writeJsonFileOrReport("bench_x", "/nonexistent/dir/out.json", o));
-  EXPECT_EQ(testing::internal::GetCapturedStderr(), "bench_x: cannot write /nonexistent/dir/out.json\n");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "bench_x: cannot write /nonexistent/dir/out.json: its directory '/nonexistent/dir' cannot be used: No such "
+            "file or directory\n");
 }
 
 }  // namespace

@@ -10,10 +10,16 @@
 
 namespace wheelchair_nav {
 
-/// A save that did not complete; what() names the file, the step and the reason.
+/// A save that did not complete: what() is "cannot save '<path>': <reason>", the reason naming
+/// the step and the system's reason.
 class FileSaveError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  FileSaveError(const std::string& path, const std::string& reason);
+  const std::string& path() const { return path_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string path_, reason_;
 };
 
 /// One file of a save: where, and its whole content.

@@ -56,12 +56,13 @@ class JsonObject {
 /// `text` quoted as a JSON string.
 std::string jsonQuoted(const std::string& text);
 
-/// Writes `object` (one line, or multiLine()) and a newline to `path`; throws
-/// std::runtime_error("cannot write <path>") when it cannot.
+/// Writes `object` (one line, or multiLine()) and a newline to `path`, atomically
+/// (writeFileAtomically: the file saved before stays when it fails); throws
+/// std::runtime_error("cannot write <path>: <why>") when it cannot.
 void writeJsonFile(const std::string& path, const JsonObject& object, bool multi_line = false);
 
-/// writeJsonFile for a command-line tool: on failure prints "<program>: cannot write <path>" to
-/// stderr and returns false.
+/// writeJsonFile for a command-line tool: on failure prints "<program>: cannot write <path>:
+/// <why>" to stderr and returns false.
 bool writeJsonFileOrReport(const std::string& program, const std::string& path, const JsonObject& object,
                            bool multi_line = false);
 

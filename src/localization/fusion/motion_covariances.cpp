@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "wheelchair_nav/common/atomic_file.hpp"
+
 namespace wheelchair_nav {
 namespace {
 
@@ -160,10 +162,11 @@ void saveMotionCovariancesYaml(const std::string& path, const MotionCovariances&
   out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error(where + ": cannot encode: " + out.GetLastError());
 
-  std::ofstream file(path);
-  if (!file) throw std::runtime_error(where + ": cannot write the file");
-  file << out.c_str() << "\n";
-  if (!file) throw std::runtime_error(where + ": cannot write the file");
+  try {
+    writeFileAtomically(path, std::string(out.c_str()) + "\n");
+  } catch (const FileSaveError& e) {
+    throw std::runtime_error(where + ": cannot write the file: " + e.reason());
+  }
 }
 
 }  // namespace wheelchair_nav
