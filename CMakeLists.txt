@@ -144,4 +144,12 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/install_space_check.py --build-dir ${CMAKE_BINARY_DIR} --source-dir ${PROJECT_SOURCE_DIR} --devel-dir ${CATKIN_DEVEL_PREFIX} --results ${install_space_results}"
     DEPENDENCIES wheelchair_nav_core wheelchair_nav_nodelets ${wheelchair_nav_programs}
       ${PROJECT_NAME}_generate_messages ${PROJECT_NAME}_gencfg)
+  # Unit tests of the Python library (src/wheelchair_nav): test/python/test_<module>.py, plain
+  # unittest (no ROS master), its JUnit XML written through rosunit as the gtests write theirs.
+  file(GLOB PYTHON_UNIT_TESTS CONFIGURE_DEPENDS test/python/test_*.py)
+  foreach(src ${PYTHON_UNIT_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    catkin_run_tests_target(python ${name} python-${name}.xml
+      COMMAND "${PYTHON_EXECUTABLE} ${src} --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/python-${name}.xml")
+  endforeach()
 endif()

@@ -10,6 +10,11 @@ pose estimate, the mapped obstacle, the commanded path).
 With --seeds A-B (and --schemes encoder,fused) it runs every seed of every scheme one after the
 other and writes results/avoid_seeds.json: every run's figures and, per scheme, the medians,
 the collision and reached counts; it prints the README's side-by-side table.
+
+--chair F tells the stack that chair profile (default config/chairs/paper.yaml; the platform is
+the truth). --mount-error / --mount-error-draw tell it the Kinect mounts off by that error from
+the true ones (a draw: per run, seeded by its seed; wheelchair_nav.mount_error): the run's
+<run dir>/chair_told.yaml, and its JSON gains "mount_error".
 """
 import pathlib
 import shutil
@@ -18,22 +23,32 @@ import sys
 
 from wheelchair_nav.figures import fmt, median
 from wheelchair_nav.json_file import read_json, write_json
-from wheelchair_nav.launch import path_args, run_launch
+from wheelchair_nav.launch import package_root, path_args, run_launch
+from wheelchair_nav.mount_error import add_mount_error_arguments, describe, spec_from_args, write_told_profile
 from wheelchair_nav.options import json_output, results_parser, seeds_arg
 
 PLOT = pathlib.Path(__file__).resolve().parent / "plot_avoid.py"  # scripts/, or lib/wheelchair_nav/
 
 
-def run_avoid(results, scheme, seed, world=None, platform=None, json_path=None, plots=True, trace=False, timeout_s=400):
-    """One run; returns (figures dict or None, run directory). timeout_s: wall limit of the launch."""
+def run_avoid(results, scheme, seed, world=None, platform=None, json_path=None, plots=True, trace=False, timeout_s=400,
+              chair=None, mount_error=None):
+    """One run; returns (figures dict or None, run directory). timeout_s: wall limit of the launch.
+    chair: the profile the stack is told (default the launch file's); mount_error: a MountErrorSpec."""
     run_dir = pathlib.Path(results) / f"avoid_{scheme}_seed{seed}"
     shutil.rmtree(run_dir, ignore_errors=True)
     run_dir.mkdir(parents=True)
     json_path = pathlib.Path(json_path) if json_path else run_dir / "avoid.json"
     json_path.parent.mkdir(parents=True, exist_ok=True)
     json_path.unlink(missing_ok=True)
+    told = None
+    if mount_error is not None and mount_error.active:
+        root = package_root()
+        told = write_told_profile(chair or root / "config" / "chairs" / "paper.yaml",
+                                  platform or root / "config" / "platform_paper.yaml", mount_error, seed,
+                                  run_dir.resolve() / "chair_told.yaml")
+        chair = told["profile"]
     args = {"scheme": scheme, "seed": seed, "json": json_path.resolve(), "output_prefix": run_dir / "avoid"}
-    args.update(path_args(world=world, platform_file=platform))
+    args.update(path_args(world=world, platform_file=platform, chair=chair))
     if trace:
         args["trace_bag"] = (run_dir / "trace.bag").resolve()
     code, wall = run_launch("bench_avoid.launch", args, run_dir / "roslaunch.log", timeout_s)
@@ -42,6 +57,8 @@ def run_avoid(results, scheme, seed, world=None, platform=None, json_path=None, 
         return None, run_dir
     figures = read_json(json_path)
     figures.update({"scheme": scheme, "seed": seed, "wall_time_s": round(wall, 1)})
+    if told is not None:
+        figures["mount_error"] = told
     write_json(json_path, figures)
     if plots:
         subprocess.run([sys.executable, str(PLOT), str(run_dir / "avoid"), str(json_path),
@@ -80,14 +97,14 @@ def print_table(summary):
         print(f"| {name} | " + " | ".join(cell(summary[s]) for s in schemes) + " |")
 
 
-def run_seeds(results, schemes, seeds_text, world, platform):
+def run_seeds(results, schemes, seeds_text, world, platform, chair=None, mount_error=None):
     seeds = seeds_arg(seeds_text)
     out_path = pathlib.Path(results) / "avoid_seeds.json"
     runs = {s: [] for s in schemes}
     failed = []
     for seed in seeds:
         for scheme in schemes:
-            f, run_dir = run_avoid(results, scheme, seed, world, platform)
+            f, run_dir = run_avoid(results, scheme, seed, world, platform, chair=chair, mount_error=mount_error)
             if f is None:
                 failed.append({"scheme": scheme, "seed": seed})
                 continue
@@ -116,20 +133,26 @@ def main():
     parser.add_argument("--scheme", choices=["encoder", "fused"], default="fused")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--world")
-    parser.add_argument("--platform")
+    parser.add_argument("--platform", help="the simulated truth: platform YAML file (default config/platform_paper.yaml)")
+    parser.add_argument("--chair", help="the chair profile the software is told (default config/chairs/paper.yaml)")
     parser.add_argument("--json", help="default: results/avoid.json")
     parser.add_argument("--trace", action="store_true",
                         help="also record the fusion verdicts, ICP results and controller states into the run's trace.bag")
     parser.add_argument("--seeds", help="a sweep, e.g. 1-20: writes results/avoid_seeds.json and prints the table")
     parser.add_argument("--schemes", default="encoder,fused", help="with --seeds (default encoder,fused)")
+    add_mount_error_arguments(parser)
     a = parser.parse_args()
+    mount_error = spec_from_args(a)
     if a.seeds:
-        return run_seeds(a.results, a.schemes.split(","), a.seeds, a.world, a.platform)
+        return run_seeds(a.results, a.schemes.split(","), a.seeds, a.world, a.platform, a.chair, mount_error)
     json_path = json_output(a, "avoid.json")
-    f, run_dir = run_avoid(a.results, a.scheme, a.seed, a.world, a.platform, json_path, trace=a.trace)
+    f, run_dir = run_avoid(a.results, a.scheme, a.seed, a.world, a.platform, json_path, trace=a.trace,
+                           chair=a.chair, mount_error=mount_error)
     if f is None:
         return 1
     print_run(a.scheme, a.seed, f)
+    for line in describe(f["mount_error"]) if "mount_error" in f else []:
+        print(line)
     print(f"  figures: {json_path}; plot and CSVs: {run_dir}")
     return 0
 

@@ -9,6 +9,9 @@ the matching chair profile (what the stack is told). --scheme encoder gives the 
 Prints one row per cell (the median over its seeds), a "worst" and a "median" row, PASS/FAIL
 per cell and overall against issue 12's targets, and writes the JSON (default
 results/matrix.json) after every run, so that an interrupted matrix keeps what it has.
+With --mount-error / --mount-error-draw every run tells the stack its chair's Kinect mounts off
+by that error from the true ones (a draw: per run, seeded by its seed; wheelchair_nav.mount_error);
+each run's entry gains "mount_error".
 """
 import argparse
 import math
@@ -19,6 +22,7 @@ import sys
 from wheelchair_nav.figures import fmt, median
 from wheelchair_nav.json_file import write_json
 from wheelchair_nav.launch import package_root
+from wheelchair_nav.mount_error import add_mount_error_arguments, spec_from_args
 from wheelchair_nav.options import json_output, results_parser, seeds_arg
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
@@ -107,7 +111,9 @@ def main():
     parser.add_argument("--worlds", type=names_arg(WORLDS), default=list(WORLDS))
     parser.add_argument("--chairs", type=names_arg(CHAIRS), default=list(CHAIRS))
     parser.add_argument("--json", help="default: <results>/matrix.json")
+    add_mount_error_arguments(parser)
     a = parser.parse_args()
+    mount_error = spec_from_args(a)
     json_path = json_output(a, "matrix.json")
     json_path.parent.mkdir(parents=True, exist_ok=True)
     chair_arg = launch_has_arg("chair")
@@ -131,16 +137,18 @@ def main():
         world, chair = cell["world"], cell["chair"]
         side = WORLDS[world]
         launch_args = {"side": side}
-        if chair_arg:
-            launch_args["chair"] = ROOT / "config" / "chairs" / f"{chair}.yaml"
+        profile = ROOT / "config" / "chairs" / f"{chair}.yaml" if chair_arg else None
         for seed in a.seeds:
             print(f"matrix: {world} x {chair}, seed {seed}, {a.loops} loop(s) of {side:g} m ...", flush=True)
             figures, run_dir = run_square(a.results, a.loops, seed, "ccw", world=ROOT / "worlds" / f"{world}.yaml",
                                           platform=ROOT / "config" / CHAIRS[chair], plots=False, scheme=a.scheme,
-                                          mode="online", launch_args=launch_args,
+                                          mode="online", launch_args=launch_args, chair=profile,
+                                          mount_error=mount_error,
                                           tag=f"matrix/{world}_{chair}_seed{seed}_loops{a.loops}")
             run = ({"seed": seed, "failed": True, "log": str(run_dir / "roslaunch.log")} if figures is None
                    else {"seed": seed, **{k: dig(figures, p) for k, (p, _) in KEYS.items()}})
+            if figures is not None and "mount_error" in figures:
+                run["mount_error"] = figures["mount_error"]["cameras"]
             cell["runs"].append(run)
             report()
 

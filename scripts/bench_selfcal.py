@@ -11,6 +11,8 @@
 Prints the learned geometry against the true platform file's and the two encoder-only drifts,
 PASS/FAIL against issue 12's targets, and writes the JSON (default results/selfcal.json).
 Exit status 1 when a target is missed or nothing was saved (not converged).
+With --mount-error / --mount-error-draw the copy tells the stack the Kinect mounts off by that
+error from the platform's true ones (wheelchair_nav.mount_error); the JSON gains "mount_error".
 """
 import pathlib
 import shutil
@@ -20,6 +22,7 @@ import yaml
 from wheelchair_nav.figures import fmt
 from wheelchair_nav.json_file import write_json
 from wheelchair_nav.launch import package_root
+from wheelchair_nav.mount_error import add_mount_error_arguments, describe, spec_from_args, write_told_profile
 from wheelchair_nav.options import json_output, results_parser
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
@@ -75,7 +78,9 @@ def main():
     parser.add_argument("--loops", type=int, default=2, help="learning loops (default 2)")
     parser.add_argument("--world", help="world YAML file (default worlds/mocap_lab.yaml)")
     parser.add_argument("--json", help="default: <results>/selfcal.json")
+    add_mount_error_arguments(parser)
     a = parser.parse_args()
+    mount_error = spec_from_args(a)
     platform, chair = pathlib.Path(a.platform).resolve(), pathlib.Path(a.chair).resolve()
     json_path = json_output(a, "selfcal.json")
     json_path.parent.mkdir(parents=True, exist_ok=True)
@@ -84,10 +89,16 @@ def main():
     shutil.rmtree(base, ignore_errors=True)
     base.mkdir(parents=True)
     copy = (base / chair.name).resolve()
-    shutil.copyfile(chair, copy)
+    told = write_told_profile(chair, platform, mount_error, a.seed, copy) if mount_error.active else None
+    if told is None:
+        shutil.copyfile(chair, copy)
     before = copy.read_text()
     result = {"platform": str(platform), "chair": str(chair), "profile": str(copy), "seed": a.seed,
               "loops": a.loops, "truth": truth_of(platform)}
+    if told is not None:
+        result["mount_error"] = told
+        for line in describe(told):
+            print(line)
 
     def write():
         write_json(json_path, result)

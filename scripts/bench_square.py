@@ -12,7 +12,8 @@ import sys
 
 from wheelchair_nav.figures import fmt
 from wheelchair_nav.json_file import read_json, write_json
-from wheelchair_nav.launch import path_args, run_launch
+from wheelchair_nav.launch import package_root, path_args, run_launch
+from wheelchair_nav.mount_error import add_mount_error_arguments, describe, spec_from_args, write_told_profile
 from wheelchair_nav.options import json_output, results_parser
 
 PLOT = pathlib.Path(__file__).resolve().parent / "plot_trajectories.py"  # scripts/, or lib/wheelchair_nav/
@@ -29,7 +30,7 @@ def plot(prefix_path, estimates, title):
 
 def run_square(results, loops, seed, direction, world=None, platform=None, rate=None, json_path=None, tag=None,
                plots=True, scheme="encoder", mode=None, calibration=None, calibrate_to=None, record=None,
-               launch_args=None, chair=None):
+               launch_args=None, chair=None, mount_error=None):
     """Runs one experiment; returns (figures dict or None, run directory).
 
     mode None: encoder odometry only. mode online|offline: the ICP odometry and the EKF run
@@ -37,6 +38,9 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
     launch_args: more bench_square.launch arguments (bench faults: faults, encoder_counter_bits).
     platform: the simulated truth (config/platform_*.yaml); chair: the chair profile the
     software is told (config/chairs/*.yaml; default the launch file's, the paper chair).
+    mount_error: a MountErrorSpec (wheelchair_nav.mount_error); when active the stack is told
+    <run dir>/chair_told.yaml, the chair's profile with its mounts the true ones (the platform's)
+    composed with the errors (drawn with this seed), and the JSON gains "mount_error".
     """
     fused = mode is not None or scheme == "fused"
     mode = mode or "online"
@@ -48,6 +52,10 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
     json_path = pathlib.Path(json_path) if json_path else run_dir / "square.json"
     json_path.parent.mkdir(parents=True, exist_ok=True)
     json_path.unlink(missing_ok=True)
+    told = None
+    if mount_error is not None and mount_error.active:
+        told = told_profile(run_dir, chair, platform, mount_error, seed)
+        chair = told["profile"]
     args = {"loops": loops, "seed": seed, "direction": direction, "scheme": scheme, "fused": str(fused).lower(),
             "mode": mode, "output_dir": run_dir, "prefix": "square", "json": json_path.resolve()}
     if rate is not None:
@@ -72,6 +80,9 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
         figures["improvement"] = {"position": ratio(e["final_pos_err_m"], f["final_pos_err_m"]),
                                   "heading": ratio(e["heading_err_deg"], f["heading_err_deg"])}
         write_json(json_path, figures)
+    if told is not None:
+        figures["mount_error"] = told
+        write_json(json_path, figures)
     if json_path != run_dir / "square.json":  # the run directory keeps its own copy (demo --reuse)
         write_json(run_dir / "square.json", figures)
     if plots:
@@ -81,6 +92,14 @@ def run_square(results, loops, seed, direction, world=None, platform=None, rate=
         if done.returncode != 0:
             print(f"square: plotting failed: {done.stderr.strip()}", file=sys.stderr)
     return figures, run_dir
+
+
+def told_profile(run_dir, chair, platform, spec, seed):
+    """Writes <run_dir>/chair_told.yaml (see run_square); returns the record of its mounts."""
+    root = package_root()
+    return write_told_profile(chair or root / "config" / "chairs" / "paper.yaml",
+                              platform or root / "config" / "platform_paper.yaml", spec, seed,
+                              pathlib.Path(run_dir).resolve() / "chair_told.yaml")
 
 
 def print_errors(label, e):
@@ -108,15 +127,18 @@ def main():
                         "tf_static, ground truth, cmd_vel; lz4), for calibrate_from_bag and replay")
     parser.add_argument("--calibrate-to", help="also estimate the EKF's covariances from this run (paper V-A/B), write them here")
     parser.add_argument("--json", help="where to write the figures (default results/square.json)")
+    add_mount_error_arguments(parser)
     a = parser.parse_args()
     json_path = json_output(a, "square.json")
     figures, run_dir = run_square(a.results, a.loops, a.seed, a.direction, a.world, a.platform, a.rate, json_path,
                                   scheme=a.scheme, mode=a.mode, calibration=a.calibration, calibrate_to=a.calibrate_to,
-                                  record=a.record, chair=a.chair)
+                                  record=a.record, chair=a.chair, mount_error=spec_from_args(a))
     if figures is None:
         return 1
     print(f"square: {a.loops} {a.direction.upper()} loop(s), seed {a.seed}: distance {figures['distance_m']:.2f} m, "
           f"rotation {figures['rotation_deg']:.0f} deg")
+    for line in describe(figures["mount_error"]) if "mount_error" in figures else []:
+        print(line)
     print_errors("encoder-only:", figures["encoder"])
     if "fused" in figures:
         print_errors("ICP-updated: ", figures["fused"])
