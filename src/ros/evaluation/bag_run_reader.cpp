@@ -75,7 +75,7 @@ RecordedRun readBagRun(const std::string& path, const BagRunTopics& topics) {
     } else if (topic == bare(topics.camera_info) && !have_info) {
       if (auto info = m.instantiate<sensor_msgs::CameraInfo>()) {
         run.intrinsics = intrinsicsFromCameraInfo(*info);
-        have_info = info->K[0] > 0.0;
+        have_info = cameraInfoProblem(*info).empty();  // a NaN or Inf one: the next
       }
     } else if (topic == bare(topics.truth)) {
       if (auto odom = m.instantiate<nav_msgs::Odometry>()) {

@@ -25,8 +25,11 @@
 #include "wheelchair_nav/localization/icp/base_frame_icp_odometry.hpp"
 #include "wheelchair_nav/sensors/frozen_frame_gate.hpp"
 #include "wheelchair_nav/common/rolling_window.hpp"
+#include "wheelchair_nav/ros/sensors/camera_info_gate.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_validation.hpp"
+#include "wheelchair_nav/ros/sensors/depth_cloud.hpp"
 #include "wheelchair_nav/ros/sensors/filtered_cloud_subscriber.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/tf_listening.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
@@ -46,29 +49,30 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     // Before the subscriptions: their callbacks tick the rate checks and use the tuning.
     // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<IcpOdometryConfig>>(reconfigure_mutex_, getPrivateNodeHandle());
-    reconfigure_->setCallback([this](IcpOdometryConfig& c, uint32_t) { onReconfigure(c); });
+    reconfigure_->setCallback(callbacks_.wrap("reconfigure", [this](IcpOdometryConfig& c, uint32_t) { onReconfigure(c); }));
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     cloud_rate_ = &diagnostics_->addRate("cloud rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
     registration_rate_ =
         &diagnostics_->addRate("registration rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
     diagnostics_->add("ICP odometry", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    callbacks_.addTo(*diagnostics_);
     if (config_.intrinsics_from_camera_info) {
-      info_sub_ = nh.subscribe("camera_info", 1, &IcpOdometryNodelet::onCameraInfo, this);
+      info_sub_ = callbacks_.subscribe(nh, "camera_info", 1, &IcpOdometryNodelet::onCameraInfo, this);
     } else {
       icp_ = std::make_unique<BaseFrameIcpOdometry>(config_.icp);
     }
     if (config_.odom_frame.empty()) {
       // No odometry to wait for.
-      cloud_sub_ = nh.subscribe("points", static_cast<uint32_t>(config_.cloud_queue_size), &IcpOdometryNodelet::onCloud, this);
+      cloud_sub_ = callbacks_.subscribe(nh, "points", static_cast<uint32_t>(config_.cloud_queue_size), &IcpOdometryNodelet::onCloud, this);
     } else {
       clouds_ = std::make_unique<FilteredCloudSubscriber>(
           nh, "points", tf_->buffer, config_.odom_frame, static_cast<uint32_t>(config_.cloud_queue_size),
           config_.future_stamp_tolerance,
-          [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); },
-          [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
+          callbacks_.wrap("points", [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); }),
+          callbacks_.wrap("points (dropped)", [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
             NODELET_ERROR_THROTTLE(2.0, "icp_odometry: cloud at %.3f in '%s' dropped: %s", msg->header.stamp.toSec(),
                                    msg->header.frame_id.c_str(), why.c_str());
-          });
+          }));
     }
     NODELET_INFO("icp_odometry: %s, target %s, prior from %s", toString(config_.icp.method),
                  config_.icp.target == IcpTarget::kKeyframe ? "keyframe" : "previous frame",
@@ -100,19 +104,17 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
 
   void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (icp_) return;
-    if (info->K[0] <= 0.0 || info->K[4] <= 0.0 || info->width == 0 || info->height == 0) {
-      NODELET_ERROR_THROTTLE(5.0, "icp_odometry: camera_info has no valid intrinsics; waiting for a valid one");
+    // Every one is checked, so that a bad one shows in /diagnostics even after a good one.
+    if (const std::string why = camera_info_.offer(info, ros::Time::now()); !why.empty()) {
+      NODELET_ERROR_THROTTLE(2.0, "icp_odometry: camera_info on %s refused: %s; %s", info_sub_.getTopic().c_str(),
+                             why.c_str(), icp_ ? "registering with the last good one" : "waiting for a valid one");
       return;
     }
-    CameraIntrinsics& K = config_.icp.preprocess.intrinsics;
-    K.width = info->width;
-    K.height = info->height;
-    K.fx = info->K[0];
-    K.fy = info->K[4];
-    K.cx = info->K[2];
-    K.cy = info->K[5];
-    icp_ = std::make_unique<BaseFrameIcpOdometry>(config_.icp);
+    if (icp_) return;  // the first good one stays
+    IcpConfig next = config_.icp;
+    const CameraIntrinsics& K = next.preprocess.intrinsics = intrinsicsFromCameraInfo(*info);
+    icp_ = std::make_unique<BaseFrameIcpOdometry>(next);
+    config_.icp = next;
     NODELET_INFO("icp_odometry: intrinsics from camera_info: %dx%d, f = %.1f, %.1f", K.width, K.height, K.fx, K.fy);
   }
 
@@ -222,10 +224,14 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     const double age = stats_.last_cloud.isZero() ? -1.0 : (ros::Time::now() - stats_.last_cloud).toSec();
     using diagnostic_msgs::DiagnosticStatus;
-    if (!icp_) s.summary(DiagnosticStatus::ERROR, "no camera_info yet: clouds are not registered");
+    const std::string refused = "camera_info refused (" + camera_info_.lastRefusal() + ")";
+    if (!icp_ && camera_info_.refusedCount()) s.summary(DiagnosticStatus::ERROR, refused + ": clouds are not registered");
+    else if (!icp_) s.summary(DiagnosticStatus::ERROR, "no camera_info yet: clouds are not registered");
     else if (stats_.last_cloud.isZero()) s.summary(DiagnosticStatus::ERROR, "no clouds yet");
     else if (age > config_.cloud_timeout)
       s.summaryf(DiagnosticStatus::ERROR, "no cloud for %.1f s: the EKF runs on encoders%s", age, recentDrop().c_str());
+    else if (camera_info_.recentlyRefused(ros::Time::now(), 5.0))
+      s.summary(DiagnosticStatus::WARN, refused + ": registering with the last good one");
     else if (!stats_.last_failure.empty()) s.summary(DiagnosticStatus::WARN, "last frame not registered: " + stats_.last_failure);
     else if (stats_.restarts > reported_restarts_)
       s.summary(DiagnosticStatus::WARN, "cloud stamps went back (a looping bag?): started over");
@@ -239,6 +245,7 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
     s.add("processing p50 [ms]", stats_.processing_ms.percentile(0.5));
     s.add("processing p95 [ms]", stats_.processing_ms.percentile(0.95));
     s.add("last failure", stats_.last_failure);
+    camera_info_.addValues(s);
     if (clouds_) {
       s.add("clouds dropped before registration", clouds_->dropped());
       s.add("last drop", clouds_->lastDrop());
@@ -252,7 +259,9 @@ class IcpOdometryNodelet : public nodelet::Nodelet {
   }
 
   IcpOdometryNodeConfig config_;
+  CallbackGuard callbacks_{"icp_odometry"};
   std::mutex mutex_;
+  CameraInfoGate camera_info_;  // the camera_info the ICP was built with, and what was refused
   FrozenFrameGate frozen_gate_;  // a camera repeating its last frame
   struct Stats {
     size_t clouds = 0, registered = 0, failed = 0, restarts = 0;

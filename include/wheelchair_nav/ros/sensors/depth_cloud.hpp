@@ -20,8 +20,15 @@ namespace wheelchair_nav {
 /// or, leaving `depth` alone, why the image cannot be read (encoding, byte order, step, size).
 std::string depthImageFromMsg(const sensor_msgs::Image& image, DepthImage& depth);
 
-/// camera_info's size and K (not checked).
+/// camera_info's size and K (not checked: see cameraInfoProblem).
 CameraIntrinsics intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& info);
+
+/// "" or what makes a camera_info unusable, naming the field: a size outside [1, 16384], a
+/// focal length (K[0] fx, K[4] fy) not finite and > 0, a principal point (K[2] cx, K[5] cy)
+/// not finite or outside the image, or a non-finite entry of K, D, R or P (P's focal lengths
+/// must be > 0 when P is set). Every reader of camera_info checks it first (issue 22: a NaN fx
+/// got through to a throw that took the nodelet manager down).
+std::string cameraInfoProblem(const sensor_msgs::CameraInfo& info);
 
 /// Fills `cloud` and returns "" or, for an image that cannot be converted (encoding, size,
 /// step, intrinsics), leaves it alone and says why.
