@@ -18,10 +18,11 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <mutex>
+#include <sstream>
 
 #include "wheelchair_nav/ControllerState.h"
+#include "wheelchair_nav/common/atomic_file.hpp"
 #include "wheelchair_nav/common/json_writer.hpp"
 #include "wheelchair_nav/evaluation/circle_fit.hpp"
 #include "wheelchair_nav/simulation/world.hpp"
@@ -186,24 +187,29 @@ class AvoidDriver {
       written = false;
     }
     if (!prefix_.empty()) {
-      writeCsv(prefix_ + "_truth.csv", truth_);
-      writeCsv(prefix_ + "_estimate.csv", estimate_);
-      std::ofstream p(prefix_ + "_path.csv");
+      std::ostringstream p, o;
       p << "x,y\n";
       for (const auto& w : path_.poses) p << w.pose.position.x << "," << w.pose.position.y << "\n";
-      std::ofstream o(prefix_ + "_obstacle_cells.csv");
       o << "x,y\n";
       for (const auto& c : cells) o << c.x() << "," << c.y() << "\n";
+      try {
+        writeFilesAtomically({{prefix_ + "_truth.csv", csv(truth_)}, {prefix_ + "_estimate.csv", csv(estimate_)},
+                              {prefix_ + "_path.csv", p.str()}, {prefix_ + "_obstacle_cells.csv", o.str()}});
+      } catch (const FileSaveError& e) {
+        ROS_ERROR("avoid_driver: %s", e.what());
+        written = false;
+      }
     }
     ROS_INFO("avoid_driver: %s; goal error %.3f m, min clearance %.3f m, obstacle map error %.3f m", reached ? "reached" : "NOT reached",
              goal_err, min_clearance_, map_err);
     return written ? 0 : 1;
   }
 
-  static void writeCsv(const std::string& path, const std::vector<std::array<double, 4>>& rows) {
-    std::ofstream f(path);
+  static std::string csv(const std::vector<std::array<double, 4>>& rows) {
+    std::ostringstream f;
     f << "t,x,y,yaw\n";
     for (const auto& r : rows) f << r[0] << "," << r[1] << "," << r[2] << "," << r[3] << "\n";
+    return f.str();
   }
 
   ros::NodeHandle nh_, pnh_;

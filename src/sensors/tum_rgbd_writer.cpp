@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "wheelchair_nav/common/atomic_file.hpp"
 #include "wheelchair_nav/sensors/depth_decoding.hpp"
 #include "wheelchair_nav/sensors/tum_rgbd_sequence.hpp"
 
@@ -44,7 +45,14 @@ void TumRgbdWriter::addFrame(double stamp, const DepthImage& depth, const Eigen:
   char name[64];
   std::snprintf(name, sizeof(name), "depth/%.6f.png", stamp);
   const std::string path = directory_ + "/" + name;
-  if (!cv::imwrite(path, image)) throw std::runtime_error("TumRgbdWriter: cannot write " + path);
+  // Encoded in memory, then saved atomically (imwrite may miss a full disk) before it is listed.
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", image, png)) throw std::runtime_error("TumRgbdWriter: cannot encode " + path);
+  try {
+    writeFileAtomically(path, std::string(png.begin(), png.end()));
+  } catch (const FileSaveError& e) {
+    throw std::runtime_error(std::string("TumRgbdWriter: ") + e.what());
+  }
 
   const Eigen::Quaterniond q(T_world_camera.linear());
   const Eigen::Vector3d t = T_world_camera.translation();

@@ -16,6 +16,7 @@
 #include "wheelchair_nav/localization/offline_steps_csv.hpp"
 #include "wheelchair_nav/localization/self_calibration_report.hpp"
 #include "wheelchair_nav/sensors/fakenect_dump_writer.hpp"
+#include "wheelchair_nav/sensors/tum_rgbd_writer.hpp"
 
 namespace wheelchair_nav {
 namespace {
@@ -131,6 +132,24 @@ TEST_F(UserFileSaves, FakenectFrameOnAFullDiskIsReported) {
   EXPECT_NE(error.find("File too large"), std::string::npos) << "'" << error << "'";
   EXPECT_EQ(readBytes(path("dump/INDEX.txt")), "");
   EXPECT_EQ(namesIn(dir_ / "dump"), (std::set<std::string>{"INDEX.txt"}));
+}
+
+// A TUM RGB-D export: a depth PNG that does not fit is an error and is not listed.
+TEST_F(UserFileSaves, TumRgbdFrameOnAFullDiskIsReported) {
+  std::string error;
+  {
+    TumRgbdWriter writer(path("tum"));
+    DepthImage depth;
+    depth.width = depth.height = 64;
+    depth.values.resize(64 * 64);
+    for (size_t i = 0; i < depth.values.size(); ++i) depth.values[i] = static_cast<uint16_t>(500 + (i * 7919) % 3000);
+    FileSizeLimit full(2000);  // the ~8 kB PNG does not fit, the lists' lines do
+    ASSERT_TRUE(full.ok());
+    error = errorOf([&] { writer.addFrame(1.0, depth, Eigen::Isometry3d::Identity()); });
+  }
+  EXPECT_NE(error.find("File too large"), std::string::npos) << "'" << error << "'";
+  EXPECT_EQ(readBytes(path("tum/depth.txt")).find("1.000000"), std::string::npos) << "the lost frame is listed";
+  EXPECT_TRUE(fs::is_empty(path("tum/depth"))) << "a partial PNG was left";
 }
 
 }  // namespace

@@ -14,11 +14,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 
+#include "wheelchair_nav/common/atomic_file.hpp"
 #include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/IcpIncrement.h"
 #include "wheelchair_nav/IncrementFusion.h"
@@ -169,10 +169,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
       json << "\n}\n";
       const std::string json_path =
           !config_.json_path.empty() ? config_.json_path : (files ? config_.output_dir + "/" + config_.prefix + ".json" : "");
-      if (!json_path.empty()) {
-        std::ofstream out(json_path);
-        if (!(out << json.str())) throw std::runtime_error("cannot write " + json_path);
-      }
+      if (!json_path.empty()) writeFileAtomically(json_path, json.str());  // FileSaveError saying why
     } catch (const std::exception& e) {
       message = e.what();
       NODELET_ERROR("evaluator: %s", e.what());
