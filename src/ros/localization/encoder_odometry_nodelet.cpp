@@ -15,10 +15,12 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <vector>
 
 #include "wheelchair_nav/WheelEncoders.h"
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"
+#include "wheelchair_nav/localization/encoder/time_jump_gate.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/package_directory.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
@@ -34,6 +36,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
       return readEncoderOdometryNodeConfig(p, packageDirectory() + "/config/chairs/paper.yaml");
     });
     odometry_ = std::make_unique<EncoderOdometry>(config_.odometry);
+    time_jump_gate_ = TimeJumpGate(config_.odometry.max_reorder_s);
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
     // Before the subscription: its callback ticks the rate check.
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
@@ -79,9 +82,21 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     integrate(msg->header.stamp, wheelAngleToTicks(*wheels.left, tpr), wheelAngleToTicks(*wheels.right, tpr), tpr);
   }
 
+  // A lone reading stamped well before the last one is dropped; a jump back goes to the
+  // odometry (and resets it) only once readings go on from it (TimeJumpGate).
   void integrate(const ros::Time& stamp, int64_t left_ticks, int64_t right_ticks, uint32_t tpr) {
     encoder_rate_->tick();
     std::lock_guard<std::mutex> lock(mutex_);  // the diagnostics read the state from the timer
+    const std::vector<EncoderReading> now =
+        time_jump_gate_.admit({stamp.toSec(), static_cast<int64_t>(stamp.toNSec()), left_ticks, right_ticks, tpr},
+                              odometry_->lastStamp());
+    if (now.empty())
+      NODELET_WARN_THROTTLE(2.0, "encoder_odometry: reading %.3f s older than the last one held: dropped unless "
+                            "the next readings go on from it (a jump back in time)", odometry_->lastStamp() - stamp.toSec());
+    for (const EncoderReading& r : now) integrateOne(ros::Time().fromNSec(r.stamp_ns), r.left, r.right, r.ticks_per_revolution);
+  }
+
+  void integrateOne(const ros::Time& stamp, int64_t left_ticks, int64_t right_ticks, uint32_t tpr) {
     const double t = stamp.toSec();
     const double previous_t = odometry_->lastStamp();
     const EncoderUpdate result = odometry_->update(t, left_ticks, right_ticks, tpr);
@@ -191,6 +206,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     s.add("repeated stamps", count(EncoderUpdate::kDuplicateStamp));
     s.add("time jumps back (resets)", count(EncoderUpdate::kTimeJumpedBack));
     s.add("readings out of order", count(EncoderUpdate::kOutOfOrder));
+    s.add("late readings dropped (no jump back)", time_jump_gate_.dropped());
     s.add("readings with a wheel counter static (stuck?)", stuck_wheel_readings_);
     const Pose2D& pose = odometry_->pose();
     s.addf("pose (x, y, yaw)", "%.3f m, %.3f m, %.1f deg", pose.x, pose.y, pose.yaw * 180.0 / M_PI);
@@ -213,6 +229,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
   EncoderOdometryNodeConfig config_;
   std::mutex mutex_;
   std::unique_ptr<EncoderOdometry> odometry_;
+  TimeJumpGate time_jump_gate_{0.0};  // set in onInit, from config_.odometry.max_reorder_s
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
   ros::Publisher odom_pub_;
   ros::Subscriber encoder_sub_;
