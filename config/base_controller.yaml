@@ -12,18 +12,22 @@ position_tolerance: 0.02
 final_heading_tolerance: 0.01
 control_rate: 20.0
 pose_timeout: 0.5
+future_tolerance: 0.05      # s: a pose or obstacle cloud stamped further ahead of the clock is stale (a driver's clock off)
 clock_timeout: 0.5          # s (wall) with sim time standing still (a paused simulator or bag): a zero velocity is sent
 base_frame: base_link
 # Obstacle stop (with the launch arg obstacle_points): forward motion stops when the obstacle
 # Kinect sees something within stop_distance ahead of the footprint, in a corridor of the
 # chair's width (held until a new goal), or when its cloud is older than obstacle_timeout.
 # The Kinect (0.4 m ahead of base_link) is blind nearer than 0.5 m, i.e. 0.45 m ahead of the
-# footprint: stop_distance must exceed that by the braking distance (0.15 m at 0.3 m/s).
+# footprint: stop_distance must exceed that by the braking distance (0.15 m at 0.3 m/s). It must
+# also cover the stopping distance v (obstacle_timeout + 1/control_rate) + v^2/2a at the limits
+# in force: checked at start-up (fatal) and at each reconfigure (refused).
 stop_distance: 0.65
 footprint_front: 0.45
 corridor_half_width: 0.40
 obstacle_height_min: 0.10
 obstacle_height_max: 1.50
 obstacle_min_points: 15
+obstacle_min_valid_fraction: 0.1  # a cloud with fewer valid points (covered lens, all NaN, empty) is no view: it ages out
 obstacle_timeout: 0.5
 obstacle_stride: 4

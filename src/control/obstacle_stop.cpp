@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace wheelchair_nav {
@@ -13,7 +14,24 @@ std::string ObstacleStopConfig::validate() const {
   if (bad(half_width) || half_width <= 0.0) return "half_width: must be finite and > 0";
   if (bad(height_min) || bad(height_max) || height_max <= height_min) return "height_max: must be above height_min";
   if (min_points < 1) return "min_points: must be >= 1";
+  if (!(min_valid_fraction >= 0.0 && min_valid_fraction <= 1.0)) return "min_valid_fraction: must be in [0, 1]";
   return "";
+}
+
+std::string obstacleViewProblem(size_t valid, size_t sampled, const ObstacleStopConfig& c) {
+  if (sampled == 0) return "an empty cloud";
+  const double fraction = static_cast<double>(valid) / static_cast<double>(sampled);
+  if (fraction >= c.min_valid_fraction) return "";
+  char why[96];
+  std::snprintf(why, sizeof why, "%.0f%% valid points (needs %.0f%%): a blind or covered camera?", 100.0 * fraction,
+                100.0 * c.min_valid_fraction);
+  return why;
+}
+
+size_t stridedSampleCount(uint32_t width, uint32_t height, int stride) {
+  if (height <= 1) return width * static_cast<size_t>(height);
+  const size_t s = static_cast<size_t>(std::max(stride, 1));
+  return ((width + s - 1) / s) * ((height + s - 1) / s);
 }
 
 double obstacleDistanceAhead(const std::vector<Eigen::Vector3f>& points, const ObstacleStopConfig& c) {

@@ -11,6 +11,7 @@ std::string SafetySupervisorConfig::validate() const {
   if (!positive(pose_timeout)) return "pose_timeout: must be finite and > 0";
   if (!positive(obstacle_timeout)) return "obstacle_timeout: must be finite and > 0";
   if (!positive(clock_timeout)) return "clock_timeout: must be finite and > 0";
+  if (!(future_tolerance >= 0.0) || !std::isfinite(future_tolerance)) return "future_tolerance: must be finite and >= 0";
   return "";
 }
 
@@ -18,14 +19,24 @@ SafetySupervisor::SafetySupervisor(const SafetySupervisorConfig& config) : confi
   if (const std::string problem = config_.validate(); !problem.empty()) throw std::invalid_argument(problem);
 }
 
+namespace {
+std::string stampedAhead(double ahead) {
+  char text[64];
+  std::snprintf(text, sizeof text, "stamped %.2f s in the future", ahead);
+  return text;
+}
+}  // namespace
+
 SafetyVerdict SafetySupervisor::checkPose(double now, std::optional<double> pose_stamp, bool pose_finite) {
-  bool stale = true;
+  StampAge age = StampAge::kOld;
   if (pose_stamp) {
     pose_age_ = now - *pose_stamp;
-    stale = pose_age_ > config_.pose_timeout;
+    age = stampAge(now, *pose_stamp, {config_.pose_timeout, config_.future_tolerance});
   }
+  const bool stale = age != StampAge::kFresh;
   pose_stale_changed_ = stale != pose_stale_;
   pose_stale_ = stale;
+  if (age == StampAge::kFuture) return {SafetyAction::kStop, "stale pose: " + stampedAhead(-pose_age_)};
   if (stale) return {SafetyAction::kStop, "stale pose"};
   if (!pose_finite) return {SafetyAction::kStop, "non-finite pose"};
   return {};
@@ -34,12 +45,18 @@ SafetyVerdict SafetySupervisor::checkPose(double now, std::optional<double> pose
 void SafetySupervisor::observeObstacle(double stamp, double distance) {
   obstacle_distance_ = distance;
   obstacle_stamp_ = stamp;
+  refused_view_.clear();
 }
 
 SafetyVerdict SafetySupervisor::checkForward(double now) {
   if (!config_.watch_obstacles) return {};
-  if (obstacle_stamp_ == 0.0 || now - obstacle_stamp_ > config_.obstacle_timeout)
-    return {SafetyAction::kStop, "stale obstacle camera"};
+  const StampAge age = obstacle_stamp_ == 0.0 ? StampAge::kOld
+                                              : stampAge(now, obstacle_stamp_, {config_.obstacle_timeout, config_.future_tolerance});
+  if (age == StampAge::kFuture)
+    return {SafetyAction::kStop, "stale obstacle camera: view " + stampedAhead(obstacle_stamp_ - now)};
+  if (age == StampAge::kOld)
+    return {SafetyAction::kStop, refused_view_.empty() ? "stale obstacle camera"
+                                                       : "stale obstacle camera (last cloud refused: " + refused_view_ + ")"};
   if (obstacle_distance_ < config_.stop_distance && hold_reason_.empty()) {
     char why[96];
     std::snprintf(why, sizeof why, "obstacle %.2f m ahead (held until a new goal)", obstacle_distance_);

@@ -49,8 +49,27 @@ TEST(BaseControllerConfig, BadValuesNameTheParameter) {
            {"transform_timeout: -0.1\n", "transform_timeout"},
            {"obstacle_stride: 0\n", "obstacle_stride"},
            {"pose_frame: base_link\n", "base_frame"},
-           {"control_rate: 0\n", "control_rate"}})
+           {"control_rate: 0\n", "control_rate"},
+           {"future_tolerance: -0.1\n", "future_tolerance"},
+           {"obstacle_min_valid_fraction: 1.5\n", "obstacle_min_valid_fraction"}})
     test::expectReadRefusesNaming([](const std::string& y) { readYaml(y); }, yaml, name);
+}
+
+// The obstacle stop must leave room to stop: at the paper chair's 0.3 m/s and 0.3 m/s^2, with
+// obstacle_timeout 0.5 s + one control period (0.05 s) to react, 0.165 + 0.15 = 0.315 m.
+TEST(BaseControllerConfig, StopDistanceShorterThanTheStoppingDistanceIsFatal) {
+  const std::string watched = "obstacle_points: obstacle_camera/depth/points\n";
+  EXPECT_NO_THROW(readYaml(watched + "stop_distance: 0.32\n"));
+  test::expectReadRefusesNaming([](const std::string& y) { readYaml(y); }, watched + "stop_distance: 0.3\n",
+                                "stop_distance");
+  test::expectReadRefusesNaming([](const std::string& y) { readYaml(y); }, watched + "obstacle_timeout: 2.0\n",
+                                "stop_distance");
+  EXPECT_NO_THROW(readYaml("stop_distance: 0.3\n"));  // no obstacle stop: nothing to check
+}
+
+TEST(BaseControllerConfig, ALateTickCountsAsTwoControlPeriods) {
+  EXPECT_DOUBLE_EQ(readYaml("control_rate: 10\n").control.max_time_step, 0.2);
+  EXPECT_DOUBLE_EQ(readYaml("{}\n").control.max_time_step, 0.1);
 }
 
 }  // namespace

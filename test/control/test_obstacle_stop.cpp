@@ -35,11 +35,34 @@ TEST(ObstacleStop, IgnoresTheFloorThingsBesideTheCorridorAndStrayReturns) {
   EXPECT_TRUE(std::isinf(obstacleDistanceAhead(stray, c)));  // fewer than min_points
 }
 
+// A covered lens, a surface nearer than the Kinect's 0.5 m minimum, an empty or all-NaN cloud:
+// no points in the corridor, but no view either. Such a cloud must not count as "nothing ahead".
+TEST(ObstacleStop, ABlindCloudIsNotAView) {
+  ObstacleStopConfig c;  // min_valid_fraction 0.1
+  EXPECT_EQ(obstacleViewProblem(0, 0, c), "an empty cloud");
+  EXPECT_EQ(obstacleViewProblem(0, 19200, c), "0% valid points (needs 10%): a blind or covered camera?");
+  EXPECT_EQ(obstacleViewProblem(1000, 19200, c), "5% valid points (needs 10%): a blind or covered camera?");
+  EXPECT_EQ(obstacleViewProblem(1920, 19200, c), "");
+  EXPECT_EQ(obstacleViewProblem(19200, 19200, c), "");
+  c.min_valid_fraction = 0.0;  // off: any non-empty cloud is a view
+  EXPECT_EQ(obstacleViewProblem(0, 19200, c), "");
+  EXPECT_EQ(obstacleViewProblem(0, 0, c), "an empty cloud");
+}
+
+TEST(ObstacleStop, CountsThePointsAStrideSamples) {
+  EXPECT_EQ(stridedSampleCount(640, 480, 4), 160u * 120u);  // organised: every 4th pixel of every 4th row
+  EXPECT_EQ(stridedSampleCount(641, 481, 4), 161u * 121u);
+  EXPECT_EQ(stridedSampleCount(5000, 1, 4), 5000u);  // unorganised: every point
+  EXPECT_EQ(stridedSampleCount(0, 0, 4), 0u);
+}
+
 TEST(ObstacleStop, ValidatesItsParameters) {
   EXPECT_EQ(ObstacleStopConfig{}.validate(), "");
   test::expectProblemsName(ObstacleStopConfig{}, test::KeyAt::kAnywhere, {
       {"stop_distance", [](auto& c) { c.stop_distance = -1.0; }},
       {"height_max", [](auto& c) { c.height_max = 0.0; }},
+      {"min_valid_fraction", [](auto& c) { c.min_valid_fraction = 1.5; }},
+      {"min_valid_fraction", [](auto& c) { c.min_valid_fraction = std::nan(""); }},
   });
 }
 

@@ -98,6 +98,40 @@ TEST(SafetySupervisor, ObstacleHoldsUntilANewGoal) {
   EXPECT_EQ(s.checkForward(11.5).reason, "stale obstacle camera");  // staleness first
 }
 
+// A pose stamped ahead (a driver's clock off, one reading stamped 5 s ahead) would stay the
+// newest pose in tf for those 5 s: frozen, yet "fresh". Beyond future_tolerance it is stale.
+TEST(SafetySupervisor, PoseStampedInTheFutureStops) {
+  SafetySupervisor s{SafetySupervisorConfig{}};  // future_tolerance 0.05 s
+  EXPECT_TRUE(s.checkPose(10.0, 10.04, true).go());  // within the tolerance: clocks differ a little
+  const SafetyVerdict v = s.checkPose(10.1, 15.1, true);
+  EXPECT_EQ(v.action, SafetyAction::kStop);
+  EXPECT_EQ(v.reason, "stale pose: stamped 5.00 s in the future");
+  EXPECT_TRUE(s.poseStale());
+  EXPECT_TRUE(s.poseStaleChanged());
+  EXPECT_TRUE(s.checkPose(15.2, 15.1, true).go());  // once the clock has caught up it is a pose again
+}
+
+TEST(SafetySupervisor, ObstacleViewStampedInTheFutureStopsForwardMotion) {
+  SafetySupervisor s{withObstacles()};
+  s.observeObstacle(15.0, kInf);  // stamped 5 s ahead of the tick at 10 s
+  const SafetyVerdict v = s.checkForward(10.0);
+  EXPECT_EQ(v.action, SafetyAction::kStop);
+  EXPECT_EQ(v.reason, "stale obstacle camera: view stamped 5.00 s in the future");
+  s.observeObstacle(10.02, kInf);
+  EXPECT_TRUE(s.checkForward(10.0).go());  // within future_tolerance
+}
+
+TEST(SafetySupervisor, ARefusedViewSaysWhyTheCameraIsStale) {
+  SafetySupervisor s{withObstacles()};
+  s.observeObstacle(10.0, kInf);
+  s.refuseObstacleView("3% valid points");  // a covered lens: not a view, the last one ages
+  EXPECT_TRUE(s.checkForward(10.3).go());
+  EXPECT_EQ(s.checkForward(10.6).reason, "stale obstacle camera (last cloud refused: 3% valid points)");
+  s.observeObstacle(10.55, kInf);  // a usable view again
+  EXPECT_TRUE(s.checkForward(10.6).go());
+  EXPECT_EQ(s.checkForward(11.2).reason, "stale obstacle camera");
+}
+
 TEST(SafetySupervisor, ClockStandingStillAndRunningAgain) {
   SafetySupervisor s{SafetySupervisorConfig{}};
   using Event = SafetySupervisor::ClockEvent;
@@ -119,6 +153,7 @@ TEST(SafetySupervisor, RefusesBadTimeouts) {
   test::expectProblemsName(SafetySupervisorConfig{}, test::KeyAt::kAnywhere, {
       {"pose_timeout", no_pose_timeout},
       {"clock_timeout", [](auto& c) { c.clock_timeout = std::nan(""); }},
+      {"future_tolerance", [](auto& c) { c.future_tolerance = -0.1; }},
   });
   EXPECT_THROW(SafetySupervisor{test::edited(SafetySupervisorConfig{}, no_pose_timeout)}, std::invalid_argument);
 }

@@ -21,7 +21,7 @@ struct BaseControllerNodeConfig {
   std::string obstacle_points;     // the obstacle Kinect's cloud topic; empty: no obstacle stop
   ObstacleStopConfig obstacle;
   int obstacle_stride = 4;         // every n-th pixel of every n-th row is checked
-  SafetySupervisorConfig safety;   // pose_timeout, obstacle_timeout, clock_timeout
+  SafetySupervisorConfig safety;   // pose_timeout, obstacle_timeout, clock_timeout, future_tolerance
   /// A limit parameter given but not used: the limits are the chair profile's.
   struct IgnoredLimit {
     std::string name;
@@ -29,5 +29,11 @@ struct BaseControllerNodeConfig {
   };
   std::vector<IgnoredLimit> ignored_limits;
 };
+
+/// s the chair may drive on before it acts on an obstacle: the view that shows it may be up to
+/// obstacle_timeout old, and the command goes out at the next control tick.
+inline double stopReactionTime(const BaseControllerNodeConfig& c) {
+  return c.safety.obstacle_timeout + 1.0 / c.control_rate;
+}
 
 }  // namespace wheelchair_nav

@@ -8,6 +8,7 @@
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/common/param_checks.hpp"
 #include "wheelchair_nav/control/base_controller_config.hpp"
+#include "wheelchair_nav/control/chair_limits.hpp"
 
 namespace wheelchair_nav {
 
@@ -38,6 +39,7 @@ BaseControllerNodeConfig readBaseControllerConfig(const Params& p, const std::st
   p.require(k.validate());
   p.uniqueFrames({{"pose_frame", c.pose_frame}, {"base_frame", c.base_frame}});
   c.control_rate = p.positive("control_rate", c.control_rate);
+  k.max_time_step = 2.0 / c.control_rate;  // a late tick counts as two periods: no skipped acceleration limit
   SafetySupervisorConfig& s = c.safety;
   s.pose_timeout = p.positive("pose_timeout", s.pose_timeout);
   c.transform_timeout = p.nonNegative("transform_timeout", c.transform_timeout);
@@ -46,13 +48,18 @@ BaseControllerNodeConfig readBaseControllerConfig(const Params& p, const std::st
   o.stop_distance = p.get("stop_distance", o.stop_distance);
   o.front_offset = p.get("footprint_front", o.front_offset);
   o.half_width = p.get("corridor_half_width", o.half_width);
-  WHEELCHAIR_NAV_READ_PREFIXED(p, "obstacle_", o, height_min, height_max, min_points);
+  WHEELCHAIR_NAV_READ_PREFIXED(p, "obstacle_", o, height_min, height_max, min_points, min_valid_fraction);
+  if (!(o.min_valid_fraction >= 0.0 && o.min_valid_fraction <= 1.0))
+    p.fail("obstacle_min_valid_fraction", "must be in [0, 1], got " + std::to_string(o.min_valid_fraction));
   p.require(o.validate());
   s.obstacle_timeout = p.positive("obstacle_timeout", s.obstacle_timeout);
   if (c.obstacle_stride < 1) p.fail("obstacle_stride", "must be >= 1");
   s.clock_timeout = p.positive("clock_timeout", s.clock_timeout);
+  s.future_tolerance = p.nonNegative("future_tolerance", s.future_tolerance);
   s.watch_obstacles = !c.obstacle_points.empty();
   s.stop_distance = o.stop_distance;
+  // The obstacle stop must leave room to stop at the chair's limits (chair_limits.hpp).
+  if (s.watch_obstacles) p.failOnProblem(stopDistanceProblem(o.stop_distance, k, stopReactionTime(c)));
   return c;
 }
 

@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "wheelchair_nav/common/stamp_freshness.hpp"
+
 namespace wheelchair_nav {
 
 struct SafetySupervisorConfig {
@@ -16,6 +18,8 @@ struct SafetySupervisorConfig {
   double obstacle_timeout = 0.5;  ///< s: an older obstacle view stops forward motion
   double stop_distance = 0.65;    ///< m ahead of the footprint: nearer holds forward motion
   double clock_timeout = 0.5;     ///< s of wall time with ROS time standing still: a zero command
+  /// s: a pose or obstacle view stamped further ahead of the clock is stale (stamp_freshness.hpp)
+  double future_tolerance = 0.05;
   /// Empty when valid, else "name: why".
   std::string validate() const;
 };
@@ -37,7 +41,8 @@ class SafetySupervisor {
   explicit SafetySupervisor(const SafetySupervisorConfig& config);
 
   /// At a control tick at `now`: the pose's stamp (none: no pose). kStop "stale pose" when
-  /// older than pose_timeout (or none), else kStop "non-finite pose" unless `pose_finite`.
+  /// older than pose_timeout (or none), "stale pose: stamped 5.00 s in the future" when ahead by
+  /// more than future_tolerance, else kStop "non-finite pose" unless `pose_finite`.
   SafetyVerdict checkPose(double now, std::optional<double> pose_stamp, bool pose_finite);
   bool poseStale() const { return pose_stale_; }
   /// Whether the last checkPose() changed poseStale().
@@ -48,8 +53,12 @@ class SafetySupervisor {
   /// The obstacle camera saw the nearest obstacle ahead `distance` m from the footprint
   /// (+infinity: nothing) in a view stamped `stamp`.
   void observeObstacle(double stamp, double distance);
+  /// A cloud arrived that is no view (`why`: blind, frozen): the last view ages on, and the
+  /// stale reason says why no newer one counted.
+  void refuseObstacleView(const std::string& why) { refused_view_ = why; }
   /// Before driving forward at `now`: kStop "stale obstacle camera" without a view newer than
-  /// obstacle_timeout, kHold when something is within stop_distance (until newGoal()).
+  /// obstacle_timeout (or with one stamped ahead beyond future_tolerance), kHold when something
+  /// is within stop_distance (until newGoal()).
   SafetyVerdict checkForward(double now);
   /// A new goal: the planner has seen the obstacle; the hold ends.
   void newGoal() { hold_reason_.clear(); }
@@ -75,6 +84,7 @@ class SafetySupervisor {
   double obstacle_distance_ = std::numeric_limits<double>::infinity();
   double obstacle_stamp_ = 0.0;  // 0: none yet
   std::string hold_reason_;      // why forward motion stays stopped until a new goal
+  std::string refused_view_;     // why the last cloud was no view ("" when it was one)
   double clock_seen_ = 0.0, clock_seen_wall_ = 0.0, clock_resumed_ = 0.0;
   bool clock_paused_ = false;
   double clock_pause_s_ = 0.0;
