@@ -1,7 +1,10 @@
 // Stale pose stops the chair: the test drives the chair towards a waypoint, silences the
 // encoders (the simulator's fault injection), and checks with the motion-capture truth that
 // the chair stops within the pose timeout plus braking, that the controller says why, and
-// that it completes the goal once the encoders are back.
+// that it completes the goal once the encoders are back. Also: encoder readings stamped 5 s
+// ahead (a driver's clock off) stop the chair within the pose timeout, and a live retuning to
+// 2 m/s is clamped to the chair profile's limit.
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
@@ -60,6 +63,81 @@ TEST(ControllerStalePose, StopsOnStalePoseAndResumesWhenFresh) {
   ASSERT_TRUE(dropout.call(silence));
   ASSERT_TRUE(testing_utils::waitFor([&] { return phase() == "done"; }, 30.0)) << "did not finish the goal after recovery";
   EXPECT_NEAR(truth.last().pose.pose.position.x, 2.5, 0.05);
+}
+
+// The chair's profile (config/chairs/paper.yaml) allows 0.3 m/s; the reconfigure server's range
+// 2 m/s. What the server reports back is what the controller uses.
+TEST(ControllerStalePose, ReconfigureTo2MetresPerSecondIsClampedToTheChairProfile) {
+  ros::NodeHandle nh;
+  ros::ServiceClient set = nh.serviceClient<dynamic_reconfigure::Reconfigure>("base_controller/set_parameters");
+  ASSERT_TRUE(set.waitForExistence(ros::Duration(30.0)));
+  dynamic_reconfigure::Reconfigure srv;
+  dynamic_reconfigure::DoubleParameter fast;
+  fast.name = "max_linear_velocity";
+  fast.value = 2.0;
+  srv.request.config.doubles.push_back(fast);
+  ASSERT_TRUE(set.call(srv));
+  bool reported = false;
+  for (const auto& d : srv.response.config.doubles) {
+    if (d.name != "max_linear_velocity") continue;
+    reported = true;
+    EXPECT_DOUBLE_EQ(d.value, 0.3) << "the controller took " << d.value << " m/s; the chair profile allows 0.3";
+  }
+  EXPECT_TRUE(reported);
+  double param = 0.0;  // the server writes the reported config back to its parameters
+  ASSERT_TRUE(nh.getParam("base_controller/max_linear_velocity", param));
+  EXPECT_DOUBLE_EQ(param, 0.3);
+}
+
+// One encoder driver's clock 5 s ahead: its readings would stay tf's newest pose for 5 s, fresh
+// by age. The chair must stop within the pose timeout and say why. Runs last: when the fault
+// ends, the encoder odometry sees time jump back and resets to the origin.
+TEST(ControllerStalePose, EncoderReadingsStampedAheadStopTheChair) {
+  ros::NodeHandle nh;
+  testing_utils::LatestMessage<nav_msgs::Odometry> truth(nh, "ground_truth");
+  testing_utils::LatestMessage<ControllerState> state(nh, "controller_state");
+  const auto speed = [&] {
+    const nav_msgs::Odometry t = truth.last();
+    return std::abs(t.twist.twist.linear.x) + std::abs(t.twist.twist.angular.z);
+  };
+  ros::Publisher goal_pub = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
+  ros::ServiceClient ahead = nh.serviceClient<std_srvs::SetBool>("simulator/set_encoder_future_stamp");
+  ASSERT_TRUE(ahead.waitForExistence(ros::Duration(30.0)));
+  ASSERT_TRUE(testing_utils::waitFor([&] { return truth.received() && state.received() && !state.last().pose_stale; }, 60.0));
+
+  nav_msgs::Path path;  // 1.5 m along x, within the free area x in [-0.6, 2.6]
+  path.header.frame_id = "odom";
+  path.header.stamp = ros::Time::now();
+  geometry_msgs::PoseStamped wp;
+  wp.header = path.header;
+  wp.pose.position.x = truth.last().pose.pose.position.x > 1.0 ? 0.5 : 2.0;
+  path.poses.push_back(wp);
+  goal_pub.publish(path);
+  ASSERT_TRUE(testing_utils::waitFor([&] { return std::abs(truth.last().twist.twist.linear.x) > 0.2; }, 40.0))
+      << "the chair never got going";
+
+  std_srvs::SetBool fault;
+  fault.request.data = true;
+  ASSERT_TRUE(ahead.call(fault));
+  const ros::Time faulted = ros::Time::now();
+  // pose_timeout (0.5 s) + the chair's lag and deceleration from 0.3 m/s (< 1 s).
+  EXPECT_TRUE(testing_utils::waitFor([&] { return speed() < 0.005; }, 2.0))
+      << "still moving 2 s after the encoder readings went 5 s ahead; controller: " << state.last().phase << " '"
+      << state.last().reason << "'";
+  EXPECT_LT((ros::Time::now() - faulted).toSec(), 2.0);
+  EXPECT_EQ(state.last().phase, "stopped");
+  EXPECT_EQ(state.last().reason.rfind("stale pose: stamped", 0), 0u) << state.last().reason;
+  EXPECT_TRUE(state.last().pose_stale);
+  testing_utils::waitFor([] { return false; }, 2.0);  // stays stopped while the stamps are ahead
+  EXPECT_LT(speed(), 0.005);
+
+  path.header.stamp = ros::Time::now();
+  path.poses.clear();
+  goal_pub.publish(path);  // cancel before the clock comes back (the odometry resets)
+  fault.request.data = false;
+  ASSERT_TRUE(ahead.call(fault));
+  testing_utils::waitFor([] { return false; }, 1.0);
+  EXPECT_LT(speed(), 0.005);
 }
 
 }  // namespace wheelchair_nav

@@ -1,16 +1,20 @@
 // Obstacle stop: waypoints straight through the round obstacle of worlds/paper_avoidance.yaml
 // (r = 0.25 m at (-1.25, 1.25)); the chair (footprint r = 0.45 m) must stop short of it by the
-// motion-capture truth, say why, stay stopped, and move again on a new goal.
+// motion-capture truth, say why, stay stopped, and move again on a new goal. And a blind
+// obstacle camera (no return anywhere: all-NaN clouds) is no view: forward motion stops within
+// the obstacle timeout, and goes on when the camera sees again.
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <std_srvs/SetBool.h>
 
 #include <Eigen/Core>
 #include <cmath>
 #include <mutex>
 
+#include "latest_message.hpp"
 #include "rostest_utils.hpp"
 #include "wheelchair_nav/ControllerState.h"
 
@@ -83,6 +87,51 @@ TEST(ObstacleStop, StopsBeforeContactHoldsAndGoesOnWithANewGoal) {
   send(0.0, 0.0);  // a new goal, away from it
   EXPECT_TRUE(testing_utils::waitFor([&] { return (position() - stopped_at).norm() > 0.2; }, 40.0))
       << "the chair did not go on with a new goal";
+}
+
+// Runs after the test above: the chair is on its way back to (0, 0).
+TEST(ObstacleStop, ABlindObstacleCameraStopsForwardMotion) {
+  ros::NodeHandle nh;
+  testing_utils::LatestMessage<nav_msgs::Odometry> truth(nh, "ground_truth");
+  testing_utils::LatestMessage<ControllerState> state(nh, "controller_state");
+  ros::Publisher goal_pub = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
+  ros::ServiceClient blind = nh.serviceClient<std_srvs::SetBool>("simulator/set_depth_dropout");
+  ASSERT_TRUE(blind.waitForExistence(ros::Duration(30.0)));
+  ASSERT_TRUE(testing_utils::waitFor([&] { return truth.received() && state.received() && state.last().phase == "done"; }, 60.0))
+      << "the chair did not reach (0, 0); controller: " << state.last().phase << " '" << state.last().reason << "'";
+  const auto speed = [&] {
+    const nav_msgs::Odometry t = truth.last();
+    return std::abs(t.twist.twist.linear.x) + std::abs(t.twist.twist.angular.z);
+  };
+  nav_msgs::Path path;  // 1.2 m towards +x: free (the wall 0.85 m beyond the footprint)
+  path.header.frame_id = "odom";
+  path.header.stamp = ros::Time::now();
+  geometry_msgs::PoseStamped wp;
+  wp.header = path.header;
+  wp.pose.position.x = 1.2;
+  path.poses.push_back(wp);
+  goal_pub.publish(path);
+  ASSERT_TRUE(testing_utils::waitFor([&] { return truth.last().twist.twist.linear.x > 0.15; }, 30.0))
+      << "the chair never got going; controller: " << state.last().phase << " '" << state.last().reason << "'";
+
+  std_srvs::SetBool lose;
+  lose.request.data = true;  // both Kinects: no return anywhere (a covered lens)
+  ASSERT_TRUE(blind.call(lose));
+  // obstacle_timeout (0.5 s) + the chair's lag and deceleration from 0.3 m/s (< 1 s).
+  EXPECT_TRUE(testing_utils::waitFor([&] { return speed() < 0.01; }, 2.0))
+      << "still moving 2 s after the obstacle camera went blind; controller: " << state.last().phase << " '"
+      << state.last().reason << "'";
+  EXPECT_EQ(state.last().phase, "stopped");
+  EXPECT_EQ(state.last().reason.rfind("stale obstacle camera", 0), 0u) << state.last().reason;
+  std::cout << "blind obstacle camera: " << state.last().reason << "\n";
+  testing_utils::waitFor([] { return false; }, 2.0);
+  EXPECT_LT(speed(), 0.01) << "moved on while the obstacle camera was blind";
+
+  lose.request.data = false;
+  ASSERT_TRUE(blind.call(lose));
+  EXPECT_TRUE(testing_utils::waitFor([&] { return state.last().phase == "done"; }, 30.0))
+      << "did not finish the goal once the camera saw again; controller: " << state.last().phase << " '"
+      << state.last().reason << "'";
 }
 
 }  // namespace wheelchair_nav

@@ -44,7 +44,8 @@ bool FaultInjector::encodersDropped(double since_start) const {
 }
 
 EncoderReading FaultInjector::encoderReading(double stamp, int64_t left_ticks, int64_t right_ticks, double t_physics,
-                                             double since_start) {
+                                             double since_start, bool stamped_ahead) {
+  if (stamped_ahead || schedule_.active(FaultType::kEncoderFutureStamp, since_start)) stamp += 5.0;
   bool glitch = !glitch_sent_ && glitch_at_ >= 0.0 && t_physics >= glitch_at_;
   glitch_sent_ = glitch_sent_ || glitch;
   glitch = schedule_.fire(FaultType::kEncoderJump, since_start) || glitch;

@@ -96,6 +96,14 @@ TEST(FaultInjector, OutOfOrderSwapsPairs) {
   EXPECT_EQ(f.encoderSendOrder(a, 2.6).size(), 1u);
 }
 
+TEST(FaultInjector, EncoderFutureStampStampsReadingsAhead) {
+  FaultInjector f = injector({"encoder_future_stamp:1:2"});
+  EXPECT_EQ(f.encoderReading(10.5, 0, 0, kStart + 0.5, 0.5).stamp, 10.5);
+  EXPECT_EQ(f.encoderReading(11.5, 0, 0, kStart + 1.5, 1.5).stamp, 16.5);  // 5 s ahead
+  EXPECT_EQ(f.encoderReading(13.5, 0, 0, kStart + 3.5, 3.5).stamp, 13.5);
+  EXPECT_EQ(f.encoderReading(14.0, 0, 0, kStart + 4.0, 4.0, true).stamp, 19.0);  // the switch
+}
+
 TEST(FaultInjector, DepthFrameFaults) {
   using Content = DepthFrameFaults::Content;
   EXPECT_EQ(injector({"depth_frozen:0:5"}).depthFrame(2.0, 1.0, true, false).content, Content::kFrozen);

@@ -55,9 +55,10 @@ class FaultInjector {
   /// Whether the encoders are silent now (encoder_dropout).
   bool encodersDropped(double since_start) const;
   /// The reading at an encoder step from the true counters: the stuck wheel's lost ticks and
-  /// the glitch or encoder_jump taken into account.
+  /// the glitch or encoder_jump taken into account; stamped 5 s ahead during encoder_future_stamp
+  /// or with `stamped_ahead` (the simulator's set_encoder_future_stamp switch).
   EncoderReading encoderReading(double stamp, int64_t left_ticks, int64_t right_ticks, double t_physics,
-                                double since_start);
+                                double since_start, bool stamped_ahead = false);
   /// The readings to send now, in order: with encoder_out_of_order each one is held until the
   /// next has gone out first.
   std::vector<EncoderReading> encoderSendOrder(const EncoderReading& reading, double since_start);

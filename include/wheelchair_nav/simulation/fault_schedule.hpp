@@ -20,6 +20,7 @@ enum class FaultType {
   kEncoderStuckWheel, // the left counter stops counting
   kEncoderJump,       // one absurd jump on the left counter
   kEncoderOutOfOrder, // consecutive readings published swapped
+  kEncoderFutureStamp,// readings stamped 5 s ahead (a driver's clock off)
   kExtrinsicLate,     // the camera extrinsics appear only after the fault ends
   kClockBack,         // sim time jumps back by 10 s (every stamp after it too)
   kClockPause,        // the simulation stops for `duration` wall seconds

@@ -34,6 +34,7 @@
 #include "wheelchair_nav/ros/common/static_transform_keeper.hpp"
 #include "wheelchair_nav/ros/common/transform_conversions.hpp"
 #include "wheelchair_nav/ros/control/controller_reconfigure.hpp"
+#include "wheelchair_nav/ros/control/obstacle_view_gate.hpp"
 #include "wheelchair_nav/ros/control/waypoints_from_path.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_points.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_validation.hpp"
@@ -59,6 +60,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
                  config_.control.max_angular_acceleration);
     controller_ = std::make_unique<RotateTranslateController>(config_.control);
     safety_ = std::make_unique<SafetySupervisor>(config_.safety);
+    obstacle_gate_ = std::make_unique<ObstacleViewGate>(config_.obstacle, config_.obstacle_stride);
     tf_ = std::make_unique<TfListening>(nh);
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     state_pub_ = nh.advertise<ControllerState>("controller_state", 10, true);
@@ -82,15 +84,21 @@ class BaseControllerNodelet : public nodelet::Nodelet {
                  config_.safety.pose_timeout);
   }
 
-  void onReconfigure(const BaseControllerConfig& c) {
-    const RotateTranslateConfig k = reconfigured(controller_->config(), c);
-    try {
+  // Live tuning stays within the chair: limits clamped to the profile's, stop_distance checked.
+  void onReconfigure(BaseControllerConfig& c) {
+    const ReconfigureOutcome r = reconfiguredWithinChair(controller_->config(), c, config_);
+    if (!r.clamped.empty())
+      NODELET_WARN_THROTTLE(5.0, "base_controller: reconfigured limits clamped to the chair profile's (%s): %s",
+                            config_.chair_file.c_str(), describe(r.clamped).c_str());
+    if (const RotateTranslateConfig& k = r.config; r.refused.empty()) {
       controller_->setConfig(k);
       NODELET_INFO("base_controller: limits %.2f m/s, %.2f rad/s; gains %.2f / %.2f / %.2f", k.max_linear_velocity,
                    k.max_angular_velocity, k.rotation_gain, k.translation_gain, k.heading_correction_gain);
-    } catch (const std::invalid_argument& e) {
-      NODELET_ERROR("base_controller: reconfigure refused (%s); the previous limits and gains stay", e.what());
+    } else {
+      NODELET_ERROR_THROTTLE(5.0, "base_controller: reconfigure refused (%s); the previous limits and gains stay",
+                             r.refused.c_str());
     }
+    reportInForce(c, controller_->config());
   }
 
   void onWaypoints(const nav_msgs::Path::ConstPtr& path) {
@@ -136,6 +144,12 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       return;
     }
     const std::vector<Eigen::Vector3f> points = stridedFinitePoints(*msg, config_.obstacle_stride, T_base_cloud);
+    // A blind (covered, too near, all NaN, empty) or frozen camera is no view: the last one ages out.
+    if (const std::string blind = obstacle_gate_->problem(*msg, points); !blind.empty()) {
+      NODELET_WARN_THROTTLE(2.0, "base_controller: obstacle cloud is no view: %s", blind.c_str());
+      safety_->refuseObstacleView(blind);
+      return;
+    }
     safety_->observeObstacle(msg->header.stamp.toSec(), obstacleDistanceAhead(points, config_.obstacle));
   }
 
@@ -163,8 +177,8 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       return;
     }
     if (safety_->poseStale()) {
-      NODELET_WARN_THROTTLE(1.0, "base_controller: pose %s -> %s is stale (%.2f s old): stopping",
-                            config_.pose_frame.c_str(), config_.base_frame.c_str(),
+      NODELET_WARN_THROTTLE(1.0, "base_controller: pose %s -> %s: %s (%.2f s old): stopping", config_.pose_frame.c_str(),
+                            config_.base_frame.c_str(), pose_verdict.reason.c_str(),
                             pose_tf.header.stamp.isZero() ? -1.0 : (now - pose_tf.header.stamp).toSec());
       reason_ = pose_verdict.reason;
       stopNow();
@@ -224,7 +238,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
     using diagnostic_msgs::DiagnosticStatus;
     const double now = ros::Time::now().toSec();
-    if (last_phase_ == "stopped" && last_reason_ == "stale pose") s.summary(DiagnosticStatus::ERROR, "stopped: stale pose");
+    if (last_phase_ == "stopped" && last_reason_.rfind("stale pose", 0) == 0) s.summary(DiagnosticStatus::ERROR, "stopped: " + last_reason_);
     else if (last_phase_ == "stopped") s.summary(DiagnosticStatus::WARN, "stopped: " + last_reason_);
     else if (safety_->poseStale()) s.summary(DiagnosticStatus::WARN, "idle, pose stale: a goal would not be driven");
     else if (const std::string pause = safety_->recentClockPause(now); !pause.empty()) s.summary(DiagnosticStatus::WARN, pause);
@@ -267,6 +281,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   BaseControllerNodeConfig config_;
   std::unique_ptr<RotateTranslateController> controller_;
   std::unique_ptr<SafetySupervisor> safety_;
+  std::unique_ptr<ObstacleViewGate> obstacle_gate_;
   std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   std::unique_ptr<StaticTransformKeeper> static_keeper_;
   ros::Publisher cmd_pub_, state_pub_;

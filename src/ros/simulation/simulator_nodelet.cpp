@@ -72,6 +72,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
     cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCommand, this);
     // Fault injection: the encoders fall silent (a loose cable) until called with false.
     dropout_srv_ = advertiseFaultSwitch("set_encoder_dropout", encoders_silent_, "encoders silent", "encoders publishing");
+    // ... or stamp their readings 5 s ahead (a driver's clock off; encoder_future_stamp on demand).
+    future_stamp_srv_ = advertiseFaultSwitch("set_encoder_future_stamp", encoders_ahead_,
+                                             "encoder readings stamped 5 s ahead", "encoder readings on time");
     // ... and the Kinects lose depth (all pixels without a return) until called with false.
     depth_dropout_srv_ = advertiseFaultSwitch("set_depth_dropout", depth_lost_, "depth lost", "depth back");
 
@@ -188,7 +191,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
       faults_->trackLeftWheel(chair_->leftTicks(), since_start);
       if (due.encoders && !encoders_silent_ && !faults_->encodersDropped(since_start)) {
         const EncoderReading reading =
-            faults_->encoderReading(t, chair_->leftTicks(), chair_->rightTicks(), t_physics, since_start);
+            faults_->encoderReading(t, chair_->leftTicks(), chair_->rightTicks(), t_physics, since_start, encoders_ahead_);
         encoders_->publishJointStates(reading);
         if (config_.publish_wheel_encoders) encoders_->publishCounters(faults_->encoderSendOrder(reading, since_start));
       }
@@ -226,9 +229,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
   std::unique_ptr<LockstepFollowers> lockstep_;
   ros::Publisher clock_pub_;
   ros::Subscriber cmd_sub_;
-  ros::ServiceServer dropout_srv_, depth_dropout_srv_;
+  ros::ServiceServer dropout_srv_, future_stamp_srv_, depth_dropout_srv_;
   std::atomic<bool> depth_lost_{false};
-  std::atomic<bool> encoders_silent_{false};
+  std::atomic<bool> encoders_silent_{false}, encoders_ahead_{false};
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;  // extrinsics_on_tf
   std::vector<geometry_msgs::TransformStamped> static_transforms_;  // mocap -> map, the camera extrinsics

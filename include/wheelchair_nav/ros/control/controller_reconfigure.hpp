@@ -4,6 +4,8 @@
 
 #include "wheelchair_nav/common/same_named_members.hpp"
 #include "wheelchair_nav/BaseControllerConfig.h"
+#include "wheelchair_nav/control/base_controller_config.hpp"
+#include "wheelchair_nav/control/chair_limits.hpp"
 #include "wheelchair_nav/control/rotate_translate_controller.hpp"
 
 namespace wheelchair_nav {
@@ -24,6 +26,33 @@ inline RotateTranslateConfig reconfigured(RotateTranslateConfig k, const BaseCon
                                  translation_gain, heading_correction_gain, rotate_tolerance, realign_threshold,
                                  position_tolerance, final_heading_tolerance);
   return k;
+}
+
+/// A live retuning within the chair: `c` onto `current`, its limits clamped to the chair
+/// profile's (`node.control`, read at start-up), refused (`refused`: why) when invalid or when
+/// the obstacle stop's stop_distance would not cover the stopping distance of the new limits.
+struct ReconfigureOutcome {
+  RotateTranslateConfig config;
+  std::vector<ClampedLimit> clamped;
+  std::string refused;
+};
+inline ReconfigureOutcome reconfiguredWithinChair(const RotateTranslateConfig& current, const BaseControllerConfig& c,
+                                                  const BaseControllerNodeConfig& node) {
+  ReconfigureOutcome r{reconfigured(current, c), {}, ""};
+  r.clamped = clampToChairLimits(r.config, node.control);
+  r.refused = r.config.validate();
+  if (r.refused.empty() && node.safety.watch_obstacles)
+    r.refused = stopDistanceProblem(node.obstacle.stop_distance, r.config, stopReactionTime(node));
+  return r;
+}
+
+/// The values in force back into `c`: the server reports them (a clamped or refused request
+/// reads back as what the controller uses).
+inline void reportInForce(BaseControllerConfig& c, const RotateTranslateConfig& k) {
+  WHEELCHAIR_NAV_COPY_SAME_NAMED(k, c, max_linear_velocity, max_angular_velocity, max_linear_acceleration,
+                                 max_angular_acceleration, min_linear_velocity, min_angular_velocity, rotation_gain,
+                                 translation_gain, heading_correction_gain, rotate_tolerance, realign_threshold,
+                                 position_tolerance, final_heading_tolerance);
 }
 
 }  // namespace wheelchair_nav
