@@ -55,20 +55,26 @@ void removeTemporaries(const std::vector<StagedFile>& staged, size_t from = 0) {
 }
 
 /// Creates a temporary file beside `target` that no one else uses (O_EXCL), with the target's
-/// permission bits when it exists (else 0666 less the umask, as a new file would get).
+/// permission bits and (where allowed) owner when it exists, else 0666 less the umask, as a new
+/// file would get. The name is cut to stay within NAME_MAX.
 int createTemporary(const std::string& requested, const std::string& target, std::string* temporary) {
   std::random_device random;
-  const std::string stem = parentOf(target) + "/." + nameOf(target) + ".tmp-" + std::to_string(::getpid()) + "-";
+  const std::string stem =
+      parentOf(target) + "/." + nameOf(target).substr(0, 160) + ".tmp-" + std::to_string(::getpid()) + "-";
   for (int attempt = 0; attempt < 100; ++attempt) {
     *temporary = stem + std::to_string(random());
     const int fd = ::open(temporary->c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {
       struct stat st {};
-      if (::stat(target.c_str(), &st) == 0 && ::fchmod(fd, st.st_mode & 07777) != 0) {
+      const bool replaces = ::stat(target.c_str(), &st) == 0;
+      if (replaces && ::fchmod(fd, st.st_mode & 07777) != 0) {
         const int error = errno;
         ::close(fd);
         ::unlink(temporary->c_str());
         throw saveError(requested, "cannot give the temporary file the old file's permissions: " + systemReason(error));
+      }
+      if (replaces && ::fchown(fd, st.st_uid, st.st_gid) != 0) {
+        // Not root: the new file is the caller's, as a rewrite in place would be for a new file.
       }
       return fd;
     }

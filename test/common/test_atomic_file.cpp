@@ -4,6 +4,7 @@
 // that is a regular file (ENOTDIR) or missing (ENOENT): the tests run as root.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <string>
 
@@ -38,6 +39,12 @@ TEST_F(AtomicFile, CreatesAndReplacesFiles) {
   struct stat st {};
   ASSERT_EQ(::stat(file.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 07777, 0640u) << "the replaced file's permissions were not kept";
+  if (::geteuid() == 0 && ::chown(file.c_str(), 1234, 5678) == 0) {  // a user's file saved by a root node
+    writeFileAtomically(file, "again");
+    ASSERT_EQ(::stat(file.c_str(), &st), 0);
+    EXPECT_EQ(st.st_uid, 1234u);
+    EXPECT_EQ(st.st_gid, 5678u);
+  }
   writeFileAtomically(file, "");
   EXPECT_EQ(readBytes(file), "");
   EXPECT_EQ(namesIn(dir_), (std::set<std::string>{"data.csv"}));
