@@ -1,6 +1,9 @@
 #include "wheelchair_nav/ros/sensors/filtered_cloud_subscriber.hpp"
 
 #include <cstdio>
+#include <limits>
+
+#include "wheelchair_nav/common/stamp_freshness.hpp"
 
 namespace wheelchair_nav {
 
@@ -12,9 +15,11 @@ std::string secondsText(const char* format, double seconds) {
 }
 }  // namespace
 
+// The one freshness rule (stamp_freshness.hpp); age is the tf filter's to judge here.
 std::string futureStampProblem(const ros::Time& stamp, const ros::Time& now, double tolerance_s) {
-  const double ahead = (stamp - now).toSec();
-  return ahead > tolerance_s ? secondsText("stamped %.1f s in the future", ahead) : "";
+  const StampFreshness ahead_only{std::numeric_limits<double>::infinity(), tolerance_s};
+  if (stampAge(now.toSec(), stamp.toSec(), ahead_only) != StampAge::kFuture) return "";
+  return secondsText("stamped %.1f s in the future", (stamp - now).toSec());
 }
 
 std::string tfFilterDropReason(tf2_ros::Buffer& buffer, const std::string& target_frame,
