@@ -43,7 +43,7 @@ bool FaultInjector::encodersDropped(double since_start) const {
   return schedule_.active(FaultType::kEncoderDropout, since_start);
 }
 
-EncoderReading FaultInjector::encoderReading(double stamp, int64_t left_ticks, int64_t right_ticks, double t_physics,
+SimulatedEncoderReading FaultInjector::encoderReading(double stamp, int64_t left_ticks, int64_t right_ticks, double t_physics,
                                              double since_start, bool stamped_ahead) {
   if (stamped_ahead || schedule_.active(FaultType::kEncoderFutureStamp, since_start)) stamp += 5.0;
   bool glitch = !glitch_sent_ && glitch_at_ >= 0.0 && t_physics >= glitch_at_;
@@ -52,16 +52,20 @@ EncoderReading FaultInjector::encoderReading(double stamp, int64_t left_ticks, i
   return {stamp, left_ticks - left_ticks_lost_ + (glitch ? glitch_ticks_ : 0), right_ticks};
 }
 
-std::vector<EncoderReading> FaultInjector::encoderSendOrder(const EncoderReading& reading, double since_start) {
+std::vector<SimulatedEncoderReading> FaultInjector::encoderSendOrder(const SimulatedEncoderReading& reading, double since_start) {
   if (schedule_.active(FaultType::kEncoderOutOfOrder, since_start) && !holding_) {
     held_ = reading;
     holding_ = true;
     return {};
   }
-  std::vector<EncoderReading> out{reading};
+  std::vector<SimulatedEncoderReading> out{reading};
   if (holding_) out.push_back(held_);
   holding_ = false;
   return out;
+}
+
+bool FaultInjector::cameraBlind(const std::string& camera, double since_start) const {
+  return camera == "obstacle_camera" && schedule_.active(FaultType::kObstacleCameraBlind, since_start);
 }
 
 DepthFrameFaults FaultInjector::depthFrame(double stamp, double since_start, bool has_previous, bool depth_lost) const {

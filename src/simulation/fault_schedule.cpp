@@ -11,7 +11,7 @@ constexpr FaultType kAll[] = {
     FaultType::kDepthEmpty,       FaultType::kDepthWrongFrame,   FaultType::kDepthFutureStamp,
     FaultType::kDepthPastStamp,   FaultType::kDepthBurst,        FaultType::kEncoderDropout,
     FaultType::kEncoderStuckWheel, FaultType::kEncoderJump,
-    FaultType::kEncoderOutOfOrder, FaultType::kEncoderFutureStamp, FaultType::kExtrinsicLate,    FaultType::kClockBack,
+    FaultType::kEncoderOutOfOrder, FaultType::kEncoderFutureStamp, FaultType::kObstacleCameraBlind, FaultType::kExtrinsicLate,    FaultType::kClockBack,
     FaultType::kClockPause,
 };
 
@@ -44,6 +44,7 @@ const char* toString(FaultType type) {
     case FaultType::kEncoderJump: return "encoder_jump";
     case FaultType::kEncoderOutOfOrder: return "encoder_out_of_order";
     case FaultType::kEncoderFutureStamp: return "encoder_future_stamp";
+    case FaultType::kObstacleCameraBlind: return "obstacle_camera_blind";
     case FaultType::kExtrinsicLate: return "extrinsic_late";
     case FaultType::kClockBack: return "clock_back";
     case FaultType::kClockPause: return "clock_pause";

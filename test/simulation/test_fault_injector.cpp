@@ -23,7 +23,7 @@ TEST(FaultInjector, NoFaultsChangeNothing) {
   EXPECT_FALSE(f.extrinsicsWithheld());
   EXPECT_FALSE(f.encodersDropped(3.0));
   f.trackLeftWheel(500, 3.0);
-  const EncoderReading r = f.encoderReading(4.0, 500, 700, kStart + 3.0, 3.0);
+  const SimulatedEncoderReading r = f.encoderReading(4.0, 500, 700, kStart + 3.0, 3.0);
   EXPECT_EQ(r.left_ticks, 500);
   EXPECT_EQ(r.right_ticks, 700);
   EXPECT_EQ(f.encoderSendOrder(r, 3.0).size(), 1u);
@@ -82,14 +82,14 @@ TEST(FaultInjector, GlitchAndJumpOnceEach) {
 
 TEST(FaultInjector, OutOfOrderSwapsPairs) {
   FaultInjector f = injector({"encoder_out_of_order:1:1"});
-  const EncoderReading a{1.0, 1, 1}, b{2.0, 2, 2}, c{3.0, 3, 3}, d{4.0, 4, 4};
+  const SimulatedEncoderReading a{1.0, 1, 1}, b{2.0, 2, 2}, c{3.0, 3, 3}, d{4.0, 4, 4};
   EXPECT_TRUE(f.encoderSendOrder(a, 1.1).empty());  // held
-  const std::vector<EncoderReading> ba = f.encoderSendOrder(b, 1.2);
+  const std::vector<SimulatedEncoderReading> ba = f.encoderSendOrder(b, 1.2);
   ASSERT_EQ(ba.size(), 2u);
   EXPECT_EQ(ba[0].stamp, 2.0);
   EXPECT_EQ(ba[1].stamp, 1.0);
   EXPECT_TRUE(f.encoderSendOrder(c, 1.9).empty());
-  const std::vector<EncoderReading> dc = f.encoderSendOrder(d, 2.5);  // over: the held one still goes
+  const std::vector<SimulatedEncoderReading> dc = f.encoderSendOrder(d, 2.5);  // over: the held one still goes
   ASSERT_EQ(dc.size(), 2u);
   EXPECT_EQ(dc[0].stamp, 4.0);
   EXPECT_EQ(dc[1].stamp, 3.0);
@@ -102,6 +102,14 @@ TEST(FaultInjector, EncoderFutureStampStampsReadingsAhead) {
   EXPECT_EQ(f.encoderReading(11.5, 0, 0, kStart + 1.5, 1.5).stamp, 16.5);  // 5 s ahead
   EXPECT_EQ(f.encoderReading(13.5, 0, 0, kStart + 3.5, 3.5).stamp, 13.5);
   EXPECT_EQ(f.encoderReading(14.0, 0, 0, kStart + 4.0, 4.0, true).stamp, 19.0);  // the switch
+}
+
+TEST(FaultInjector, ObstacleCameraBlindHitsTheObstacleKinectAlone) {
+  const FaultInjector f = injector({"obstacle_camera_blind:1:2"});
+  EXPECT_FALSE(f.cameraBlind("obstacle_camera", 0.5));
+  EXPECT_TRUE(f.cameraBlind("obstacle_camera", 1.5));
+  EXPECT_FALSE(f.cameraBlind("odom_camera", 1.5));
+  EXPECT_FALSE(f.cameraBlind("obstacle_camera", 3.5));
 }
 
 TEST(FaultInjector, DepthFrameFaults) {

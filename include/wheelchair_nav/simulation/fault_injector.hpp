@@ -3,6 +3,7 @@
 // active when; this says what it does to the clock, the encoder readings and each depth frame.
 // ROS-free, times in seconds: `since_start` is sim time since the start, `t_physics` sim time.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "wheelchair_nav/simulation/fault_schedule.hpp"
@@ -10,7 +11,7 @@
 namespace wheelchair_nav {
 
 /// One wheel-encoder reading as the hardware would send it (before the counters' wrap).
-struct EncoderReading {
+struct SimulatedEncoderReading {
   double stamp = 0.0;  ///< s, as published
   int64_t left_ticks = 0, right_ticks = 0;
 };
@@ -57,15 +58,18 @@ class FaultInjector {
   /// The reading at an encoder step from the true counters: the stuck wheel's lost ticks and
   /// the glitch or encoder_jump taken into account; stamped 5 s ahead during encoder_future_stamp
   /// or with `stamped_ahead` (the simulator's set_encoder_future_stamp switch).
-  EncoderReading encoderReading(double stamp, int64_t left_ticks, int64_t right_ticks, double t_physics,
+  SimulatedEncoderReading encoderReading(double stamp, int64_t left_ticks, int64_t right_ticks, double t_physics,
                                 double since_start, bool stamped_ahead = false);
   /// The readings to send now, in order: with encoder_out_of_order each one is held until the
   /// next has gone out first.
-  std::vector<EncoderReading> encoderSendOrder(const EncoderReading& reading, double since_start);
+  std::vector<SimulatedEncoderReading> encoderSendOrder(const SimulatedEncoderReading& reading, double since_start);
 
   /// The faults of a depth frame stamped `stamp`; `has_previous`: the camera sent an image
   /// before (a frozen camera repeats it); `depth_lost`: the set_depth_dropout service's state.
   DepthFrameFaults depthFrame(double stamp, double since_start, bool has_previous, bool depth_lost) const;
+  /// Whether the camera named `camera` sees no return at all now (obstacle_camera_blind hits
+  /// the camera named "obstacle_camera", as the platform files name the obstacle Kinect).
+  bool cameraBlind(const std::string& camera, double since_start) const;
 
  private:
   double pauseLength(double since_start) const;
@@ -78,7 +82,7 @@ class FaultInjector {
   double clock_offset_ = 0.0;
   int64_t left_ticks_lost_ = 0, last_left_ticks_ = 0;
   bool holding_ = false;
-  EncoderReading held_;
+  SimulatedEncoderReading held_;
 };
 
 }  // namespace wheelchair_nav

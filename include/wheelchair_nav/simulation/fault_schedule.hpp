@@ -21,6 +21,7 @@ enum class FaultType {
   kEncoderJump,       // one absurd jump on the left counter
   kEncoderOutOfOrder, // consecutive readings published swapped
   kEncoderFutureStamp,// readings stamped 5 s ahead (a driver's clock off)
+  kObstacleCameraBlind, // the obstacle Kinect alone sees no return anywhere (a covered lens)
   kExtrinsicLate,     // the camera extrinsics appear only after the fault ends
   kClockBack,         // sim time jumps back by 10 s (every stamp after it too)
   kClockPause,        // the simulation stops for `duration` wall seconds

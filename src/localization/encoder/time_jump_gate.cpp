@@ -4,7 +4,7 @@
 
 namespace wheelchair_nav {
 
-std::vector<EncoderReading> TimeJumpGate::admit(const EncoderReading& r, double last_t) {
+std::vector<GatedEncoderReading> TimeJumpGate::admit(const GatedEncoderReading& r, double last_t) {
   const bool jump_back = passed_any_ && r.t < last_t - max_reorder_s_;
   if (!jump_back) {
     dropped_ += held_.size();  // a lone late reading (or a few): not a new timeline

@@ -87,13 +87,13 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
   void integrate(const ros::Time& stamp, int64_t left_ticks, int64_t right_ticks, uint32_t tpr) {
     encoder_rate_->tick();
     std::lock_guard<std::mutex> lock(mutex_);  // the diagnostics read the state from the timer
-    const std::vector<EncoderReading> now =
+    const std::vector<GatedEncoderReading> now =
         time_jump_gate_.admit({stamp.toSec(), static_cast<int64_t>(stamp.toNSec()), left_ticks, right_ticks, tpr},
                               odometry_->lastStamp());
     if (now.empty())
       NODELET_WARN_THROTTLE(2.0, "encoder_odometry: reading %.3f s older than the last one held: dropped unless "
                             "the next readings go on from it (a jump back in time)", odometry_->lastStamp() - stamp.toSec());
-    for (const EncoderReading& r : now) integrateOne(ros::Time().fromNSec(r.stamp_ns), r.left, r.right, r.ticks_per_revolution);
+    for (const GatedEncoderReading& r : now) integrateOne(ros::Time().fromNSec(r.stamp_ns), r.left, r.right, r.ticks_per_revolution);
   }
 
   void integrateOne(const ros::Time& stamp, int64_t left_ticks, int64_t right_ticks, uint32_t tpr) {

@@ -53,7 +53,8 @@ std::string SimulatedDepthCamera::mountDifference() const {
 void SimulatedDepthCamera::publish(const ros::Time& stamp, const Pose2D& base_pose, const FaultInjector& faults,
                                    double since_start, bool depth_lost) {
   if (image_pub_.getNumSubscribers() == 0 && info_pub_.getNumSubscribers() == 0) return;
-  const DepthFrameFaults frame = faults.depthFrame(stamp.toSec(), since_start, !last_data_.empty(), depth_lost);
+  const DepthFrameFaults frame = faults.depthFrame(stamp.toSec(), since_start, !last_data_.empty(),
+                                                   depth_lost || faults.cameraBlind(mount_.name, since_start));
   const CameraIntrinsics& K = kinect_->intrinsics();
   auto image = boost::make_shared<sensor_msgs::Image>();
   image->header.stamp = frame.restamped ? ros::Time(frame.stamp) : stamp;

@@ -15,7 +15,7 @@ SimulatedEncoderPublisher::SimulatedEncoderPublisher(ros::NodeHandle& nh, const 
   if (config_.publish_joint_states) joint_state_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 50);
 }
 
-void SimulatedEncoderPublisher::publishJointStates(const EncoderReading& reading) {
+void SimulatedEncoderPublisher::publishJointStates(const SimulatedEncoderReading& reading) {
   if (!config_.publish_joint_states) return;
   auto msg = boost::make_shared<sensor_msgs::JointState>();
   msg->header.stamp = ros::Time(reading.stamp);
@@ -27,10 +27,10 @@ void SimulatedEncoderPublisher::publishJointStates(const EncoderReading& reading
   joint_state_pub_.publish(msg);
 }
 
-void SimulatedEncoderPublisher::publishCounters(const std::vector<EncoderReading>& readings) {
+void SimulatedEncoderPublisher::publishCounters(const std::vector<SimulatedEncoderReading>& readings) {
   if (!config_.publish_wheel_encoders) return;
   const int bits = config_.encoder_counter_bits;
-  for (const EncoderReading& reading : readings) {
+  for (const SimulatedEncoderReading& reading : readings) {
     auto msg = boost::make_shared<WheelEncoders>();
     msg->header.stamp = ros::Time(reading.stamp);
     msg->header.frame_id = config_.base_frame;

@@ -190,7 +190,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
       }
       faults_->trackLeftWheel(chair_->leftTicks(), since_start);
       if (due.encoders && !encoders_silent_ && !faults_->encodersDropped(since_start)) {
-        const EncoderReading reading =
+        const SimulatedEncoderReading reading =
             faults_->encoderReading(t, chair_->leftTicks(), chair_->rightTicks(), t_physics, since_start, encoders_ahead_);
         encoders_->publishJointStates(reading);
         if (config_.publish_wheel_encoders) encoders_->publishCounters(faults_->encoderSendOrder(reading, since_start));

@@ -7,7 +7,7 @@
 namespace wheelchair_nav {
 namespace {
 
-EncoderReading at(double t) { return EncoderReading{t, 0, static_cast<int64_t>(t * 100), static_cast<int64_t>(t * 100), 4096}; }
+GatedEncoderReading at(double t) { return GatedEncoderReading{t, 0, static_cast<int64_t>(t * 100), static_cast<int64_t>(t * 100), 4096}; }
 
 TEST(TimeJumpGate, InOrderAndSlightlyLateReadingsPass) {
   TimeJumpGate gate(0.5);

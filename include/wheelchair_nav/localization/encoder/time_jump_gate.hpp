@@ -12,7 +12,7 @@
 
 namespace wheelchair_nav {
 
-struct EncoderReading {
+struct GatedEncoderReading {
   double t = 0.0;        ///< s: its stamp
   int64_t stamp_ns = 0;  ///< the same stamp exactly, for the outputs
   int64_t left = 0, right = 0;
@@ -28,7 +28,7 @@ class TimeJumpGate {
   /// The readings to integrate now, in order, given the odometry's last stamp (`last_t`,
   /// ignored before any reading passed): `r` alone; none while a jump back is held; or the
   /// held readings once a jump back is confirmed.
-  std::vector<EncoderReading> admit(const EncoderReading& r, double last_t);
+  std::vector<GatedEncoderReading> admit(const GatedEncoderReading& r, double last_t);
   /// Readings of an unconfirmed jump back, dropped, since the start.
   size_t dropped() const { return dropped_; }
   bool holding() const { return !held_.empty(); }
@@ -36,7 +36,7 @@ class TimeJumpGate {
  private:
   double max_reorder_s_;
   bool passed_any_ = false;
-  std::vector<EncoderReading> held_;
+  std::vector<GatedEncoderReading> held_;
   size_t dropped_ = 0;
 };
 

@@ -17,9 +17,9 @@ class SimulatedEncoderPublisher {
   SimulatedEncoderPublisher(ros::NodeHandle& nh, const SimulatorConfig& config);
 
   /// The reading as wheel angles (unwrapped), when joint states are on.
-  void publishJointStates(const EncoderReading& reading);
+  void publishJointStates(const SimulatedEncoderReading& reading);
   /// The readings as counters, in this order, when wheel encoders are on.
-  void publishCounters(const std::vector<EncoderReading>& readings);
+  void publishCounters(const std::vector<SimulatedEncoderReading>& readings);
 
  private:
   const SimulatorConfig& config_;
