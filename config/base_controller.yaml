@@ -31,3 +31,10 @@ obstacle_min_points: 15
 obstacle_min_valid_fraction: 0.1  # a cloud with fewer valid points (covered lens, all NaN, empty) is no view: it ages out
 obstacle_timeout: 0.5
 obstacle_stride: 4
+# Paths on `waypoints` (header.stamp: when made; 0: a hand-made path, no age): one stamped before
+# the controller started (a latched old goal), older than max_path_age or ahead of now is refused.
+max_path_age: 2.0           # s
+# While driving, the pose (or the transform the path was converted with, e.g. map -> odom) moving
+# farther between ticks than the limits allow plus these: "pose jumped", stopped until a new path.
+pose_jump_distance: 0.10    # m
+pose_jump_angle: 0.10       # rad

@@ -18,3 +18,8 @@ feedback_rate: 5.0        # Hz: feedback (the chair's pose) and the checks of th
 # planned through unknown cells (with unknown_is_free) on the grid grown to reach it.
 off_map_margin: 1.0       # m of unknown cells beyond an off-map start, goal or path point
 max_grid_cells: 4000000   # ... within this many cells (A* keeps 16 bytes per cell); beyond: goal_invalid
+# A goal given in another frame (a move_base goal in map, the planner on odom) placed again at
+# each feedback tick: moved this far from where its path leads (initialpose moved map -> odom),
+# the chair stops and the path is planned again to where the goal now is.
+goal_jump_distance: 0.10  # m
+goal_jump_angle: 0.10     # rad

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "latest_message.hpp"
+#include "nodelet_restart.hpp"
 #include "planner_test_grid.hpp"
 #include "rostest_utils.hpp"
 #include "wheelchair_nav/ControllerState.h"
@@ -154,6 +155,20 @@ class MoveBaseActionTest : public ::testing::Test {
     expectStopped("after SUCCEEDED");
   }
 
+  /// initialpose (rviz's 2D Pose Estimate) saying the chair is at `said` in map.
+  void publishInitialPose(ros::Publisher& pub, const Eigen::Isometry3d& said) {
+    geometry_msgs::PoseWithCovarianceStamped msg;
+    msg.header.frame_id = "map";
+    msg.header.stamp = ros::Time::now();
+    msg.pose.pose.position.x = said.translation().x();
+    msg.pose.pose.position.y = said.translation().y();
+    msg.pose.pose.orientation.z = std::sin(yawOf(said) / 2);
+    msg.pose.pose.orientation.w = std::cos(yawOf(said) / 2);
+    msg.pose.covariance[0] = msg.pose.covariance[7] = 0.25;
+    msg.pose.covariance[35] = 0.0685;
+    pub.publish(msg);
+  }
+
   ros::NodeHandle nh_;
   testing_utils::LatestMessage<nav_msgs::Odometry> truth_{nh_, "ground_truth"};
   testing_utils::LatestMessage<geometry_msgs::Twist> cmd_{nh_, "cmd_vel", 50};
@@ -273,6 +288,69 @@ TEST_F(MoveBaseActionTest, InitialPoseResetsMapToOdomAndGoalsFollowIt) {
   // A goal in map now lands where the new map -> odom puts it (expectReached checks in odom).
   const Eigen::Isometry3d goal = map_to_odom * planar(0.5, 0.0, 0.0);
   expectReached(goal.translation().x(), goal.translation().y(), yawOf(goal));
+}
+
+// Issue 22, finding 6: initialpose while a goal is driven moves map -> odom, so the goal (in
+// map) is elsewhere in the planner's frame (odom): the chair stops, a new path is planned to
+// where the goal now is, and the goal ends there.
+TEST_F(MoveBaseActionTest, InitialPoseWhileDrivingStopsTheChairAndReplans) {
+  ros::Publisher pose_pub = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 1, true);
+  ASSERT_TRUE(testing_utils::waitFor([&] { return pose_pub.getNumSubscribers() > 0; }, 10.0));
+  const Eigen::Isometry3d goal_in_map = lookup("map", "odom") * planar(-2.0, 0.0, 0.0);
+  client_->sendGoal(goalAt(goal_in_map.translation().x(), goal_in_map.translation().y(), 0.0));
+  T_mocap_start_ = lookup("mocap", "map");
+  ASSERT_TRUE(testing_utils::waitFor([&] { return speedOverHalfASecond() > 0.1; }, 20.0)) << "the goal never drove";
+  size_t paths_before;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    paths_before = paths_.size();
+  }
+  double slowest = 1e9;
+  ros::Subscriber speed_sub = nh_.subscribe<nav_msgs::Odometry>("ground_truth", 100, [&](const nav_msgs::Odometry::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    slowest = std::min(slowest, std::abs(m->twist.twist.linear.x));
+  });
+  publishInitialPose(pose_pub, lookup("map", "base_link") * planar(0.0, 0.5, 0.0));  // 0.5 m to its left
+  EXPECT_TRUE(testing_utils::waitFor([&] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return slowest < 0.01 && paths_.size() > paths_before;
+  }, 3.0)) << "no stop (slowest " << slowest << " m/s) and new path after initialpose";
+  speed_sub.shutdown();
+  ASSERT_TRUE(client_->waitForResult(ros::Duration(40.0)));
+  const SimpleClientGoalState state = client_->getState();
+  EXPECT_EQ(state, SimpleClientGoalState::SUCCEEDED) << state.toString() << ": " << state.getText();
+  // Where the goal now is in odom: by the chair's estimate, it is there.
+  const Eigen::Vector3d goal_now = lookup("odom", "map") * goal_in_map.translation();
+  EXPECT_LT((lookup("odom", "base_link").translation() - goal_now).head<2>().norm(), goal_tolerance_);
+}
+
+// Issue 22, finding 5: the base controller restarted (unloaded and loaded again in its
+// manager) after a goal: the latched waypoints must not drive the chair again.
+TEST_F(MoveBaseActionTest, TheControllerRestartedAfterAGoalDoesNotMove) {
+  const Eigen::Isometry3d goal = lookup("map", "odom") * planar(-1.0, -1.0, 0.0);
+  expectReached(goal.translation().x(), goal.translation().y(), yawOf(goal));
+  ASSERT_TRUE(testing_utils::unloadNodelet("/wheelchair_nav_manager", "/base_controller"));
+  // Beside the planner's, a path latched while it is down: from before its start, refused.
+  ros::Publisher waypoints_pub = nh_.advertise<nav_msgs::Path>("waypoints", 1, true);
+  nav_msgs::Path old_path;
+  old_path.header.frame_id = "odom";
+  old_path.header.stamp = ros::Time::now();
+  geometry_msgs::PoseStamped ahead;
+  ahead.pose.position.x = lookup("odom", "base_link").translation().x() + 1.0;
+  ahead.pose.position.y = lookup("odom", "base_link").translation().y();
+  old_path.poses.push_back(ahead);
+  waypoints_pub.publish(old_path);
+  testing_utils::waitFor([] { return false; }, 0.2);
+  const int states = state_.count();
+  ASSERT_TRUE(testing_utils::loadNodelet("/wheelchair_nav_manager", "/base_controller", "wheelchair_nav/base_controller"));
+  ASSERT_TRUE(testing_utils::waitFor([&] { return state_.count() > states; }, 10.0)) << "the controller did not come back";
+  T_mocap_start_ = lookup("mocap", "map");
+  const Eigen::Isometry3d before = truthInOdom();
+  testing_utils::waitFor([] { return false; }, 3.0);
+  const Eigen::Isometry3d after = truthInOdom();
+  EXPECT_LT((after.translation() - before.translation()).head<2>().norm(), 0.01) << "the restarted controller drove";
+  EXPECT_LT(std::abs(yawOf(before.inverse() * after)), 0.01) << "the restarted controller turned";
+  EXPECT_EQ(state_.last().phase, "idle") << state_.last().reason;
 }
 
 }  // namespace

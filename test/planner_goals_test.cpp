@@ -8,9 +8,11 @@
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
+#include <Eigen/Core>
 #include <cmath>
 
 #include "latest_message.hpp"
+#include "nodelet_restart.hpp"
 #include "planner_test_grid.hpp"
 #include "rostest_utils.hpp"
 
@@ -46,6 +48,11 @@ class PlannerGoals : public ::testing::Test {
     return std::hypot(truth.pose.pose.position.x, truth.pose.pose.position.y);
   }
 
+  Eigen::Vector2d truthXY() {
+    const nav_msgs::Odometry truth = truth_.last();
+    return Eigen::Vector2d(truth.pose.pose.position.x, truth.pose.pose.position.y);
+  }
+
   ros::NodeHandle nh_;
   testing_utils::LatestMessage<nav_msgs::Odometry> truth_{nh_, "ground_truth"};
   testing_utils::LatestMessage<std_msgs::String> status_{nh_, "planner/status"};
@@ -72,6 +79,28 @@ TEST_F(PlannerGoals, RefusesBadGoalsWithoutMovingThenDrivesAroundTheWall) {
     EXPECT_GT(max_abs_y, 1.0);
   }
   EXPECT_TRUE(testing_utils::waitFor([this] { return distanceFromStart() > 0.3; }, 30.0)) << "the chair never drove";
+}
+
+// Issue 22, finding 7: a goal driving, its pose lost (the encoder odometry gone), a new goal
+// that finds no fresh pose of the chair: it fails, and the failure stops the chair for good
+// (an empty path): when the pose returns, the old path does not resume.
+TEST_F(PlannerGoals, AGoalThatFindsNoPoseStopsTheChairForGood) {
+  sendGoal(-2.0, -2.0);
+  ASSERT_TRUE(testing_utils::waitFor([this] {
+    const Eigen::Vector2d a = truthXY();
+    testing_utils::waitFor([] { return false; }, 0.3);
+    return (truthXY() - a).norm() > 0.02;
+  }, 20.0)) << "the first goal never drove";
+  ASSERT_TRUE(testing_utils::unloadNodelet("/wheelchair_nav_manager", "/encoder_odometry"));
+  testing_utils::waitFor([] { return false; }, 3.0);  // older than the planner's pose_timeout (2 s)
+  const std::string status = sendGoal(-2.0, 2.0);
+  EXPECT_NE(status.find("no pose"), std::string::npos) << status;
+  EXPECT_TRUE(waypoints_.last().poses.empty()) << "a goal that failed left a path to drive";
+  ASSERT_TRUE(testing_utils::loadNodelet("/wheelchair_nav_manager", "/encoder_odometry", "wheelchair_nav/encoder_odometry"));
+  testing_utils::waitFor([] { return false; }, 1.0);
+  const Eigen::Vector2d before = truthXY();
+  testing_utils::waitFor([] { return false; }, 3.0);
+  EXPECT_LT((truthXY() - before).norm(), 0.01) << "the chair moved again once its pose returned";
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "wheelchair_nav/planning/global_planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -44,11 +45,20 @@ PlanOutcome GlobalPlanner::plan(const Grid2D* map, const Eigen::Vector2d& start,
 
 bool GlobalPlanner::blocked(const Grid2D& map, const std::vector<Eigen::Vector2d>& path,
                             const Eigen::Vector2d& here) const {
-  size_t nearest = 0;
-  for (size_t i = 1; i < path.size(); ++i)
-    if ((path[i] - here).norm() < (path[nearest] - here).norm()) nearest = i;
-  const std::vector<Eigen::Vector2d> rest(path.begin() + static_cast<long>(nearest), path.end());
-  return rest.size() >= 2 && !pathIsFree(planningGrid(map, rest), config_.astar.traversability, rest);
+  if (path.empty()) return false;
+  // The chair is on (or near) the leg nearest to it and heads for that leg's end: what is left
+  // to drive is the leg from the chair to it, then the rest of the path.
+  size_t next = 0;
+  double nearest = (path[0] - here).norm();
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d leg = path[i] - path[i - 1];
+    const double along = leg.squaredNorm() > 0.0 ? std::clamp((here - path[i - 1]).dot(leg) / leg.squaredNorm(), 0.0, 1.0) : 1.0;
+    const double distance = (path[i - 1] + along * leg - here).norm();
+    if (distance < nearest) nearest = distance, next = i;
+  }
+  std::vector<Eigen::Vector2d> rest{here};
+  rest.insert(rest.end(), path.begin() + static_cast<long>(next), path.end());
+  return !pathIsFree(planningGrid(map, rest), config_.astar.traversability, rest);
 }
 
 }  // namespace wheelchair_nav

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "wheelchair_nav/control/obstacle_stop.hpp"
+#include "wheelchair_nav/control/path_age_check.hpp"
+#include "wheelchair_nav/control/pose_jump_detector.hpp"
 #include "wheelchair_nav/control/rotate_translate_controller.hpp"
 #include "wheelchair_nav/control/safety_supervisor.hpp"
 
@@ -22,6 +24,8 @@ struct BaseControllerNodeConfig {
   ObstacleStopConfig obstacle;
   int obstacle_stride = 4;         // every n-th pixel of every n-th row is checked
   SafetySupervisorConfig safety;   // pose_timeout, obstacle_timeout, clock_timeout, future_tolerance
+  PathAgeConfig path_age;          // max_path_age: older paths (and any from before the start) refused
+  PoseJumpConfig pose_jump;        // pose_jump_distance, pose_jump_angle: beyond the limits, a jump stops the chair
   /// A limit parameter given but not used: the limits are the chair profile's.
   struct IgnoredLimit {
     std::string name;

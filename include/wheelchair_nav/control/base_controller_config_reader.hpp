@@ -43,6 +43,9 @@ BaseControllerNodeConfig readBaseControllerConfig(const Params& p, const std::st
   SafetySupervisorConfig& s = c.safety;
   s.pose_timeout = p.positive("pose_timeout", s.pose_timeout);
   c.transform_timeout = p.nonNegative("transform_timeout", c.transform_timeout);
+  c.path_age.max_path_age = p.positive("max_path_age", c.path_age.max_path_age);
+  c.pose_jump.jump_distance = p.positive("pose_jump_distance", c.pose_jump.jump_distance);
+  c.pose_jump.jump_angle = p.positive("pose_jump_angle", c.pose_jump.jump_angle);
   WHEELCHAIR_NAV_READ_SAME_NAMED(p, c, obstacle_points, obstacle_stride);
   ObstacleStopConfig& o = c.obstacle;
   o.stop_distance = p.get("stop_distance", o.stop_distance);

@@ -45,7 +45,8 @@ class GlobalPlanner {
 
   /// From start to goal on `map` (nullptr: no map yet, a failure saying so); ms is the time taken.
   PlanOutcome plan(const Grid2D* map, const Eigen::Vector2d& start, const Eigen::Vector2d& goal);
-  /// Whether an obstacle on `map` cuts `path` from its point nearest to `here` on.
+  /// Whether an obstacle on `map` cuts what is left of `path` for a chair at `here`: the leg
+  /// from `here` to the end of the path's leg nearest to it, and the path from there on.
   bool blocked(const Grid2D& map, const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& here) const;
 
  private:

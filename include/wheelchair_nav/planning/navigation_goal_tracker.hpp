@@ -56,6 +56,8 @@ class NavigationGoalTracker {
   GoalVerdict update(double now, const std::optional<Eigen::Vector2d>& chair);
   /// The goal ended elsewhere (cancelled, preempted): no goal.
   void clear();
+  /// The goal is elsewhere in the planner's frame now (its own frame moved: initialpose).
+  void relocate(const Eigen::Vector2d& goal) { goal_ = goal; }
 
   GoalVerdict verdict() const { return verdict_; }
   bool active() const { return verdict_ == GoalVerdict::kActive; }
@@ -65,6 +67,8 @@ class NavigationGoalTracker {
   /// The controller's latest report was about the goal's latest path.
   bool controllerOnGoal() const { return active() && path_sent_ && unacknowledged_ == 0; }
   bool controllerHeard() const { return last_goal_id_.has_value(); }
+  /// The controller's latest report was about the latest path sent, whoever's goal it was.
+  bool controllerOnLatestPath() const { return controllerHeard() && unacknowledged_ == 0; }
 
  private:
   GoalVerdict abort(const std::string& why);

@@ -28,6 +28,10 @@ struct PathPlannerNodeConfig {
   double feedback_rate = 5.0;  // Hz: the action's feedback and its timeouts' checks
   double off_map_margin = 1.0;  // m of unknown cells around an off-map start, goal or path point
   int max_grid_cells = 4000000;  // the grid grown for an off-map goal stays within this
+  // A goal given in another frame than map_frame, placed there again this far (m, rad) from
+  // where its path was planned to (initialpose moved map -> odom): the chair stops and replans.
+  double goal_jump_distance = 0.10;
+  double goal_jump_angle = 0.10;
 };
 
 /// `Params` as for readIcpConfig().
@@ -51,6 +55,8 @@ PathPlannerNodeConfig readPathPlannerNodeConfig(const Params& p) {
   c.feedback_rate = p.positive("feedback_rate", c.feedback_rate);
   c.off_map_margin = p.nonNegative("off_map_margin", c.off_map_margin);
   c.max_grid_cells = p.intInRange("max_grid_cells", c.max_grid_cells, 1, std::numeric_limits<int>::max());
+  c.goal_jump_distance = p.positive("goal_jump_distance", c.goal_jump_distance);
+  c.goal_jump_angle = p.positive("goal_jump_angle", c.goal_jump_angle);
   return c;
 }
 

@@ -35,6 +35,7 @@
 #include "wheelchair_nav/ros/common/transform_conversions.hpp"
 #include "wheelchair_nav/ros/control/controller_reconfigure.hpp"
 #include "wheelchair_nav/ros/control/obstacle_view_gate.hpp"
+#include "wheelchair_nav/ros/control/path_guard.hpp"
 #include "wheelchair_nav/ros/control/waypoints_from_path.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_points.hpp"
 #include "wheelchair_nav/ros/sensors/cloud_validation.hpp"
@@ -60,6 +61,8 @@ class BaseControllerNodelet : public nodelet::Nodelet {
                  config_.control.max_angular_acceleration);
     controller_ = std::make_unique<RotateTranslateController>(config_.control);
     safety_ = std::make_unique<SafetySupervisor>(config_.safety);
+    path_guard_ = std::make_unique<PathGuard>(config_.path_age, PoseJumpDetector(config_.pose_jump, config_.control.max_linear_velocity,
+                                              config_.control.max_angular_velocity), config_.pose_frame, ros::Time::now());
     obstacle_gate_ = std::make_unique<ObstacleViewGate>(config_.obstacle, config_.obstacle_stride);
     tf_ = std::make_unique<TfListening>(nh);
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
@@ -101,29 +104,32 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     reportInForce(c, controller_->config());
   }
 
+  // A path refused (from before the start, too old, ahead: PathGuard; not convertible) or empty
+  // stops the chair; an empty one while not driving (a finished goal's end) keeps the state.
   void onWaypoints(const nav_msgs::Path::ConstPtr& path) {
     ++goal_id_;
     safety_->newGoal();  // a new goal: the planner has seen the obstacle
-    if (path->poses.empty()) {
-      controller_->cancel();
-      reason_ = "cancelled";
-      stopNow();
-      NODELET_INFO("base_controller: goal %u is empty: cancelled, stopping", goal_id_);
-      publishState(path->header.stamp);
-      return;
-    }
+    std::string refused = path->poses.empty() ? "" : path_guard_->refusal(*path, ros::Time::now());  // a stop: always
     std::vector<Waypoint> waypoints;
     try {
-      waypoints = waypointsInFrame(*path, config_.pose_frame, tf_->buffer, config_.transform_timeout);
+      if (refused.empty()) waypoints = waypointsInFrame(*path, config_.pose_frame, tf_->buffer, config_.transform_timeout);
     } catch (const std::exception& e) {
-      NODELET_ERROR("base_controller: goal %u rejected: %s", goal_id_, e.what());
-      controller_->cancel();
-      reason_ = std::string("goal rejected: ") + e.what();
+      refused = std::string("goal rejected: ") + e.what();
+    }
+    if (!refused.empty() || waypoints.empty()) {
+      const ControllerPhase phase = controller_->phase();
+      if (!refused.empty()) NODELET_ERROR_THROTTLE(1.0, "base_controller: goal %u: %s", goal_id_, refused.c_str());
+      else NODELET_INFO("base_controller: goal %u is empty: stopping", goal_id_);
+      if (!refused.empty() || (phase != ControllerPhase::kIdle && phase != ControllerPhase::kDone)) {
+        controller_->cancel();
+        reason_ = refused.empty() ? "cancelled" : refused;
+      }
       stopNow();
       publishState(path->header.stamp);
       return;
     }
     controller_->setWaypoints(std::move(waypoints));
+    path_guard_->driving(*path, tf_->buffer);
     reason_.clear();
     last_update_ = ros::Time();
     NODELET_INFO("base_controller: goal %u with %zu waypoints", goal_id_, controller_->waypointCount());
@@ -191,6 +197,16 @@ class BaseControllerNodelet : public nodelet::Nodelet {
                              config_.base_frame.c_str());
       reason_ = pose_verdict.reason;
       stopNow();
+      return;
+    }
+    // The pose, or the transform the path was converted with, jumped: held until a new path.
+    if (const std::string& jump = path_guard_->check(pose, pose_tf.header.stamp, tf_->buffer); !jump.empty()) {
+      NODELET_WARN_THROTTLE(1.0, "base_controller: %s: stopped until a new path", jump.c_str());
+      const bool changed = reason_ != jump;
+      reason_ = jump;
+      stopNow();
+      last_update_ = ros::Time();
+      if (changed) publishState(now);
       return;
     }
     const std::string previous_reason = reason_;
@@ -281,6 +297,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   BaseControllerNodeConfig config_;
   std::unique_ptr<RotateTranslateController> controller_;
   std::unique_ptr<SafetySupervisor> safety_;
+  std::unique_ptr<PathGuard> path_guard_;  // a new path's age; a pose jump while driving it
   std::unique_ptr<ObstacleViewGate> obstacle_gate_;
   std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   std::unique_ptr<StaticTransformKeeper> static_keeper_;

@@ -1,0 +1,46 @@
+#pragma once
+// What the base controller checks of the path it drives, beside the pose's freshness: a new
+// path's age (pathAgeProblem: none from before the controller started, none too old or from
+// the future), and, while it drives one, whether its pose or the transform the path was
+// converted into the pose frame with jumped (PoseJumpDetector): then the converted waypoints
+// lead somewhere else, and the chair stops until a new path comes.
+#include <nav_msgs/Path.h>
+#include <ros/time.h>
+#include <tf2_ros/buffer.h>
+
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "wheelchair_nav/control/path_age_check.hpp"
+#include "wheelchair_nav/control/pose_jump_detector.hpp"
+
+namespace wheelchair_nav {
+
+class PathGuard {
+ public:
+  /// `pose_frame`: the controller's; `started`: when it started (paths from before are refused).
+  PathGuard(const PathAgeConfig& age, const PoseJumpDetector& detector, std::string pose_frame, const ros::Time& started)
+      : age_(age), detector_(detector), pose_frame_(std::move(pose_frame)), started_(started) {}
+
+  /// "" when `path` may be driven at `now`, else why not.
+  std::string refusal(const nav_msgs::Path& path, const ros::Time& now) const {
+    return pathAgeProblem(now.toSec(), path.header.stamp.toSec(), started_.toSec(), age_);
+  }
+  /// `path` is driven from now on (its waypoints converted with tf's latest transform).
+  void driving(const nav_msgs::Path& path, const tf2_ros::Buffer& tf);
+  /// Once per control tick while a path is driven: "" or why the pose (at `stamp`) or the
+  /// path's transform jumped; a jump holds until the next driving().
+  const std::string& check(const Pose2D& pose, const ros::Time& stamp, const tf2_ros::Buffer& tf);
+  /// No path is driven (the first check after driving() has no previous pose).
+  void idle() { detector_.forget(); }
+
+ private:
+  PathAgeConfig age_;
+  PoseJumpDetector detector_;
+  std::string pose_frame_, path_frame_;  // path_frame_ "": no transform (the pose frame)
+  ros::Time started_;
+  std::string jumped_;
+};
+
+}  // namespace wheelchair_nav

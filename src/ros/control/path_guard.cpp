@@ -1,0 +1,34 @@
+#include "wheelchair_nav/ros/control/path_guard.hpp"
+
+#include <tf2/utils.h>
+
+namespace wheelchair_nav {
+
+namespace {
+std::optional<Pose2D> latestTransform(const tf2_ros::Buffer& tf, const std::string& target, const std::string& source) {
+  try {
+    const geometry_msgs::Transform t = tf.lookupTransform(target, source, ros::Time(0)).transform;
+    return Pose2D{t.translation.x, t.translation.y, tf2::getYaw(t.rotation)};
+  } catch (const tf2::TransformException&) {
+    return std::nullopt;  // not now: the next tick looks again
+  }
+}
+}  // namespace
+
+void PathGuard::driving(const nav_msgs::Path& path, const tf2_ros::Buffer& tf) {
+  detector_.forget();
+  jumped_.clear();
+  path_frame_ = path.header.frame_id == pose_frame_ ? "" : path.header.frame_id;
+  if (path_frame_.empty()) return;
+  if (const std::optional<Pose2D> t = latestTransform(tf, pose_frame_, path_frame_)) detector_.observeTransform(*t);
+}
+
+const std::string& PathGuard::check(const Pose2D& pose, const ros::Time& stamp, const tf2_ros::Buffer& tf) {
+  if (!jumped_.empty()) return jumped_;
+  jumped_ = detector_.observe(pose, stamp.toSec());
+  if (jumped_.empty() && !path_frame_.empty())
+    if (const std::optional<Pose2D> t = latestTransform(tf, pose_frame_, path_frame_)) jumped_ = detector_.observeTransform(*t);
+  return jumped_;
+}
+
+}  // namespace wheelchair_nav
