@@ -28,6 +28,7 @@
 #include "wheelchair_nav/control/base_controller_config_reader.hpp"
 #include "wheelchair_nav/control/safety_supervisor.hpp"
 #include "wheelchair_nav/ros/common/tf_listening.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/package_directory.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
@@ -70,18 +71,21 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     publishState(ros::Time::now());
     // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<BaseControllerConfig>>(pnh);
-    reconfigure_->setCallback([this](BaseControllerConfig& c, uint32_t) { onReconfigure(c); });
+    reconfigure_->setCallback(callbacks_.wrap("reconfigure", [this](BaseControllerConfig& c, uint32_t) { onReconfigure(c); }));
     static_keeper_ = std::make_unique<StaticTransformKeeper>(nh, tf_->buffer);
-    goal_sub_ = nh.subscribe("waypoints", 2, &BaseControllerNodelet::onWaypoints, this);
+    goal_sub_ = callbacks_.subscribe(nh, "waypoints", 2, &BaseControllerNodelet::onWaypoints, this);
     if (!config_.obstacle_points.empty())
-      obstacle_sub_ = nh.subscribe(config_.obstacle_points, 1, &BaseControllerNodelet::onObstacleCloud, this);
-    timer_ = nh.createTimer(ros::Duration(1.0 / config_.control_rate), &BaseControllerNodelet::onTimer, this);
+      obstacle_sub_ = callbacks_.subscribe(nh, config_.obstacle_points, 1, &BaseControllerNodelet::onObstacleCloud, this);
+    // A control step that threw sends a stop: the last command must not stand.
+    timer_ = callbacks_.timer(nh, "control", ros::Duration(1.0 / config_.control_rate), &BaseControllerNodelet::onTimer, this,
+                              [this] { cmd_pub_.publish(geometry_msgs::Twist()); });
     // With sim time (a simulator, a bag) the control timer stops when the clock does, and the
     // last command would stand: a wall-clock watch sends the stop itself.
     if (ros::Time::isSimTime())
-      clock_watch_ = nh.createWallTimer(ros::WallDuration(0.1), &BaseControllerNodelet::onClockWatch, this);
+      clock_watch_ = callbacks_.wallTimer(nh, "clock watch", ros::WallDuration(0.1), &BaseControllerNodelet::onClockWatch, this);
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, pnh, getName());
     diagnostics_->add("base controller", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    callbacks_.addTo(*diagnostics_);
     NODELET_INFO("base_controller: pose from %s -> %s at %.0f Hz, stops on pose older than %.2f s",
                  config_.pose_frame.c_str(), config_.base_frame.c_str(), config_.control_rate,
                  config_.safety.pose_timeout);
@@ -295,6 +299,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   }
 
   BaseControllerNodeConfig config_;
+  CallbackGuard callbacks_{"base_controller"};
   std::unique_ptr<RotateTranslateController> controller_;
   std::unique_ptr<SafetySupervisor> safety_;
   std::unique_ptr<PathGuard> path_guard_;  // a new path's age; a pose jump while driving it

@@ -27,6 +27,7 @@
 #include "wheelchair_nav/evaluation/trajectory_metrics.hpp"
 #include "wheelchair_nav/evaluation/tum_io.hpp"
 #include "wheelchair_nav/evaluation/evaluator_config_reader.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 
 namespace wheelchair_nav {
@@ -65,41 +66,41 @@ class EvaluatorNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     config_ = readConfigOrFail(getPrivateNodeHandle(), "evaluator", &readEvaluatorConfig<ParamReader>);
     truth_sub_ = nh.subscribe<nav_msgs::Odometry>(config_.ground_truth_topic, 500,
-                                                  [this](const nav_msgs::Odometry::ConstPtr& m) { record(m, truth_); });
+                                                  callbacks_.wrap("ground truth", [this](const nav_msgs::Odometry::ConstPtr& m) { record(m, truth_); }));
     // The subscriptions' callbacks may run before this loop ends, and record() walks recordings_.
     std::unique_lock<std::mutex> recordings_lock(mutex_);
     for (const auto& [name, topic, frame] : config_.estimates) {
       auto rec = std::make_unique<Recording>();
       rec->name = name;
       Recording* raw = rec.get();
-      rec->sub = nh.subscribe<nav_msgs::Odometry>(topic, 500, [this, raw](const nav_msgs::Odometry::ConstPtr& m) {
+      rec->sub = nh.subscribe<nav_msgs::Odometry>(topic, 500, callbacks_.wrap(topic, [this, raw](const nav_msgs::Odometry::ConstPtr& m) {
         record(m, raw->poses, &raw->nonfinite);
-      });
+      }));
       rec->result_pub = nh.advertise<TrajectoryEvaluation>("evaluation/" + name, 1, true);
       recordings_.push_back(std::move(rec));
     }
     recordings_lock.unlock();
     if (!config_.cloud_topic.empty())
-      cloud_sub_ = nh.subscribe<sensor_msgs::PointCloud2>(config_.cloud_topic, 5, [this](const sensor_msgs::PointCloud2::ConstPtr&) {
+      cloud_sub_ = nh.subscribe<sensor_msgs::PointCloud2>(config_.cloud_topic, 5, callbacks_.wrap("cloud", [this](const sensor_msgs::PointCloud2::ConstPtr&) {
         std::lock_guard<std::mutex> lock(mutex_);
         ++stats_.frames_received;
-      });
+      }));
     if (!config_.icp_increment_topic.empty())
-      icp_sub_ = nh.subscribe<IcpIncrement>(config_.icp_increment_topic, 50, [this](const IcpIncrement::ConstPtr& m) {
+      icp_sub_ = nh.subscribe<IcpIncrement>(config_.icp_increment_topic, 50, callbacks_.wrap("icp increment", [this](const IcpIncrement::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (m->converged) ++stats_.frames_registered;
         stats_.icp_ms.push_back(m->processing_ms);
-      });
+      }));
     if (!config_.fusion_topic.empty())
-      fusion_sub_ = nh.subscribe<IncrementFusion>(config_.fusion_topic, 50, [this](const IncrementFusion::ConstPtr& m) {
+      fusion_sub_ = nh.subscribe<IncrementFusion>(config_.fusion_topic, 50, callbacks_.wrap("fusion", [this](const IncrementFusion::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex_);
         ++(m->icp_used ? stats_.frames_fused : stats_.frames_rejected);
         if (m->icp_used && std::isfinite(m->mahalanobis2) && m->constrained_directions > 0) {
           stats_.nis_per_dof_sum += m->mahalanobis2 / m->constrained_directions;
           ++stats_.nis_count;
         }
-      });
-    finish_srv_ = getPrivateNodeHandle().advertiseService("finish", &EvaluatorNodelet::onFinish, this);
+      }));
+    finish_srv_ = callbacks_.service(getPrivateNodeHandle(), "finish", &EvaluatorNodelet::onFinish, this);
     NODELET_INFO("evaluator: %zu estimates against %s", recordings_.size(), config_.ground_truth_topic.c_str());
   }
 
@@ -222,6 +223,7 @@ class EvaluatorNodelet : public nodelet::Nodelet {
   }
 
   EvaluatorConfig config_;
+  CallbackGuard callbacks_{"evaluator"};
   std::mutex mutex_;
   std::vector<StampedPose2D> truth_;
   std::vector<std::unique_ptr<Recording>> recordings_;

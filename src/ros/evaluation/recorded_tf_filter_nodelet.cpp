@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "wheelchair_nav/evaluation/recorded_tf_filter_config_reader.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 
 namespace wheelchair_nav {
@@ -23,7 +24,7 @@ class RecordedTfFilterNodelet : public nodelet::Nodelet {
     dropped_pairs_ = {{config_.odom_frame, config_.base_frame}, {config_.map_frame, config_.odom_frame}};
     ros::NodeHandle& nh = getNodeHandle();
     tf_pub_ = nh.advertise<tf2_msgs::TFMessage>("/tf", 100);
-    tf_sub_ = nh.subscribe("tf_in", 100, &RecordedTfFilterNodelet::onTf, this);
+    tf_sub_ = callbacks_.subscribe(nh, "tf_in", 100, &RecordedTfFilterNodelet::onTf, this);
     NODELET_INFO("recorded_tf_filter: %s -> /tf without %s -> %s and %s -> %s", tf_sub_.getTopic().c_str(),
                  config_.odom_frame.c_str(), config_.base_frame.c_str(), config_.map_frame.c_str(),
                  config_.odom_frame.c_str());
@@ -39,6 +40,7 @@ class RecordedTfFilterNodelet : public nodelet::Nodelet {
   }
 
   RecordedTfFilterConfig config_;
+  CallbackGuard callbacks_{"recorded_tf_filter"};
   std::set<std::pair<std::string, std::string>> dropped_pairs_;  // (parent, child)
   ros::Publisher tf_pub_;
   ros::Subscriber tf_sub_;

@@ -19,6 +19,7 @@
 
 #include "wheelchair_nav/evaluation/trajectory_trail.hpp"
 #include "wheelchair_nav/evaluation/trajectory_paths_config_reader.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 
 namespace wheelchair_nav {
@@ -45,11 +46,12 @@ class TrajectoryPathsNodelet : public nodelet::Nodelet {
       t->drawn_in = frame;
       t->trail = std::make_unique<TrajectoryTrail>(config_.trail);
       Trail* raw = t.get();
-      t->sub = nh.subscribe<nav_msgs::Odometry>(topic, 50, [this, raw](const nav_msgs::Odometry::ConstPtr& m) { onOdom(*raw, *m); });
+      t->sub = nh.subscribe<nav_msgs::Odometry>(
+          topic, 50, callbacks_.wrap(topic, [this, raw](const nav_msgs::Odometry::ConstPtr& m) { onOdom(*raw, *m); }));
       t->pub = nh.advertise<nav_msgs::Path>("trajectory/" + name, 1, true);
       trails_.push_back(std::move(t));
     }
-    timer_ = nh.createTimer(ros::Duration(config_.publish_period), &TrajectoryPathsNodelet::onPublish, this);
+    timer_ = callbacks_.timer(nh, "publish", ros::Duration(config_.publish_period), &TrajectoryPathsNodelet::onPublish, this);
     NODELET_INFO("trajectory_paths: %zu trajectories on trajectory/<name>", trails_.size());
   }
 
@@ -93,6 +95,7 @@ class TrajectoryPathsNodelet : public nodelet::Nodelet {
   }
 
   TrajectoryPathsConfig config_;
+  CallbackGuard callbacks_{"trajectory_paths"};
   std::mutex mutex_;
   std::vector<std::unique_ptr<Trail>> trails_;
   ros::Timer timer_;

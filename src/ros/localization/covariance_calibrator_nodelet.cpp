@@ -15,6 +15,7 @@
 #include "wheelchair_nav/IncrementFusion.h"
 #include "wheelchair_nav/localization/fusion/covariance_calibration.hpp"
 #include "wheelchair_nav/localization/fusion/covariance_calibrator_config_reader.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/common/transform_conversions.hpp"
 
@@ -28,9 +29,9 @@ class CovarianceCalibratorNodelet : public nodelet::Nodelet {
         readConfigOrFail(getPrivateNodeHandle(), "covariance_calibrator", &readCovarianceCalibratorConfig<ParamReader>);
     output_file_ = config.output_file;
     options_ = config.options;
-    truth_sub_ = nh.subscribe("ground_truth", 500, &CovarianceCalibratorNodelet::onTruth, this);
-    fusion_sub_ = nh.subscribe("ekf_correction/fusion", 100, &CovarianceCalibratorNodelet::onFusion, this);
-    finish_srv_ = getPrivateNodeHandle().advertiseService("finish", &CovarianceCalibratorNodelet::onFinish, this);
+    truth_sub_ = callbacks_.subscribe(nh, "ground_truth", 500, &CovarianceCalibratorNodelet::onTruth, this);
+    fusion_sub_ = callbacks_.subscribe(nh, "ekf_correction/fusion", 100, &CovarianceCalibratorNodelet::onFusion, this);
+    finish_srv_ = callbacks_.service(getPrivateNodeHandle(), "finish", &CovarianceCalibratorNodelet::onFinish, this);
   }
 
   void onTruth(const nav_msgs::Odometry::ConstPtr& m) {
@@ -82,6 +83,7 @@ class CovarianceCalibratorNodelet : public nodelet::Nodelet {
   }
 
   std::string output_file_;
+  CallbackGuard callbacks_{"covariance_calibrator"};
   CovarianceCalibrationOptions options_;
   std::mutex mutex_;
   std::vector<StampedPose2D> truth_;

@@ -24,6 +24,7 @@
 
 #include "wheelchair_nav/localization/fusion/ekf_config_reader.hpp"
 #include "wheelchair_nav/localization/encoder/self_calibration_saving.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/tf_listening.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
@@ -47,16 +48,18 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
     increment_filter_sub_.subscribe(nh, "icp_odometry/increment", 10);
     increment_filter_ = std::make_unique<tf2_ros::MessageFilter<IcpIncrement>>(increment_filter_sub_, tf_->buffer,
                                                                              config_.odom_frame, 10, nh);
-    increment_filter_->registerCallback(&EkfCorrectionNodelet::onIncrement, this);
-    odom_sub_ = nh.subscribe("odom", 50, &EkfCorrectionNodelet::onOdom, this);
-    initial_pose_sub_ = nh.subscribe("initialpose", 1, &EkfCorrectionNodelet::onInitialPose, this);
-    republish_timer_ = nh.createTimer(ros::Duration(config_.republish_period), &EkfCorrectionNodelet::onRepublish, this);
+    increment_filter_->registerCallback(
+        callbacks_.wrap("icp_odometry/increment", [this](const IcpIncrement::ConstPtr& m) { onIncrement(m); }));
+    odom_sub_ = callbacks_.subscribe(nh, "odom", 50, &EkfCorrectionNodelet::onOdom, this);
+    initial_pose_sub_ = callbacks_.subscribe(nh, "initialpose", 1, &EkfCorrectionNodelet::onInitialPose, this);
+    republish_timer_ = callbacks_.timer(nh, "republish", ros::Duration(config_.republish_period), &EkfCorrectionNodelet::onRepublish, this);
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("EKF correction", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    callbacks_.addTo(*diagnostics_);
     if (config_.encoder_model.self_calibrate) {
       diagnostics_->add("Encoder self-calibration",
                         [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnoseCalibration(s); });
-      save_service_ = getPrivateNodeHandle().advertiseService("save_calibration", &EkfCorrectionNodelet::onSave, this);
+      save_service_ = callbacks_.service(getPrivateNodeHandle(), "save_calibration", &EkfCorrectionNodelet::onSave, this);
     }
     NODELET_INFO("ekf_correction: %s -> %s from %s", config_.map_frame.c_str(), config_.odom_frame.c_str(),
                  config_.calibration_file.empty() ? "default covariances" : config_.calibration_file.c_str());
@@ -272,6 +275,7 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   }
 
   EkfCorrectionNodeConfig config_;
+  CallbackGuard callbacks_{"ekf_correction"};
   std::mutex mutex_;
   std::unique_ptr<OdometryCorrector> corrector_;
   ros::Time last_publish_, last_sent_stamp_, last_odom_stamp_;

@@ -21,6 +21,7 @@
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"
 #include "wheelchair_nav/localization/encoder/time_jump_gate.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/package_directory.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
@@ -42,11 +43,12 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     encoder_rate_ = &diagnostics_->addRate("wheel_encoders rate", 0.5 * config_.expected_rate, 2.0 * config_.expected_rate);
     diagnostics_->add("encoder odometry", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    callbacks_.addTo(*diagnostics_);
     if (config_.joint_states)
-      encoder_sub_ = nh.subscribe("joint_states", 100, &EncoderOdometryNodelet::onJointStates, this);
+      encoder_sub_ = callbacks_.subscribe(nh, "joint_states", 100, &EncoderOdometryNodelet::onJointStates, this);
     else
-      encoder_sub_ = nh.subscribe("wheel_encoders", 100, &EncoderOdometryNodelet::onEncoders, this);
-    stall_timer_ = nh.createTimer(ros::Duration(config_.stall_timeout), &EncoderOdometryNodelet::checkStall, this);
+      encoder_sub_ = callbacks_.subscribe(nh, "wheel_encoders", 100, &EncoderOdometryNodelet::onEncoders, this);
+    stall_timer_ = callbacks_.timer(nh, "stall check", ros::Duration(config_.stall_timeout), &EncoderOdometryNodelet::checkStall, this);
     NODELET_INFO("encoder_odometry: chair '%s' (%s): wheel radius %.4f m, wheelbase %.4f m, %d-bit counters, "
                  "ticks per revolution %s, %s -> %s", config_.chair.name.c_str(), config_.chair_file.c_str(),
                  config_.odometry.wheel_radius_m, config_.odometry.wheelbase_m, config_.odometry.counter_bits,
@@ -227,6 +229,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
   }
 
   EncoderOdometryNodeConfig config_;
+  CallbackGuard callbacks_{"encoder_odometry"};
   std::mutex mutex_;
   std::unique_ptr<EncoderOdometry> odometry_;
   TimeJumpGate time_jump_gate_{0.0};  // set in onInit, from config_.odometry.max_reorder_s

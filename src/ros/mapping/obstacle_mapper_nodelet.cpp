@@ -29,6 +29,7 @@
 #include "wheelchair_nav/ros/sensors/filtered_cloud_subscriber.hpp"
 #include "wheelchair_nav/ros/mapping/grid_conversions.hpp"
 #include "wheelchair_nav/common/rolling_window.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/tf_listening.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
@@ -65,7 +66,7 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
     occupancy_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_map/occupancy", 1, true);
     inflated_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_map/inflated", 1, true);
     voxels_pub_ = nh.advertise<visualization_msgs::MarkerArray>("obstacle_map/occupied_voxels", 1, true);
-    save_srv_ = getPrivateNodeHandle().advertiseService("save_map", &ObstacleMapperNodelet::onSave, this);
+    save_srv_ = callbacks_.service(getPrivateNodeHandle(), "save_map", &ObstacleMapperNodelet::onSave, this);
     // Clouds wait in a tf2_ros::MessageFilter until map -> cloud frame covers their stamp: the
     // correction (map -> odom) lags the cloud by the ICP time, so a lookup right away would
     // extrapolate, and a blocking one would hold a manager thread (and deadlock in lockstep).
@@ -74,16 +75,18 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
       std::lock_guard<std::mutex> lock(mutex_);
       clouds_ = std::make_unique<FilteredCloudSubscriber>(
           nh, "points", tf_->buffer, config_.map_frame, static_cast<uint32_t>(config_.tf_queue_size),
-          config_.future_stamp_tolerance, [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); },
-          [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
+          config_.future_stamp_tolerance,
+          callbacks_.wrap("points", [this](const sensor_msgs::PointCloud2::ConstPtr& msg) { onCloud(msg); }),
+          callbacks_.wrap("points (dropped)", [this](const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why) {
             std::lock_guard<std::mutex> lock(mutex_);
             NODELET_WARN_THROTTLE(5.0, "obstacle_mapper: cloud at %.3f in '%s' dropped: %s (%zu so far)",
                                   msg->header.stamp.toSec(), msg->header.frame_id.c_str(), why.c_str(), clouds_->dropped());
-          });
+          }));
     }
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("obstacle mapper", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
-    publish_timer_ = nh.createTimer(ros::Duration(config_.publish_period), &ObstacleMapperNodelet::onPublish, this);
+    callbacks_.addTo(*diagnostics_);
+    publish_timer_ = callbacks_.timer(nh, "publish", ros::Duration(config_.publish_period), &ObstacleMapperNodelet::onPublish, this);
     NODELET_INFO("obstacle_mapper: %.2f m voxels, band %.2f-%.2f m, inflation %.2f m, %s grid %dx%d at (%.2f, %.2f) "
                  "in %s (at most %lld cells)%s%s", config_.mapper.resolution, config_.projection.height_min,
                  config_.projection.height_max, config_.projection.inflation_radius, toString(config_.extent.mode),
@@ -226,6 +229,7 @@ class ObstacleMapperNodelet : public nodelet::Nodelet {
   }
 
   ObstacleMapperNodeConfig config_;
+  CallbackGuard callbacks_{"obstacle_mapper"};
   std::mutex mutex_;
   std::unique_ptr<ObstacleMapper> mapper_;
   std::unique_ptr<OctomapGridProjector> projector_;

@@ -31,6 +31,7 @@
 #include "wheelchair_nav/planning/global_planner.hpp"
 #include "wheelchair_nav/planning/navigation_goal_tracker.hpp"
 #include "wheelchair_nav/ros/mapping/grid_conversions.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/planning/deferred_call.hpp"
@@ -62,16 +63,17 @@ class PathPlannerNodelet : public nodelet::Nodelet {
     io_ = std::make_unique<PlannerIo>(nh, config_, *tracker_);
     // Its callbacks come with its lock held: they queue the work (the lock order above).
     action_ = std::make_unique<MoveBaseServer>(nh, config_.action_name, false);
-    action_->registerGoalCallback([this] { later([this] { onActionGoal(); }); });
-    action_->registerPreemptCallback([this] { later([this] { onActionPreempt(); }); });
-    grid_sub_ = nh.subscribe("obstacle_map/inflated", 1, &PathPlannerNodelet::onGrid, this);
-    goal_sub_ = nh.subscribe("move_base_simple/goal", 1, &PathPlannerNodelet::onGoal, this);
-    plan_srv_ = getPrivateNodeHandle().advertiseService("make_plan", &PathPlannerNodelet::onMakePlan, this);
-    controller_sub_ = nh.subscribe("controller_state", 10, &PathPlannerNodelet::onControllerState, this);
+    action_->registerGoalCallback([this] { later(callbacks_.wrap("move_base goal", [this] { onActionGoal(); })); });
+    action_->registerPreemptCallback([this] { later(callbacks_.wrap("move_base preempt", [this] { onActionPreempt(); })); });
+    grid_sub_ = callbacks_.subscribe(nh, "obstacle_map/inflated", 1, &PathPlannerNodelet::onGrid, this);
+    goal_sub_ = callbacks_.subscribe(nh, "move_base_simple/goal", 1, &PathPlannerNodelet::onGoal, this);
+    plan_srv_ = callbacks_.service(getPrivateNodeHandle(), "make_plan", &PathPlannerNodelet::onMakePlan, this);
+    controller_sub_ = callbacks_.subscribe(nh, "controller_state", 10, &PathPlannerNodelet::onControllerState, this);
     action_->start();
-    feedback_timer_ = nh.createTimer(ros::Duration(1.0 / config_.feedback_rate), &PathPlannerNodelet::onFeedbackTimer, this);
+    feedback_timer_ = callbacks_.timer(nh, "feedback", ros::Duration(1.0 / config_.feedback_rate), &PathPlannerNodelet::onFeedbackTimer, this);
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("path planner", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    callbacks_.addTo(*diagnostics_);
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
@@ -284,6 +286,7 @@ class PathPlannerNodelet : public nodelet::Nodelet {
   }
 
   PathPlannerNodeConfig config_;
+  CallbackGuard callbacks_{"path_planner"};
   std::mutex mutex_;
   std::unique_ptr<GlobalPlanner> planner_;
   std::optional<Grid2D> grid_;

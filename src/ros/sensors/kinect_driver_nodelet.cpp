@@ -28,7 +28,9 @@
 #include "wheelchair_nav/sensors/kinect/kinect_driver_config.hpp"
 #include "wheelchair_nav/sensors/camera_mount.hpp"
 #include "wheelchair_nav/sensors/kinect/freenect_depth_stream.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
+#include "wheelchair_nav/ros/sensors/depth_cloud.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 
 namespace wheelchair_nav {
@@ -51,6 +53,11 @@ class KinectDriverNodelet : public nodelet::Nodelet {
     image_pub_ = nh.advertise<sensor_msgs::Image>(config_.camera + "/depth/image_raw", 2);
     info_pub_ = nh.advertise<sensor_msgs::CameraInfo>(config_.camera + "/depth/camera_info", 2);
     info_template_ = cameraInfo(config_);
+    // What it will publish, checked as its readers check it: a bad calibration stops it here.
+    if (const std::string problem = cameraInfoProblem(info_template_); !problem.empty()) {
+      NODELET_FATAL("kinect_driver: the camera_info from %s is unusable: %s", config_.calibration_source.c_str(), problem.c_str());
+      throw ParameterError("parameter 'camera_info_url' (" + config_.calibration_source + "): " + problem);
+    }
     if (config_.publish_optical_tf) {
       geometry_msgs::TransformStamped t = tf2::eigenToTransform(linkToOptical());
       t.header.frame_id = config_.link_frame;
@@ -60,12 +67,13 @@ class KinectDriverNodelet : public nodelet::Nodelet {
     }
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("Kinect " + config_.camera, [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    callbacks_.addTo(*diagnostics_);
     NODELET_INFO("kinect_driver: device %d -> %s (%s, %s from %s depth), %s", config_.device_index,
                  image_pub_.getTopic().c_str(), config_.frame_id.c_str(),
                  config_.encoding == DepthImageEncoding::kMillimetres16UC1 ? "16UC1 mm" : "32FC1 m",
                  config_.depth_format == KinectDepthFormat::kMillimetres ? "the device's mm" : "11-bit",
                  config_.calibration_source.c_str());
-    events_ = std::thread([this] { runEvents(); });
+    events_ = std::thread(callbacks_.wrap("device events", [this] { runEvents(); }));
   }
 
   static sensor_msgs::CameraInfo cameraInfo(const KinectDriverConfig& c) {
@@ -229,6 +237,7 @@ class KinectDriverNodelet : public nodelet::Nodelet {
   ros::Publisher image_pub_, info_pub_;
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
+  CallbackGuard callbacks_{"kinect_driver"};
   std::atomic<bool> stop_{false};
   std::thread events_;  // last: joined in the destructor before the members it uses go
 };

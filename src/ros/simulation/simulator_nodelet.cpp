@@ -22,6 +22,7 @@
 #include <thread>
 
 #include "wheelchair_nav/ros/common/package_directory.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/simulation/ground_truth_publisher.hpp"
 #include "wheelchair_nav/ros/simulation/lockstep_followers.hpp"
@@ -69,7 +70,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     encoders_ = std::make_unique<SimulatedEncoderPublisher>(nh, config_);
     truth_ = std::make_unique<GroundTruthPublisher>(nh, config_);
-    cmd_sub_ = nh.subscribe("cmd_vel", 10, &SimulatorNodelet::onCommand, this);
+    cmd_sub_ = callbacks_.subscribe(nh, "cmd_vel", 10, &SimulatorNodelet::onCommand, this);
     // Fault injection: the encoders fall silent (a loose cable) until called with false.
     dropout_srv_ = advertiseFaultSwitch("set_encoder_dropout", encoders_silent_, "encoders silent", "encoders publishing");
     // ... or stamp their readings 5 s ahead (a driver's clock off; encoder_future_stamp on demand).
@@ -130,14 +131,14 @@ class SimulatorNodelet : public nodelet::Nodelet {
   /// and the reply and the log say what it now is (`on` or `off`).
   ros::ServiceServer advertiseFaultSwitch(const std::string& name, std::atomic<bool>& flag, const std::string& on,
                                           const std::string& off) {
-    const boost::function<bool(std_srvs::SetBool::Request&, std_srvs::SetBool::Response&)> callback =
-        [this, &flag, on, off](std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    const boost::function<bool(std_srvs::SetBool::Request&, std_srvs::SetBool::Response&)> callback = callbacks_.wrap(
+        name, [this, &flag, on, off](std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
           flag = req.data;
           res.success = true;
           res.message = req.data ? on : off;
           NODELET_WARN("simulator: fault injection: %s", res.message.c_str());
           return true;
-        };
+        });
     return getPrivateNodeHandle().advertiseService(name, callback);
   }
 
@@ -220,6 +221,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   }
 
   SimulatorConfig config_;
+  CallbackGuard callbacks_{"simulator"};
   World world_;
   std::unique_ptr<SimulatedWheelchair> chair_;
   std::unique_ptr<FaultInjector> faults_;

@@ -56,6 +56,20 @@ TEST(CallbackGuard, ReportsTheLastFailureInDiagnostics) {
   EXPECT_EQ(failed.message, "points failed: index 7");
 }
 
+TEST(CallbackGuard, RunsTheFailureActionAfterAFailureOnly) {
+  const CallbackGuard guard("test_nodelet");
+  int stops = 0;
+  auto control = guard.wrap("control", [](bool fail) { if (fail) throw std::runtime_error("NaN pose"); },
+                            [&stops] { ++stops; });
+  control(false);
+  EXPECT_EQ(stops, 0);
+  control(true);
+  EXPECT_EQ(stops, 1) << "a failed control step sent no stop";
+  auto failing_stop = guard.wrap("control", [] { throw std::runtime_error("a"); }, [] { throw std::runtime_error("b"); });
+  EXPECT_NO_THROW(failing_stop());
+  EXPECT_EQ(guard.failures().last(), "control (after a failure) failed: b");
+}
+
 TEST(CallbackGuard, WrappersOutliveTheGuard) {
   std::function<void()> wrapped;
   {

@@ -5,7 +5,7 @@
 // (throttled per callback), counts it and names the last failure in the nodelet's /diagnostics;
 // the nodelet keeps running. Usage, in place of nh.subscribe / createTimer / advertiseService:
 //   sub_ = callbacks_.subscribe(nh, "waypoints", 2, &C::onWaypoints, this);
-//   timer_ = callbacks_.timer(nh, "control", ros::Duration(0.05), &C::onTimer, this);
+//   timer_ = callbacks_.timer(nh, "control", ros::Duration(0.05), &C::onTimer, this, [this] { stop(); });
 //   srv_ = callbacks_.service(private_nh, "save_map", &C::onSave, this);
 //   x.registerCallback(callbacks_.wrap("name", [this](...) { ... }));  // any other callback
 //   callbacks_.addTo(*diagnostics_);  // the "<node>: callbacks" status
@@ -14,6 +14,7 @@
 #include <ros/ros.h>
 
 #include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -53,10 +54,12 @@ class CallbackGuard {
   explicit CallbackGuard(std::string node) : failures_(std::make_shared<CallbackFailures>(std::move(node))) {}
 
   /// `f` behind the guard, called with the wrapper's arguments; a callback that returns a value
-  /// (a service's bool) returns a value-initialised one (false) when it threw.
+  /// (a service's bool) returns a value-initialised one (false) when it threw. `on_failure`,
+  /// if given, runs after a failure (guarded too): e.g. a controller's stop command.
   template <typename F>
-  auto wrap(std::string callback, F f) const {
-    return [failures = failures_, callback = std::move(callback), f = std::move(f)](auto&&... args) {
+  auto wrap(std::string callback, F f, std::function<void()> on_failure = {}) const {
+    return [failures = failures_, callback = std::move(callback), f = std::move(f),
+            on_failure = std::move(on_failure)](auto&&... args) {
       using Result = decltype(f(std::forward<decltype(args)>(args)...));
       try {
         return f(std::forward<decltype(args)>(args)...);
@@ -64,6 +67,15 @@ class CallbackGuard {
         failures->record(callback, e.what());
       } catch (...) {
         failures->record(callback, "an exception that is not a std::exception");
+      }
+      if (on_failure) {
+        try {
+          on_failure();
+        } catch (const std::exception& e) {
+          failures->record(callback + " (after a failure)", e.what());
+        } catch (...) {
+          failures->record(callback + " (after a failure)", "an exception that is not a std::exception");
+        }
       }
       if constexpr (!std::is_void_v<Result>) return Result{};
     };
@@ -81,9 +93,10 @@ class CallbackGuard {
 
   template <typename T>
   ros::Timer timer(ros::NodeHandle& nh, const std::string& name, ros::Duration period,
-                   void (T::*fp)(const ros::TimerEvent&), T* obj, bool oneshot = false, bool autostart = true) const {
-    return nh.createTimer(period, ros::TimerCallback(wrap(name + " timer", [fp, obj](const ros::TimerEvent& e) { (obj->*fp)(e); })),
-                          oneshot, autostart);
+                   void (T::*fp)(const ros::TimerEvent&), T* obj, std::function<void()> on_failure = {}) const {
+    return nh.createTimer(period, ros::TimerCallback(wrap(
+                                      name + " timer", [fp, obj](const ros::TimerEvent& e) { (obj->*fp)(e); },
+                                      std::move(on_failure))));
   }
 
   template <typename T>
