@@ -42,6 +42,14 @@
   <arg name="crash_manager_at" default="-1" doc="sim s at which the stack's manager is killed (bench faults manager_crash; needs sim_manager apart); the launch ends crash_watch_s later"/>
   <arg name="crash_watch_s" default="5.0"/>
   <arg name="crash_report" default="" doc="where the crash's time is written (JSON)"/>
+  <!-- The drivers' clocks (s; default exact stamps; launch/sim.launch says what each does) -->
+  <arg name="camera_latency" default="0"/>
+  <arg name="camera_jitter" default="0"/>
+  <arg name="camera_drop_probability" default="0"/>
+  <arg name="camera_late_probability" default="0"/>
+  <arg name="camera_late_delay" default="0.1"/>
+  <arg name="encoder_jitter" default="0"/>
+  <arg name="clock_offset" default="0"/>
   <arg name="pose_frame" value="$(eval 'map' if scheme == 'fused' else 'odom')"/>
 
   <node if="$(eval sim_manager != manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
@@ -61,6 +69,13 @@
     <arg name="faults" value="$(arg faults)"/>
     <arg name="encoder_counter_bits" value="$(arg encoder_counter_bits)"/>
     <arg name="encoder_initial_ticks" value="$(arg encoder_initial_ticks)"/>
+    <arg name="camera_latency" value="$(arg camera_latency)"/>
+    <arg name="camera_jitter" value="$(arg camera_jitter)"/>
+    <arg name="camera_drop_probability" value="$(arg camera_drop_probability)"/>
+    <arg name="camera_late_probability" value="$(arg camera_late_probability)"/>
+    <arg name="camera_late_delay" value="$(arg camera_late_delay)"/>
+    <arg name="encoder_jitter" value="$(arg encoder_jitter)"/>
+    <arg name="clock_offset" value="$(arg clock_offset)"/>
   </include>
   <include file="$(find wheelchair_nav)/launch/encoder_odometry.launch">
     <arg name="chair" value="$(arg chair)"/>

@@ -23,6 +23,15 @@
   <arg name="lockstep_topics" default="[odom_camera/depth/points, obstacle_camera/depth/points]"/>
   <arg name="lockstep_timeout" default="1.0" doc="wall s to wait for the lockstep topics before going on"/>
   <arg name="drive_topic" default="drive/cmd_vel" doc="what the simulated drive obeys: the drive watchdog's output (base_controller.launch runs it)"/>
+  <!-- The drivers' clocks (issue 23; s; default: exact stamps): each Kinect stamps a frame on arrival,
+       exposure + latency + jitter, a frame now and then lost or late; the encoders with their own jitter. -->
+  <arg name="camera_latency" default="0" doc="s from a frame's exposure to its arrival, which the driver stamps (e.g. 0.03-0.08)"/>
+  <arg name="camera_jitter" default="0" doc="s, std of the frame stamps' jitter (Gaussian cut at 3 sigma; e.g. 0.003)"/>
+  <arg name="camera_drop_probability" default="0" doc="per frame: lost on the way"/>
+  <arg name="camera_late_probability" default="0" doc="per frame: arrives camera_late_delay later (later frames wait for it)"/>
+  <arg name="camera_late_delay" default="0.1" doc="s"/>
+  <arg name="encoder_jitter" default="0" doc="s, std of the encoder stamps' jitter (e.g. 0.002)"/>
+  <arg name="clock_offset" default="0" doc="s the cameras' clock is ahead of the encoders' (two computers)"/>
 
   <param name="/use_sim_time" value="true"/>
   <!-- No bond heartbeat timeout: on a starved CPU a loader that misses heartbeats would unload its
@@ -49,6 +58,13 @@
     <param name="lockstep_timeout" value="$(arg lockstep_timeout)"/>
     <remap from="cmd_vel" to="$(arg drive_topic)"/>
     <rosparam param="lockstep_topics" subst_value="true">$(arg lockstep_topics)</rosparam>
+    <param name="camera_latency" type="double" value="$(arg camera_latency)"/>
+    <param name="camera_jitter" type="double" value="$(arg camera_jitter)"/>
+    <param name="camera_drop_probability" type="double" value="$(arg camera_drop_probability)"/>
+    <param name="camera_late_probability" type="double" value="$(arg camera_late_probability)"/>
+    <param name="camera_late_delay" type="double" value="$(arg camera_late_delay)"/>
+    <param name="encoder_jitter" type="double" value="$(arg encoder_jitter)"/>
+    <param name="clock_offset" type="double" value="$(arg clock_offset)"/>
   </node>
 
   <include file="$(find wheelchair_nav)/launch/depth_clouds.launch">

@@ -15,6 +15,7 @@ from wheelchair_nav.json_file import read_json, write_json
 from wheelchair_nav.launch import package_root, path_args, run_launch
 from wheelchair_nav.mount_error import add_mount_error_arguments, describe, spec_from_args, write_told_profile
 from wheelchair_nav.options import json_output, results_parser
+from wheelchair_nav.sensor_timing import add_timing_arguments, timing_launch_args, timing_record
 
 PLOT = pathlib.Path(__file__).resolve().parent / "plot_trajectories.py"  # scripts/, or lib/wheelchair_nav/
 
@@ -128,13 +129,20 @@ def main():
     parser.add_argument("--calibrate-to", help="also estimate the EKF's covariances from this run (paper V-A/B), write them here")
     parser.add_argument("--json", help="where to write the figures (default results/square.json)")
     add_mount_error_arguments(parser)
+    add_timing_arguments(parser)
     a = parser.parse_args()
     json_path = json_output(a, "square.json")
     figures, run_dir = run_square(a.results, a.loops, a.seed, a.direction, a.world, a.platform, a.rate, json_path,
                                   scheme=a.scheme, mode=a.mode, calibration=a.calibration, calibrate_to=a.calibrate_to,
-                                  record=a.record, chair=a.chair, mount_error=spec_from_args(a))
+                                  record=a.record, chair=a.chair, mount_error=spec_from_args(a),
+                                  launch_args=timing_launch_args(a))
     if figures is None:
         return 1
+    if timing_record(a):
+        figures["sensor_timing"] = timing_record(a)
+        for path in {json_path, run_dir / "square.json"}:
+            write_json(path, figures)
+        print("  sensor timing: " + ", ".join(f"{k} {v:g}" for k, v in figures["sensor_timing"].items()))
     print(f"square: {a.loops} {a.direction.upper()} loop(s), seed {a.seed}: distance {figures['distance_m']:.2f} m, "
           f"rotation {figures['rotation_deg']:.0f} deg")
     for line in describe(figures["mount_error"]) if "mount_error" in figures else []:

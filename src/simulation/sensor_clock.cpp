@@ -10,6 +10,15 @@ namespace {
 constexpr double kMinSpacing = 1e-6;  // s between two arrivals or two stamps of one stream
 constexpr double kJitterCut = 3.0;    // sigmas
 
+// The engine's seed: `seed` mixed (splitmix64), so that the clock's draws never repeat those of
+// another engine seeded with the same number (the simulated Kinects' noise).
+uint64_t clockSeed(uint64_t seed) {
+  uint64_t z = seed ^ 0x636c6f636b000000ull;  // "clock"
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
 std::string outside(const char* field, double value, double lo, double hi, bool hi_open = false) {
   if (std::isfinite(value) && value >= lo && (hi_open ? value < hi : value <= hi)) return "";
   return std::string(field) + ": must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + (hi_open ? ")" : "]") +
@@ -23,14 +32,14 @@ std::string SensorClockParams::validate() const {
        {outside("latency", latency, 0.0, 1.0), outside("jitter", jitter, 0.0, 0.1),
         outside("drop_probability", drop_probability, 0.0, 1.0, true),
         outside("late_probability", late_probability, 0.0, 1.0, true), outside("late_delay", late_delay, 0.0, 1.0),
-        outside("offset", offset, -10.0, 10.0)})
+        outside("offset", offset, -0.5, 0.5)})
     if (!problem.empty()) return problem;
   return "";
 }
 
 SensorClock::SensorClock(const SensorClockParams& params, uint64_t seed)
     : params_(params),
-      rng_(seed),
+      rng_(clockSeed(seed)),
       last_arrival_(-std::numeric_limits<double>::infinity()),
       last_stamp_(-std::numeric_limits<double>::infinity()) {}
 

@@ -147,6 +147,7 @@ TEST(SensorClock, AbsurdParametersAreNamed) {
   EXPECT_NE(problem([](SensorClockParams& p) { p.late_probability = -0.1; }).find("late_probability"), std::string::npos);
   EXPECT_NE(problem([](SensorClockParams& p) { p.late_delay = 2.0; }).find("late_delay"), std::string::npos);
   EXPECT_NE(problem([](SensorClockParams& p) { p.offset = INFINITY; }).find("offset"), std::string::npos);
+  EXPECT_NE(problem([](SensorClockParams& p) { p.offset = -0.6; }).find("offset"), std::string::npos);
 }
 
 }  // namespace

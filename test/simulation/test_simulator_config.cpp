@@ -90,6 +90,47 @@ TEST(SimulatorConfig, BadValuesNameTheParameter) {
   expectFailureNaming("world_file: ''\n", "world_file");
 }
 
+// Issue 23 (1): the sensors' driver clocks. Default: exact stamps, as sim.launch's args say.
+TEST(SimulatorConfig, SensorTimingDefaultsToExactStampsAsTheLaunchFile) {
+  const SimulatorConfig c = readSimulatorConfig(YamlParamReader(std::vector<std::string>{}), kPackage);
+  EXPECT_TRUE(c.camera_clock.exact());
+  EXPECT_TRUE(c.encoder_clock.exact());
+  std::ifstream launch(kPackage + "/launch/sim.launch");
+  const std::string text((std::istreambuf_iterator<char>(launch)), std::istreambuf_iterator<char>());
+  for (const char* arg : {"camera_latency", "camera_jitter", "camera_drop_probability", "camera_late_probability",
+                          "encoder_jitter", "clock_offset"})
+    EXPECT_TRUE(std::regex_search(text, std::regex(std::string("<arg name=\"") + arg + "\" default=\"0(\\.0)?\"")))
+        << arg;
+  std::smatch late_delay;
+  ASSERT_TRUE(std::regex_search(text, late_delay, std::regex(R"re(<arg name="camera_late_delay" default="([^"]*)")re")));
+  EXPECT_EQ(std::stod(late_delay[1].str()), c.camera_clock.late_delay);
+}
+
+TEST(SimulatorConfig, ReadsTheSensorTiming) {
+  const SimulatorConfig c = readYaml(
+      "camera_latency: 0.05\ncamera_jitter: 0.003\ncamera_drop_probability: 0.02\ncamera_late_probability: 0.01\n"
+      "camera_late_delay: 0.066\nencoder_jitter: 0.002\nclock_offset: -0.012\n");
+  EXPECT_EQ(c.camera_clock.latency, 0.05);
+  EXPECT_EQ(c.camera_clock.jitter, 0.003);
+  EXPECT_EQ(c.camera_clock.drop_probability, 0.02);
+  EXPECT_EQ(c.camera_clock.late_probability, 0.01);
+  EXPECT_EQ(c.camera_clock.late_delay, 0.066);
+  EXPECT_EQ(c.camera_clock.offset, -0.012);  // the cameras' clock minus the encoders'
+  EXPECT_EQ(c.encoder_clock.jitter, 0.002);
+  EXPECT_TRUE(c.encoder_clock.latency == 0.0 && c.encoder_clock.offset == 0.0 && c.encoder_clock.drop_probability == 0.0);
+}
+
+TEST(SimulatorConfig, AbsurdSensorTimingNamesTheParameter) {
+  expectFailureNaming("camera_latency: -0.01\n", "camera_latency");
+  expectFailureNaming("camera_latency: 30\n", "camera_latency");  // seconds, not ms
+  expectFailureNaming("camera_jitter: .nan\n", "camera_jitter");
+  expectFailureNaming("camera_drop_probability: 1\n", "camera_drop_probability");
+  expectFailureNaming("camera_late_probability: -0.5\n", "camera_late_probability");
+  expectFailureNaming("camera_late_delay: 3\n", "camera_late_delay");
+  expectFailureNaming("encoder_jitter: 0.5\n", "encoder_jitter");
+  expectFailureNaming("clock_offset: 100\n", "clock_offset");
+}
+
 }  // namespace
 }  // namespace wheelchair_nav
 

@@ -18,7 +18,8 @@ struct SensorClockParams {
   double drop_probability = 0.0;  ///< per sample: never delivered, in [0, 1)
   double late_probability = 0.0;  ///< per sample: arrives late_delay later than the others, in [0, 1)
   double late_delay = 0.1;        ///< in [0, 1]
-  double offset = 0.0;            ///< this sensor's clock minus the simulation's, |offset| <= 10
+  double offset = 0.0;            ///< this sensor's clock minus the simulation's, in [-0.5, 0.5]
+                                  ///< (stamps stay > 0: the simulation starts at 1 s)
 
   /// Whether every stamp is exactly the sample's instant (nothing drawn).
   bool exact() const {
@@ -37,7 +38,8 @@ class SensorClock {
     double arrival = 0.0;   ///< when it arrives and goes out (the simulation's clock)
   };
 
-  /// `seed`: the stream's own (a seed reproduces its stamps, whatever the other streams draw).
+  /// `seed`: the stream's own (a seed reproduces its stamps, whatever the other streams draw;
+  /// mixed, so that an engine elsewhere seeded with the same number draws other numbers).
   SensorClock(const SensorClockParams& params, uint64_t seed);
 
   /// The sample taken at `t` (increasing from call to call). Samples arrive in order (a frame

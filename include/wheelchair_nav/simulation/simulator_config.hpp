@@ -8,6 +8,7 @@
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/simulation/fault_schedule.hpp"
 #include "wheelchair_nav/simulation/platform_model.hpp"
+#include "wheelchair_nav/simulation/sensor_clock.hpp"
 #include "wheelchair_nav/simulation/simulation_scheduler.hpp"
 
 namespace wheelchair_nav {
@@ -50,6 +51,11 @@ struct SimulatorConfig {
   std::vector<std::string> lockstep_topics{"odom_camera/depth/points", "obstacle_camera/depth/points"};  // as sim.launch
   double lockstep_timeout = 1.0;
   FaultSchedule faults;
+  // The drivers' clocks (issue 23; default exact): the Kinects stamp a frame on arrival
+  // (camera_latency, camera_jitter, camera_drop_probability, camera_late_probability,
+  // camera_late_delay; every camera its own stream) on a clock clock_offset ahead of the
+  // encoders'; the encoders stamp with encoder_jitter. ground_truth keeps exact stamps.
+  SensorClockParams camera_clock, encoder_clock;
 
   /// Whether `camera`'s mount goes on /tf with its frames (extrinsics_on_tf), not /tf_static.
   bool extrinsicsOnTf(const std::string& camera) const {

@@ -1,6 +1,7 @@
 #pragma once
 // The simulator's parameter names, for the nodelet (ROS parameters) and anything reading the
 // same keys from YAML.
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -10,6 +11,32 @@
 #include "wheelchair_nav/simulation/simulator_config.hpp"
 
 namespace wheelchair_nav {
+
+/// The drivers' clocks (SimulatorConfig::camera_clock, encoder_clock): each parameter into its
+/// field; a value SensorClockParams::validate() refuses fails naming the parameter.
+template <typename Params>
+void readSensorClocks(const Params& p, SimulatorConfig& c) {
+  struct Entry {
+    const char* param;
+    const char* field;  // as validate() names it
+    SensorClockParams* clock;
+    double SensorClockParams::*member;
+  };
+  const Entry entries[] = {
+      {"camera_latency", "latency", &c.camera_clock, &SensorClockParams::latency},
+      {"camera_jitter", "jitter", &c.camera_clock, &SensorClockParams::jitter},
+      {"camera_drop_probability", "drop_probability", &c.camera_clock, &SensorClockParams::drop_probability},
+      {"camera_late_probability", "late_probability", &c.camera_clock, &SensorClockParams::late_probability},
+      {"camera_late_delay", "late_delay", &c.camera_clock, &SensorClockParams::late_delay},
+      {"clock_offset", "offset", &c.camera_clock, &SensorClockParams::offset},  // the cameras' clock ahead
+      {"encoder_jitter", "jitter", &c.encoder_clock, &SensorClockParams::jitter}};
+  for (const Entry& e : entries) {
+    double& value = e.clock->*e.member;
+    value = p.get(e.param, value);
+    const std::string problem = e.clock->validate();  // "field: why"
+    if (problem.rfind(std::string(e.field) + ": ", 0) == 0) p.fail(e.param, problem.substr(std::strlen(e.field) + 2));
+  }
+}
 
 /// `Params` as for readIcpConfig(); `package_dir`: where the default world, platform and chair
 /// files are. Loads the platform and chair files (their errors name the file) and checks that
@@ -77,6 +104,7 @@ SimulatorConfig readSimulatorConfig(const Params& p, const std::string& package_
     }
   }
   c.faults = FaultSchedule(std::move(faults));
+  readSensorClocks(p, c);
   return c;
 }
 

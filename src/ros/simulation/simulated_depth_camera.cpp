@@ -51,7 +51,7 @@ std::string SimulatedDepthCamera::mountDifference() const {
 }
 
 void SimulatedDepthCamera::publish(const ros::Time& stamp, const Pose2D& base_pose, const FaultInjector& faults,
-                                   double since_start, bool depth_lost) {
+                                   double since_start, bool depth_lost, double now, double send_at) {
   if (image_pub_.getNumSubscribers() == 0 && info_pub_.getNumSubscribers() == 0) return;
   const DepthFrameFaults frame = faults.depthFrame(stamp.toSec(), since_start, !last_data_.empty(),
                                                    depth_lost || faults.cameraBlind(mount_.name, since_start));
@@ -92,8 +92,22 @@ void SimulatedDepthCamera::publish(const ros::Time& stamp, const Pose2D& base_po
   info->K = {K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1};
   info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   info->P = {K.fx, 0, K.cx, 0, 0, K.fy, K.cy, 0, 0, 0, 1, 0};
-  info_pub_.publish(info);
-  image_pub_.publish(image);
+  Held rendered{send_at, stamp.toSec(), image, info};
+  if (send_at <= now && held_.empty()) send(rendered);
+  else held_.push_back(std::move(rendered));  // in order: send_at never decreases (SensorClock)
+}
+
+void SimulatedDepthCamera::release(double now) {
+  while (!held_.empty() && held_.front().send_at <= now) {
+    send(held_.front());
+    held_.pop_front();
+  }
+}
+
+void SimulatedDepthCamera::send(const Held& frame) {
+  info_pub_.publish(frame.info);
+  image_pub_.publish(frame.image);
+  last_sent_stamp_ = frame.stamp;
 }
 
 }  // namespace wheelchair_nav

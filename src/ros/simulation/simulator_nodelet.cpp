@@ -14,6 +14,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -29,6 +30,7 @@
 #include "wheelchair_nav/ros/simulation/simulated_depth_camera.hpp"
 #include "wheelchair_nav/ros/simulation/simulated_encoder_publisher.hpp"
 #include "wheelchair_nav/simulation/fault_injector.hpp"
+#include "wheelchair_nav/simulation/sensor_clock.hpp"
 #include "wheelchair_nav/simulation/simulated_wheelchair.hpp"
 #include "wheelchair_nav/simulation/simulation_scheduler.hpp"
 #include "wheelchair_nav/simulation/simulator_config_reader.hpp"
@@ -36,6 +38,17 @@
 #include "wheelchair_nav/simulation/world.hpp"
 
 namespace wheelchair_nav {
+namespace {
+
+/// A sample taken now as a driver on `clock` stamps it: the clock runs on physics time (an
+/// injected clock jump, t - t_physics, goes on top); arrival in physics time. Exactly t by default.
+SensorClock::Sample driverSample(SensorClock& clock, double t_physics, double t) {
+  SensorClock::Sample s = clock.sample(t_physics);
+  s.stamp = clock.params().exact() ? t : s.stamp + (t - t_physics);
+  return s;
+}
+
+}  // namespace
 
 class SimulatorNodelet : public nodelet::Nodelet {
  public:
@@ -51,6 +64,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   struct Camera {
     std::unique_ptr<SimulatedDepthCamera> camera;
     std::vector<geometry_msgs::TransformStamped> extrinsics_on_tf;  // sent with each frame
+    SensorClock clock;  // its driver's stamps (camera_latency, ...)
   };
 
   void onInit() override {
@@ -66,6 +80,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
     chair_ = std::make_unique<SimulatedWheelchair>(config_.platform, start, config_.seed);
     faults_ = std::make_unique<FaultInjector>(config_.faults, SimulationScheduler::kStartTime, config_.glitch_time,
                                               config_.glitch_ticks);
+    encoder_clock_ = SensorClock(config_.encoder_clock, config_.seed * 1000 + 999);
 
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     encoders_ = std::make_unique<SimulatedEncoderPublisher>(nh, config_);
@@ -95,7 +110,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
       uint64_t camera_seed = config_.seed * 1000;
       for (const CameraMount& mount : config_.platform.cameras) {
         const CameraMount* told = config_.chair.camera(mount.name);  // present: readSimulatorConfig checked
-        Camera cam{std::make_unique<SimulatedDepthCamera>(nh, mesh, mount, *told, config_.base_frame, ++camera_seed), {}};
+        ++camera_seed;
+        Camera cam{std::make_unique<SimulatedDepthCamera>(nh, mesh, mount, *told, config_.base_frame, camera_seed), {},
+                   SensorClock(config_.camera_clock, camera_seed)};
         if (const std::string difference = cam.camera->mountDifference(); !difference.empty())
           NODELET_INFO("simulator: %s", difference.c_str());
         auto& extrinsics = config_.extrinsicsOnTf(mount.name) ? cam.extrinsics_on_tf : camera_extrinsics;
@@ -191,26 +208,35 @@ class SimulatorNodelet : public nodelet::Nodelet {
       }
       faults_->trackLeftWheel(chair_->leftTicks(), since_start);
       if (due.encoders && !encoders_silent_ && !faults_->encodersDropped(since_start)) {
-        const SimulatedEncoderReading reading =
-            faults_->encoderReading(t, chair_->leftTicks(), chair_->rightTicks(), t_physics, since_start, encoders_ahead_);
+        const double encoder_stamp = driverSample(encoder_clock_, t_physics, t).stamp;  // t unless encoder_jitter
+        const SimulatedEncoderReading reading = faults_->encoderReading(
+            encoder_stamp, chair_->leftTicks(), chair_->rightTicks(), t_physics, since_start, encoders_ahead_);
         encoders_->publishJointStates(reading);
         if (config_.publish_wheel_encoders) encoders_->publishCounters(faults_->encoderSendOrder(reading, since_start));
       }
       if (due.ground_truth)
         truth_->publish(stamp, chair_->truePose(), chair_->linearVelocity(), chair_->angularVelocity());
+      for (Camera& cam : cameras_) cam.camera->release(t_physics);  // the frames that arrive now (latency)
       if (due.camera && !cameras_.empty()) {
         // Pipelined: the consumers of the previous frame need the encoder readings that follow
-        // it (odometry at the frame's stamp), so wait for them one frame later.
-        if (lockstep_ && last_frame_t >= 0.0 && !lockstep_->waitFor(last_frame_t, config_.lockstep_timeout))
+        // it (odometry at the frame's stamp), so wait for them one frame later (with a latency:
+        // for the last frame that has arrived).
+        const double awaited_t = config_.camera_clock.exact() ? last_frame_t : lastSentFrameStamp();
+        if (lockstep_ && awaited_t >= 0.0 && !lockstep_->waitFor(awaited_t, config_.lockstep_timeout))
           NODELET_WARN_THROTTLE(5.0, "simulator: lockstep consumers did not process the frame at %.3f s within %.1f s; going on",
-                                last_frame_t, config_.lockstep_timeout);
+                                awaited_t, config_.lockstep_timeout);
         for (Camera& cam : cameras_) {
+          // Exposed now; the driver stamps it on arrival (exactly now by default), or it is lost.
+          const SensorClock::Sample frame = driverSample(cam.clock, t_physics, t);
+          if (!frame.delivered) continue;
+          const ros::Time frame_stamp(frame.stamp);
           // Before the image, with its stamp: as a driver sends its frames' transforms.
           if (!cam.extrinsics_on_tf.empty() && !faults_->extrinsicsWithheld()) {
-            for (auto& tf : cam.extrinsics_on_tf) tf.header.stamp = stamp;
+            for (auto& tf : cam.extrinsics_on_tf) tf.header.stamp = frame_stamp;
             broadcaster_->sendTransform(cam.extrinsics_on_tf);
           }
-          cam.camera->publish(stamp, chair_->truePose(), *faults_, since_start, depth_lost_);
+          cam.camera->publish(frame_stamp, chair_->truePose(), *faults_, since_start, depth_lost_, t_physics,
+                              frame.arrival);
         }
         last_frame_t = t;
       }
@@ -220,11 +246,19 @@ class SimulatorNodelet : public nodelet::Nodelet {
     }
   }
 
+  /// The latest stamp of a frame that has arrived (been published), over the cameras; -1: none yet.
+  double lastSentFrameStamp() const {
+    double latest = -1.0;
+    for (const Camera& cam : cameras_) latest = std::max(latest, cam.camera->lastSentStamp());
+    return latest;
+  }
+
   SimulatorConfig config_;
   CallbackGuard callbacks_{"simulator"};
   World world_;
   std::unique_ptr<SimulatedWheelchair> chair_;
   std::unique_ptr<FaultInjector> faults_;
+  SensorClock encoder_clock_{SensorClockParams{}, 0};  // the encoders' driver (encoder_jitter)
   std::vector<Camera> cameras_;
   std::unique_ptr<SimulatedEncoderPublisher> encoders_;
   std::unique_ptr<GroundTruthPublisher> truth_;

@@ -5,8 +5,11 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/node_handle.h>
 #include <ros/publisher.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,9 +32,15 @@ class SimulatedDepthCamera {
   /// "x: the chair profile's mount ... is 0.010 m / 0.500 deg off ..." when told != true, else "".
   std::string mountDifference() const;
 
-  /// Renders and publishes the frame at `stamp` (when anybody listens), faults applied.
+  /// Renders the frame of the chair at `base_pose` (when anybody listens), stamped `stamp`,
+  /// faults applied, and publishes it at once, or, when `send_at` is after `now` (a driver's
+  /// latency, SensorClock), holds it until release() reaches send_at.
   void publish(const ros::Time& stamp, const Pose2D& base_pose, const FaultInjector& faults, double since_start,
-               bool depth_lost);
+               bool depth_lost, double now = 0.0, double send_at = 0.0);
+  /// Publishes the frames held until `now` or earlier, in order.
+  void release(double now);
+  /// The `stamp` of the last frame published (-1 before any).
+  double lastSentStamp() const { return last_sent_stamp_; }
 
  private:
   CameraMount mount_, told_;
@@ -39,6 +48,14 @@ class SimulatedDepthCamera {
   std::unique_ptr<SimulatedKinect> kinect_;
   ros::Publisher image_pub_, info_pub_;
   std::vector<uint8_t> last_data_;  // for the frozen-frame fault
+  struct Held {
+    double send_at, stamp;
+    sensor_msgs::ImagePtr image;
+    sensor_msgs::CameraInfoPtr info;
+  };
+  std::deque<Held> held_;  // rendered, not yet arrived (in send_at order)
+  double last_sent_stamp_ = -1.0;
+  void send(const Held& frame);
 };
 
 }  // namespace wheelchair_nav
