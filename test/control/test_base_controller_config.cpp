@@ -55,6 +55,15 @@ TEST(BaseControllerConfig, BadValuesNameTheParameter) {
     test::expectReadRefusesNaming([](const std::string& y) { readYaml(y); }, yaml, name);
 }
 
+// A tf wait blocks the controller's queue (no command while it waits): more than 1 s is absurd
+// (issue 22, finding 10).
+TEST(BaseControllerConfig, TransformTimeoutIsBounded) {
+  test::expectReadRefusesNaming([](const std::string& y) { readYaml(y); }, "transform_timeout: 5.0\n", "transform_timeout");
+  test::expectReadRefusesNaming([](const std::string& y) { readYaml(y); }, "transform_timeout: 1.5\n", "transform_timeout");
+  EXPECT_EQ(readYaml("transform_timeout: 1.0\n").transform_timeout, 1.0);
+  EXPECT_EQ(readYaml("transform_timeout: 0.0\n").transform_timeout, 0.0);  // no wait: the latest transform
+}
+
 // The obstacle stop must leave room to stop: at the paper chair's 0.3 m/s and 0.3 m/s^2, with
 // obstacle_timeout 0.5 s + one control period (0.05 s) to react, 0.165 + 0.15 = 0.315 m.
 TEST(BaseControllerConfig, StopDistanceShorterThanTheStoppingDistanceIsFatal) {

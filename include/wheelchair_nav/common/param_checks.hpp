@@ -48,6 +48,14 @@ class ParamChecks {
     if (v.empty()) self().fail(name, "must not be empty");
     return v;
   }
+  /// A time to wait for a tf transform, in [0, 1] s: the wait blocks the callback queue it
+  /// runs on (the controller's sends no command while it waits), so a longer one is absurd.
+  double tfWait(const std::string& name, double fallback) const {
+    const double v = self().get(name, fallback);
+    if (!(v >= 0.0 && v <= 1.0))
+      self().fail(name, "must be in [0, 1] s (a tf wait blocks the callback queue), got " + std::to_string(v));
+    return v;
+  }
   /// An integer within [min, max] (a queue size, a stride, a cell budget).
   int intInRange(const std::string& name, int fallback, int min, int max) const {
     const int v = self().get(name, fallback);

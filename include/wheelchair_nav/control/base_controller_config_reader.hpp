@@ -42,7 +42,7 @@ BaseControllerNodeConfig readBaseControllerConfig(const Params& p, const std::st
   k.max_time_step = 2.0 / c.control_rate;  // a late tick counts as two periods: no skipped acceleration limit
   SafetySupervisorConfig& s = c.safety;
   s.pose_timeout = p.positive("pose_timeout", s.pose_timeout);
-  c.transform_timeout = p.nonNegative("transform_timeout", c.transform_timeout);
+  c.transform_timeout = p.tfWait("transform_timeout", c.transform_timeout);
   c.path_age.max_path_age = p.positive("max_path_age", c.path_age.max_path_age);
   c.pose_jump.jump_distance = p.positive("pose_jump_distance", c.pose_jump.jump_distance);
   c.pose_jump.jump_angle = p.positive("pose_jump_angle", c.pose_jump.jump_angle);

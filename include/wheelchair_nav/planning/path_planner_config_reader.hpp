@@ -47,7 +47,7 @@ PathPlannerNodeConfig readPathPlannerNodeConfig(const Params& p) {
   c.smoother.waypoint_spacing = p.nonNegative("waypoint_spacing", c.smoother.waypoint_spacing);
   p.require(c.smoother.validate());
   p.uniqueFrames({{"map_frame", c.map_frame}, {"base_frame", c.base_frame}});
-  c.tf_timeout = p.nonNegative("tf_timeout", c.tf_timeout);
+  c.tf_timeout = p.tfWait("tf_timeout", c.tf_timeout);
   NavigationGoalConfig& g = c.goal;
   WHEELCHAIR_NAV_READ_SAME_NAMED(p, g, goal_tolerance, controller_timeout, stopped_timeout, pose_timeout);
   p.require(g.validate());
