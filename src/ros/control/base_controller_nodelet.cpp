@@ -64,7 +64,8 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     safety_ = std::make_unique<SafetySupervisor>(config_.safety);
     path_guard_ = std::make_unique<PathGuard>(config_.path_age, PoseJumpDetector(config_.pose_jump, config_.control.max_linear_velocity,
                                               config_.control.max_angular_velocity), config_.pose_frame, ros::Time::now());
-    obstacle_gate_ = std::make_unique<ObstacleViewGate>(config_.obstacle, config_.obstacle_stride);
+    obstacle_gate_ =
+        std::make_unique<ObstacleViewGate>(config_.obstacle, config_.obstacle_stride, config_.safety.future_tolerance);
     tf_ = std::make_unique<TfListening>(nh);
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     state_pub_ = nh.advertise<ControllerState>("controller_state", 10, true);
@@ -155,7 +156,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     }
     const std::vector<Eigen::Vector3f> points = stridedFinitePoints(*msg, config_.obstacle_stride, T_base_cloud);
     // A blind (covered, too near, all NaN, empty) or frozen camera is no view: the last one ages out.
-    if (const std::string blind = obstacle_gate_->problem(*msg, points); !blind.empty()) {
+    if (const std::string blind = obstacle_gate_->problem(*msg, points, ros::Time::now().toSec()); !blind.empty()) {
       NODELET_WARN_THROTTLE(2.0, "base_controller: obstacle cloud is no view: %s", blind.c_str());
       safety_->refuseObstacleView(blind);
       return;

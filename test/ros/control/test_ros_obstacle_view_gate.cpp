@@ -7,8 +7,9 @@
 namespace wheelchair_nav {
 namespace {
 
-sensor_msgs::PointCloud2 organised(uint32_t width, uint32_t height) {
+sensor_msgs::PointCloud2 organised(uint32_t width, uint32_t height, double stamp = 100.0) {
   sensor_msgs::PointCloud2 msg;
+  msg.header.stamp = ros::Time(stamp);
   msg.width = width;
   msg.height = height;
   return msg;  // the gate reads the size; the points come as stridedFinitePoints gives them
@@ -21,15 +22,23 @@ std::vector<Eigen::Vector3f> points(size_t n, float x) {
 }
 
 TEST(ObstacleViewGate, BlindOrFrozenCloudsAreNoView) {
-  ObstacleViewGate gate(ObstacleStopConfig{}, 4);  // 640 x 480 at stride 4: 19200 sampled
+  ObstacleViewGate gate(ObstacleStopConfig{}, 4, 0.05);  // 640 x 480 at stride 4: 19200 sampled
   const sensor_msgs::PointCloud2 cloud = organised(640, 480);
-  EXPECT_EQ(gate.problem(cloud, points(15000, 1.0f)), "");
-  EXPECT_EQ(gate.problem(cloud, points(15000, 1.1f)), "");  // noise: every real frame differs
-  EXPECT_EQ(gate.problem(cloud, points(15000, 1.1f)), "the same frame again (a frozen camera)");
-  EXPECT_EQ(gate.problem(cloud, {}), "0% valid points (needs 10%): a blind or covered camera?");  // all NaN
-  EXPECT_EQ(gate.problem(cloud, {}), "0% valid points (needs 10%): a blind or covered camera?");  // not "frozen"
-  EXPECT_EQ(gate.problem(organised(0, 0), {}), "an empty cloud");
-  EXPECT_EQ(gate.problem(cloud, points(15000, 1.2f)), "");
+  EXPECT_EQ(gate.problem(cloud, points(15000, 1.0f), 100.0), "");
+  EXPECT_EQ(gate.problem(cloud, points(15000, 1.1f), 100.0), "");  // noise: every real frame differs
+  EXPECT_EQ(gate.problem(cloud, points(15000, 1.1f), 100.0), "the same frame again (a frozen camera)");
+  EXPECT_EQ(gate.problem(cloud, {}, 100.0), "0% valid points (needs 10%): a blind or covered camera?");  // all NaN
+  EXPECT_EQ(gate.problem(cloud, {}, 100.0), "0% valid points (needs 10%): a blind or covered camera?");  // not "frozen"
+  EXPECT_EQ(gate.problem(organised(0, 0), {}, 100.0), "an empty cloud");
+  EXPECT_EQ(gate.problem(cloud, points(15000, 1.2f), 100.0), "");
+}
+
+// A cloud stamped ahead is no view: kept, it would count as fresh once the clock caught up with
+// its stamp, however long the camera had been dead by then.
+TEST(ObstacleViewGate, ACloudStampedAheadIsNoView) {
+  ObstacleViewGate gate(ObstacleStopConfig{}, 4, 0.05);
+  EXPECT_EQ(gate.problem(organised(640, 480, 105.0), points(15000, 1.0f), 100.0), "stamped 5.00 s in the future");
+  EXPECT_EQ(gate.problem(organised(640, 480, 100.04), points(15000, 1.1f), 100.0), "");  // within the tolerance
 }
 
 }  // namespace

@@ -16,14 +16,19 @@ namespace wheelchair_nav {
 
 class ObstacleViewGate {
  public:
-  ObstacleViewGate(const ObstacleStopConfig& config, int stride) : config_(config), stride_(stride) {}
-  /// "" when `points` (the finite points stridedFinitePoints sampled of `msg`) are a view, else
-  /// why not: too few valid points (obstacleViewProblem), or the previous frame again.
-  std::string problem(const sensor_msgs::PointCloud2& msg, const std::vector<Eigen::Vector3f>& points);
+  /// `future_tolerance`: s a cloud may be stamped ahead of the clock (stamp_freshness.hpp).
+  ObstacleViewGate(const ObstacleStopConfig& config, int stride, double future_tolerance)
+      : config_(config), stride_(stride), future_tolerance_(future_tolerance) {}
+  /// "" when `points` (the finite points stridedFinitePoints sampled of `msg`) are a view at
+  /// `now` (s), else why not: stamped ahead (it would count as fresh once the clock caught up
+  /// with it, however long the camera has been dead by then), too few valid points
+  /// (obstacleViewProblem), or the previous frame again.
+  std::string problem(const sensor_msgs::PointCloud2& msg, const std::vector<Eigen::Vector3f>& points, double now);
 
  private:
   ObstacleStopConfig config_;
   int stride_;
+  double future_tolerance_;
   // The frozen-frame gate compares the sampled points (noise makes every real frame differ);
   // it asks a cloud whether the frame has any return: one point says yes.
   FrozenFrameGate frozen_;
