@@ -89,9 +89,11 @@ TEST(ControllerStalePose, ReconfigureTo2MetresPerSecondIsClampedToTheChairProfil
   EXPECT_DOUBLE_EQ(param, 0.3);
 }
 
-// One encoder driver's clock 5 s ahead: its readings would stay tf's newest pose for 5 s, fresh
-// by age. The chair must stop within the pose timeout and say why. Runs last: when the fault
-// ends, the encoder odometry sees time jump back and resets to the origin.
+// One encoder driver's clock 5 s ahead: kept, its readings would stay tf's newest pose for 5 s,
+// fresh by age, and the odometry would reset to the origin when the stamps came back. The
+// encoder odometry refuses them (their ticks come with the next good reading): the pose goes
+// stale, the chair stops within the pose timeout, and once the clock agrees again it finishes
+// its goal where the truth says, the odometry never reset.
 TEST(ControllerStalePose, EncoderReadingsStampedAheadStopTheChair) {
   ros::NodeHandle nh;
   testing_utils::LatestMessage<nav_msgs::Odometry> truth(nh, "ground_truth");
@@ -126,18 +128,17 @@ TEST(ControllerStalePose, EncoderReadingsStampedAheadStopTheChair) {
       << state.last().reason << "'";
   EXPECT_LT((ros::Time::now() - faulted).toSec(), 2.0);
   EXPECT_EQ(state.last().phase, "stopped");
-  EXPECT_EQ(state.last().reason.rfind("stale pose: stamped", 0), 0u) << state.last().reason;
+  EXPECT_EQ(state.last().reason.rfind("stale pose", 0), 0u) << state.last().reason;
   EXPECT_TRUE(state.last().pose_stale);
   testing_utils::waitFor([] { return false; }, 2.0);  // stays stopped while the stamps are ahead
   EXPECT_LT(speed(), 0.005);
 
-  path.header.stamp = ros::Time::now();
-  path.poses.clear();
-  goal_pub.publish(path);  // cancel before the clock comes back (the odometry resets)
   fault.request.data = false;
   ASSERT_TRUE(ahead.call(fault));
-  testing_utils::waitFor([] { return false; }, 1.0);
-  EXPECT_LT(speed(), 0.005);
+  ASSERT_TRUE(testing_utils::waitFor([&] { return state.last().phase == "done"; }, 30.0))
+      << "did not finish the goal once the stamps were right; controller: " << state.last().phase << " '"
+      << state.last().reason << "'";
+  EXPECT_NEAR(truth.last().pose.pose.position.x, wp.pose.position.x, 0.05) << "the odometry lost its way (a reset?)";
 }
 
 }  // namespace wheelchair_nav

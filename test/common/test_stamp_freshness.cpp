@@ -18,6 +18,13 @@ TEST(StampFreshness, OldAndFutureStampsAreStale) {
   EXPECT_FALSE(isFresh(std::numeric_limits<double>::infinity(), 10.0, rule));
 }
 
+TEST(StampFreshness, StampedAheadOfTheClock) {
+  EXPECT_FALSE(stampedAhead(10.0, 10.04, 0.05));
+  EXPECT_FALSE(stampedAhead(10.0, 3.0, 0.05));  // old is not ahead
+  EXPECT_TRUE(stampedAhead(10.0, 15.0, 0.05));
+  EXPECT_TRUE(stampedAhead(10.0, std::numeric_limits<double>::quiet_NaN(), 0.05));
+}
+
 TEST(StampFreshness, ValidateNamesTheBadMember) {
   EXPECT_EQ(StampFreshness{}.validate(), "");
   EXPECT_EQ((StampFreshness{0.0, 0.05}.validate()), "timeout: must be finite and > 0");

@@ -31,6 +31,11 @@ inline StampAge stampAge(double now, double stamp, const StampFreshness& rule) {
   return StampAge::kFresh;
 }
 
+/// Whether `stamp` is more than `tolerance` s ahead of `now` (a non-finite one counts as ahead).
+inline bool stampedAhead(double now, double stamp, double tolerance) {
+  return !(stamp - now <= tolerance);
+}
+
 inline bool isFresh(double now, double stamp, const StampFreshness& rule) {
   return stampAge(now, stamp, rule) == StampAge::kFresh;
 }

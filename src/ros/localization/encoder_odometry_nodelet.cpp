@@ -21,6 +21,7 @@
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"
 #include "wheelchair_nav/localization/encoder/time_jump_gate.hpp"
+#include "wheelchair_nav/common/stamp_freshness.hpp"
 #include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/package_directory.hpp"
@@ -89,6 +90,14 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
   void integrate(const ros::Time& stamp, int64_t left_ticks, int64_t right_ticks, uint32_t tpr) {
     encoder_rate_->tick();
     std::lock_guard<std::mutex> lock(mutex_);  // the diagnostics read the state from the timer
+    const ros::Time clock = ros::Time::now();
+    if (stampedAhead(clock.toSec(), stamp.toSec(), config_.future_tolerance)) {
+      ++future_readings_;
+      NODELET_ERROR_THROTTLE(2.0, "encoder_odometry: reading stamped %.3f s ahead of the clock refused (the encoder "
+                             "driver's clock is off?); its ticks come with the next good reading",
+                             (stamp - clock).toSec());
+      return;
+    }
     const std::vector<GatedEncoderReading> now =
         time_jump_gate_.admit({stamp.toSec(), static_cast<int64_t>(stamp.toNSec()), left_ticks, right_ticks, tpr},
                               odometry_->lastStamp());
@@ -197,10 +206,13 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     else if (stalled_) s.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "wheel_encoders stalled (%.1f s)", age);
     else if (const std::string wheel = odometry_->stuckWheel(); !wheel.empty())
       s.summary(diagnostic_msgs::DiagnosticStatus::WARN, wheel + " wheel counter static while the other wheel rolls (stuck?)");
+    else if (future_readings_ > reported_future_)
+      s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "readings stamped ahead of the clock refused");
     else if (const char* problem = newProblem())
       s.summary(diagnostic_msgs::DiagnosticStatus::WARN, problem);
     else s.summary(diagnostic_msgs::DiagnosticStatus::OK, "integrating");
     reported_ = counts_;
+    reported_future_ = future_readings_;
     s.add("last reading age [s]", age);
     s.add("readings", count(EncoderUpdate::kUpdated));
     s.add("glitches rejected", count(EncoderUpdate::kRejectedGlitch));
@@ -209,6 +221,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     s.add("time jumps back (resets)", count(EncoderUpdate::kTimeJumpedBack));
     s.add("readings out of order", count(EncoderUpdate::kOutOfOrder));
     s.add("late readings dropped (no jump back)", time_jump_gate_.dropped());
+    s.add("readings stamped ahead of the clock refused", future_readings_);
     s.add("readings with a wheel counter static (stuck?)", stuck_wheel_readings_);
     const Pose2D& pose = odometry_->pose();
     s.addf("pose (x, y, yaw)", "%.3f m, %.3f m, %.1f deg", pose.x, pose.y, pose.yaw * 180.0 / M_PI);
@@ -242,6 +255,7 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
   std::array<size_t, 8> counts_{};  // per EncoderUpdate value
   std::array<size_t, 8> reported_{};  // counts_ at the last diagnostics report
   size_t stuck_wheel_readings_ = 0;
+  size_t future_readings_ = 0, reported_future_ = 0;
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
   diagnostic_updater::FrequencyStatus* encoder_rate_ = nullptr;  // owned by diagnostics_
 };

@@ -43,6 +43,10 @@ struct EncoderOdometryNodeConfig {
   std::string base_frame = "base_link";
   bool publish_tf = true;
   double stall_timeout = 0.5;  // s without readings before warning that the stream stalled
+  // s: a reading stamped further ahead of the clock is refused (the counters are cumulative:
+  // the next good reading carries its ticks); kept, it would leave tf's newest pose in the
+  // future, and the odometry would reset when the stamps came back.
+  double future_tolerance = 0.05;
   int ticks_per_revolution = 0;  // 0: trust the message's field
   double expected_rate = 100.0;  // Hz of wheel_encoders, for /diagnostics (half to double is fine)
   std::string input = "wheel_encoders";  // or joint_states
@@ -67,6 +71,7 @@ EncoderOdometryNodeConfig readEncoderOdometryNodeConfig(const Params& p, const s
   p.uniqueFrames({{"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}});
   c.publish_tf = p.get("publish_tf", c.publish_tf);
   c.stall_timeout = p.positive("stall_timeout", c.stall_timeout);
+  c.future_tolerance = p.nonNegative("future_tolerance", c.future_tolerance);
   c.ticks_per_revolution = c.chair.ticks_per_revolution;
   c.expected_rate = p.positive("expected_rate", c.expected_rate);
   c.input = p.get("input", c.input);
