@@ -23,3 +23,4 @@ wheelchair_rostest(kinect_fakenect ARGS fakenect_lib_dir:=${FAKENECT_LIBRARY_DIR
 wheelchair_rostest(record_replay_complete)
 wheelchair_rostest(camera_info_faults)
 wheelchair_rostest(drive_watchdog)
+wheelchair_rostest(param_types)

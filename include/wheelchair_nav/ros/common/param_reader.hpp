@@ -3,11 +3,13 @@
 // config struct, and a bad one stops the nodelet with a fatal error that names it.
 #include <ros/ros.h>
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "wheelchair_nav/common/param_checks.hpp"
+#include "wheelchair_nav/ros/common/typed_param.hpp"
 
 namespace wheelchair_nav {
 
@@ -22,11 +24,15 @@ class ParamReader : public ParamChecks<ParamReader> {
  public:
   explicit ParamReader(const ros::NodeHandle& private_nh) : nh_(private_nh) {}
 
+  /// The parameter, or `fallback` when it is not set. A value of another type is a
+  /// ParameterError naming both types (typed_param.hpp: an int is a double, nothing else
+  /// converts), as YamlParamReader throws: never the default in silence.
   template <typename T>
   T get(const std::string& name, const T& fallback) const {
-    T value;
-    nh_.param<T>(name, value, fallback);
-    return value;
+    XmlRpc::XmlRpcValue value;
+    if (!nh_.getParam(name, value)) return fallback;
+    if (std::optional<T> typed = typed_param::as<T>(value)) return *typed;
+    fail(name, typed_param::mismatch<T>(value));
   }
   bool has(const std::string& name) const { return nh_.hasParam(name); }
   /// Throws a ParameterError naming the parameter in this node's namespace.
