@@ -17,8 +17,17 @@ class NodeletDiagnostics {
   NodeletDiagnostics(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh, const std::string& node_name)
       : updater_(nh, private_nh, node_name) {
     updater_.setHardwareID("wheelchair");
-    // The updater publishes at its own ~diagnostic_period (1 s); it is polled faster.
-    timer_ = ros::NodeHandle(nh).createTimer(ros::Duration(0.25), [this](const ros::TimerEvent&) { updater_.update(); });
+    // The updater publishes at its own ~diagnostic_period (1 s); it is polled faster. A task that
+    // throws must not end the manager (every nodelet in it): logged, the next poll tries again.
+    timer_ = ros::NodeHandle(nh).createTimer(ros::Duration(0.25), [this, node_name](const ros::TimerEvent&) {
+      try {
+        updater_.update();
+      } catch (const std::exception& e) {
+        ROS_ERROR_THROTTLE(5.0, "%s: a diagnostics task failed: %s", node_name.c_str(), e.what());
+      } catch (...) {
+        ROS_ERROR_THROTTLE(5.0, "%s: a diagnostics task failed (not a std::exception)", node_name.c_str());
+      }
+    });
   }
 
   diagnostic_updater::Updater& updater() { return updater_; }
