@@ -33,13 +33,10 @@
 #include "wheelchair_nav/ros/common/package_directory.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/common/static_transform_keeper.hpp"
-#include "wheelchair_nav/ros/common/transform_conversions.hpp"
 #include "wheelchair_nav/ros/control/controller_reconfigure.hpp"
-#include "wheelchair_nav/ros/control/obstacle_view_gate.hpp"
+#include "wheelchair_nav/ros/control/obstacle_cloud_reader.hpp"
 #include "wheelchair_nav/ros/control/path_guard.hpp"
 #include "wheelchair_nav/ros/control/waypoints_from_path.hpp"
-#include "wheelchair_nav/ros/sensors/cloud_points.hpp"
-#include "wheelchair_nav/ros/sensors/cloud_validation.hpp"
 
 namespace wheelchair_nav {
 
@@ -64,8 +61,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     safety_ = std::make_unique<SafetySupervisor>(config_.safety);
     path_guard_ = std::make_unique<PathGuard>(config_.path_age, PoseJumpDetector(config_.pose_jump, config_.control.max_linear_velocity,
                                               config_.control.max_angular_velocity), config_.pose_frame, ros::Time::now());
-    obstacle_gate_ =
-        std::make_unique<ObstacleViewGate>(config_.obstacle, config_.obstacle_stride, config_.safety.future_tolerance);
+    obstacle_reader_ = std::make_unique<ObstacleCloudReader>(config_);
     tf_ = std::make_unique<TfListening>(nh);
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     state_pub_ = nh.advertise<ControllerState>("controller_state", 10, true);
@@ -142,26 +138,16 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   }
 
   void onObstacleCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
-    // A malformed cloud is not a fresh view: the obstacle camera goes stale and forward motion stops.
-    if (const std::string problem = cloudProblem(*msg); !problem.empty()) {
-      NODELET_ERROR_THROTTLE(5.0, "base_controller: malformed obstacle cloud ignored: %s", problem.c_str());
+    // A malformed, unplaced, future-stamped, blind or frozen cloud is no view: the last one ages
+    // out, the obstacle camera goes stale and forward motion stops.
+    const ObstacleCloudReader::Reading r = obstacle_reader_->read(*msg, tf_->buffer, ros::Time::now().toSec());
+    if (r.refused.empty()) {
+      safety_->observeObstacle(msg->header.stamp.toSec(), r.distance);
       return;
     }
-    Eigen::Isometry3f T_base_cloud;
-    try {  // the extrinsic: static
-      T_base_cloud = toIsometry(tf_->buffer.lookupTransform(config_.base_frame, msg->header.frame_id, ros::Time(0)).transform).cast<float>();
-    } catch (const tf2::TransformException& e) {
-      NODELET_WARN_THROTTLE(2.0, "base_controller: obstacle cloud not placed: %s", e.what());
-      return;
-    }
-    const std::vector<Eigen::Vector3f> points = stridedFinitePoints(*msg, config_.obstacle_stride, T_base_cloud);
-    // A blind (covered, too near, all NaN, empty) or frozen camera is no view: the last one ages out.
-    if (const std::string blind = obstacle_gate_->problem(*msg, points, ros::Time::now().toSec()); !blind.empty()) {
-      NODELET_WARN_THROTTLE(2.0, "base_controller: obstacle cloud is no view: %s", blind.c_str());
-      safety_->refuseObstacleView(blind);
-      return;
-    }
-    safety_->observeObstacle(msg->header.stamp.toSec(), obstacleDistanceAhead(points, config_.obstacle));
+    if (r.malformed) NODELET_ERROR_THROTTLE(5.0, "base_controller: obstacle cloud ignored: %s", r.refused.c_str());
+    else NODELET_WARN_THROTTLE(2.0, "base_controller: obstacle cloud is no view: %s", r.refused.c_str());
+    safety_->refuseObstacleView(r.refused);
   }
 
   void onTimer(const ros::TimerEvent& event) {
@@ -304,7 +290,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   std::unique_ptr<RotateTranslateController> controller_;
   std::unique_ptr<SafetySupervisor> safety_;
   std::unique_ptr<PathGuard> path_guard_;  // a new path's age; a pose jump while driving it
-  std::unique_ptr<ObstacleViewGate> obstacle_gate_;
+  std::unique_ptr<ObstacleCloudReader> obstacle_reader_;
   std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   std::unique_ptr<StaticTransformKeeper> static_keeper_;
   ros::Publisher cmd_pub_, state_pub_;
