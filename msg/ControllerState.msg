@@ -6,3 +6,5 @@ uint32 goal_id            # number of goals accepted so far (the current goal's 
 uint32 waypoint_index
 uint32 waypoint_count
 bool pose_stale
+time path_stamp           # header.stamp of the last path taken or refused: the path's id (0: none yet,
+                          # or a hand-made path without a stamp)

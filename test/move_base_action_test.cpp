@@ -98,11 +98,22 @@ class MoveBaseActionTest : public ::testing::Test {
     return T_mocap_start_.inverse() * T_mocap_chair;
   }
 
-  /// The chair has stopped: after a second of sim time the last command is zero and the truth
-  /// moved less than 5 mm / 0.005 rad (the mocap noise is far below).
+  /// The simulated drive at rest (its velocities, after the actuator's lag, under 1 mm/s and
+  /// 1 mrad/s) within `sim_seconds`.
+  bool comesToRest(double sim_seconds) {
+    return testing_utils::waitFor([this] {
+      const nav_msgs::Odometry t = truth_.last();
+      return std::abs(t.twist.twist.linear.x) < 1e-3 && std::abs(t.twist.twist.angular.z) < 1e-3;
+    }, sim_seconds);
+  }
+
+  /// The chair has stopped: the drive comes to rest within 2 s of sim time (its lag, 0.15 s,
+  /// leaves a tail that from 0.15 m/s still moved 5 mm in the second after a fixed 0.3 s wait:
+  /// the flake under load, when a stop reached a faster chair), then for a second the last
+  /// command is zero and the truth moves less than 5 mm / 0.005 rad (the mocap noise is far below).
   void expectStopped(const char* when) {
     T_mocap_start_ = lookup("mocap", "map");
-    testing_utils::waitFor([] { return false; }, 0.3);
+    EXPECT_TRUE(comesToRest(2.0)) << when << ": the drive did not come to rest";
     const Eigen::Isometry3d before = truthInOdom();
     testing_utils::waitFor([] { return false; }, 1.0);
     const Eigen::Isometry3d after = truthInOdom();
@@ -322,6 +333,34 @@ TEST_F(MoveBaseActionTest, InitialPoseWhileDrivingStopsTheChairAndReplans) {
   // Where the goal now is in odom: by the chair's estimate, it is there.
   const Eigen::Vector3d goal_now = lookup("odom", "map") * goal_in_map.translation();
   EXPECT_LT((lookup("odom", "base_link").translation() - goal_now).head<2>().norm(), goal_tolerance_);
+}
+
+// Issue 22, finding 6, the controller's side: a path in map, converted into odom once, and
+// initialpose moving map -> odom under it: the controller stops ("pose jumped") until a new path.
+TEST_F(MoveBaseActionTest, APathInMapStopsWhenMapToOdomJumps) {
+  ros::Publisher pose_pub = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 1, true);
+  ros::Publisher waypoints_pub = nh_.advertise<nav_msgs::Path>("waypoints", 1, true);
+  ASSERT_TRUE(testing_utils::waitFor([&] { return pose_pub.getNumSubscribers() > 0 && waypoints_pub.getNumSubscribers() > 0; }, 10.0));
+  nav_msgs::Path path;
+  path.header.frame_id = "map";
+  path.header.stamp = ros::Time::now();
+  // To the farther of two free places in odom, given in map.
+  const Eigen::Vector3d chair = lookup("odom", "base_link").translation(), a(0.0, 0.0, 0.0), b(-1.5, 0.5, 0.0);
+  const Eigen::Vector3d to_in_map = lookup("map", "odom") * ((chair - a).norm() > (chair - b).norm() ? a : b);
+  geometry_msgs::PoseStamped to;
+  to.pose.position.x = to_in_map.x();
+  to.pose.position.y = to_in_map.y();
+  path.poses.push_back(to);
+  waypoints_pub.publish(path);
+  T_mocap_start_ = lookup("mocap", "map");
+  ASSERT_TRUE(testing_utils::waitFor([&] { return speedOverHalfASecond() > 0.1; }, 20.0)) << "the path never drove";
+  publishInitialPose(pose_pub, lookup("map", "base_link") * planar(0.0, 0.5, 0.0));
+  EXPECT_TRUE(testing_utils::waitFor([&] { return state_.last().reason.rfind("pose jumped", 0) == 0; }, 3.0))
+      << state_.last().phase << ": " << state_.last().reason;
+  EXPECT_EQ(state_.last().phase, "stopped");
+  EXPECT_TRUE(comesToRest(2.0)) << "still driving after map -> odom jumped";
+  EXPECT_LT(speedOverHalfASecond(), 0.005);
+  waypoints_pub.publish(nav_msgs::Path());  // a stop: the next case starts idle
 }
 
 // Issue 22, finding 5: the base controller restarted (unloaded and loaded again in its

@@ -47,8 +47,9 @@ GoalVerdict NavigationGoalTracker::start(const Eigen::Vector2d& goal, double now
   return verdict_;
 }
 
-void NavigationGoalTracker::pathSent(double now) {
+void NavigationGoalTracker::pathSent(double now, double path_stamp) {
   ++unacknowledged_;
+  sent_stamp_ = path_stamp;
   if (!active()) return;
   path_sent_ = true;
   path_sent_at_ = now;
@@ -71,6 +72,7 @@ GoalVerdict NavigationGoalTracker::onControllerReport(const ControllerReport& re
     unacknowledged_ -= std::min(unacknowledged_, report.goal_id - *last_goal_id_);
   }
   last_goal_id_ = report.goal_id;
+  reported_stamp_ = report.path_stamp;
   if (!controllerOnGoal()) return verdict_;
 
   if (report.phase == "done") {

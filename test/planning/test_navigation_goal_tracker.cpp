@@ -139,6 +139,19 @@ TEST_F(DrivingTracker, StopsSentAfterTheGoalEndedKeepTheCountRight) {
   EXPECT_EQ(tracker.onControllerReport(report(7, "done"), 3.0, kGoal), GoalVerdict::kSucceeded);
 }
 
+// The path's id (its stamp) in the reports: a path another publisher sent (counted by the
+// controller, not by the planner) is not taken for the goal's, even when the counts agree.
+TEST(NavigationGoalTracker, AReportAboutAnotherPublishersPathIsNotTheGoals) {
+  NavigationGoalTracker tracker{NavigationGoalConfig{}};
+  tracker.onControllerReport(ControllerReport{4, "idle", "", 0.0}, 0.0, Eigen::Vector2d::Zero());
+  ASSERT_EQ(tracker.start(kGoal, 1.0), GoalVerdict::kActive);
+  tracker.pathSent(1.0, 100.0);
+  // Before the controller took it, a user's path (stamp 100.5) arrived: its report counts 5.
+  EXPECT_EQ(tracker.onControllerReport(ControllerReport{5, "done", "", 100.5}, 1.1, kGoal), GoalVerdict::kActive);
+  EXPECT_FALSE(tracker.controllerOnGoal());
+  EXPECT_EQ(tracker.onControllerReport(ControllerReport{6, "done", "", 100.0}, 5.0, kGoal), GoalVerdict::kSucceeded);
+}
+
 }  // namespace
 }  // namespace wheelchair_nav
 

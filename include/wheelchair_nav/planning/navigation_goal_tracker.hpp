@@ -3,7 +3,9 @@
 // controller, without ROS. The planner sends paths on `waypoints`; the controller numbers every
 // path it receives (ControllerState.goal_id counts them) and reports its phase. Counting the
 // paths sent against the numbers reported tells which report is about the goal's latest path
-// (a report still about an earlier one, in flight, says nothing about it); from those the
+// (a report still about an earlier one, in flight, says nothing about it), and the path's id,
+// its stamp, echoed in the report, tells the planner's paths from others on the topic (a
+// user's, a test's) and from a replay a restarted controller refused; from those the
 // tracker decides when the goal succeeded, the controller done within goal_tolerance of it,
 // or must be aborted, and why.
 #include <Eigen/Core>
@@ -27,6 +29,7 @@ struct ControllerReport {
   uint32_t goal_id = 0;  ///< paths the controller has received so far
   std::string phase;     ///< idle | rotating | translating | final_rotation | done | stopped
   std::string reason;    ///< why it stopped or dropped the path
+  double path_stamp = 0.0;  ///< the stamp (id) of the path it is about; 0: unknown
 };
 
 enum class GoalVerdict {
@@ -46,7 +49,8 @@ class NavigationGoalTracker {
   GoalVerdict start(const Eigen::Vector2d& goal, double now);
   /// Every path sent to the controller, the goal's or any other (a stop, a goal from another
   /// source), since the controller numbers them all. With a goal active it is the goal's path.
-  void pathSent(double now);
+  /// `path_stamp`: the path's header.stamp, its id (0: none, counted only).
+  void pathSent(double now, double path_stamp = 0.0);
   /// A controller report; `chair` is where the chair is now (nothing: unknown).
   GoalVerdict onControllerReport(const ControllerReport& report, double now,
                                  const std::optional<Eigen::Vector2d>& chair);
@@ -65,10 +69,12 @@ class NavigationGoalTracker {
   const std::string& text() const { return text_; }
   const Eigen::Vector2d& goal() const { return goal_; }
   /// The controller's latest report was about the goal's latest path.
-  bool controllerOnGoal() const { return active() && path_sent_ && unacknowledged_ == 0; }
+  bool controllerOnGoal() const { return active() && path_sent_ && controllerOnLatestPath(); }
   bool controllerHeard() const { return last_goal_id_.has_value(); }
   /// The controller's latest report was about the latest path sent, whoever's goal it was.
-  bool controllerOnLatestPath() const { return controllerHeard() && unacknowledged_ == 0; }
+  bool controllerOnLatestPath() const {
+    return controllerHeard() && unacknowledged_ == 0 && (sent_stamp_ == 0.0 || reported_stamp_ == sent_stamp_);
+  }
 
  private:
   GoalVerdict abort(const std::string& why);
@@ -79,6 +85,7 @@ class NavigationGoalTracker {
   NavigationGoalConfig config_;
   std::optional<uint32_t> last_goal_id_;  ///< the controller's count in its latest report
   uint32_t unacknowledged_ = 0;           ///< paths sent that no report has counted yet
+  double sent_stamp_ = 0.0, reported_stamp_ = 0.0;  ///< the latest path's id, the latest report's
   GoalVerdict verdict_ = GoalVerdict::kNone;
   std::string text_;
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();

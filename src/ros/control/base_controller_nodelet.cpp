@@ -109,6 +109,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   // stops the chair; an empty one while not driving (a finished goal's end) keeps the state.
   void onWaypoints(const nav_msgs::Path::ConstPtr& path) {
     ++goal_id_;
+    path_stamp_ = path->header.stamp;  // the path's id, in controller_state
     safety_->newGoal();  // a new goal: the planner has seen the obstacle
     std::string refused = path->poses.empty() ? "" : path_guard_->refusal(*path, ros::Time::now());  // a stop: always
     std::vector<Waypoint> waypoints;
@@ -275,6 +276,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     state.phase = active && !reason_.empty() ? "stopped" : toString(phase);
     state.reason = reason_;
     state.goal_id = goal_id_;
+    state.path_stamp = path_stamp_;
     state.waypoint_index = controller_->waypointIndex();
     state.waypoint_count = controller_->waypointCount();
     state.pose_stale = safety_->poseStale();
@@ -299,6 +301,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   ros::WallTimer clock_watch_;
   ros::Time last_update_, last_state_publish_;
   uint32_t goal_id_ = 0;
+  ros::Time path_stamp_;  // the last path's, taken or refused
   size_t last_index_ = 0;
   std::string reason_;                             // why the chair is stopped ("" when driving)
   std::string last_phase_ = "idle", last_reason_;  // as last published, for the diagnostics

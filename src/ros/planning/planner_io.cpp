@@ -44,13 +44,13 @@ nav_msgs::Path PlannerIo::toPath(const std::vector<Eigen::Vector2d>& waypoints, 
 
 void PlannerIo::sendPlan(const std::vector<Eigen::Vector2d>& waypoints, double final_yaw, double start_yaw,
                          const ros::Time& stamp) {
-  const nav_msgs::Path path = toPath(waypoints, final_yaw, start_yaw, stamp);
+  const nav_msgs::Path path = toPath(waypoints, final_yaw, start_yaw, stamp > last_stamp_ ? stamp : last_stamp_ + ros::Duration(0, 1));
   sendToController(forController(path, final_yaw));
   path_pub_.publish(path);
 }
 
 void PlannerIo::sendStop() {
-  const nav_msgs::Path empty = toPath({}, NAN, 0.0, ros::Time::now());
+  const nav_msgs::Path empty = toPath({}, NAN, 0.0, last_stamp_.isZero() ? ros::Time::now() : last_stamp_ + ros::Duration(0, 1));
   sendToController(empty);
   path_pub_.publish(empty);
 }
@@ -64,7 +64,8 @@ void PlannerIo::report(const std::string& status) {
 
 void PlannerIo::sendToController(const nav_msgs::Path& path) {
   waypoints_pub_.publish(path);
-  tracker_.pathSent(ros::Time::now().toSec());
+  last_stamp_ = path.header.stamp;
+  tracker_.pathSent(ros::Time::now().toSec(), path.header.stamp.toSec());
 }
 
 }  // namespace wheelchair_nav

@@ -32,9 +32,11 @@ class PlannerIo {
   nav_msgs::Path toPath(const std::vector<Eigen::Vector2d>& waypoints, double final_yaw, double start_yaw,
                         const ros::Time& stamp) const;
 
-  /// A plan to the controller and to planned_path; `stamp`: the start pose's.
+  /// A plan to the controller and to planned_path; `stamp`: the start pose's (1 ns after the
+  /// last path's if not later: the stamp is the path's id, never repeated).
   void sendPlan(const std::vector<Eigen::Vector2d>& waypoints, double final_yaw, double start_yaw, const ros::Time& stamp);
-  /// An empty path, stamped now (a stop is never stale): the controller cancels.
+  /// An empty path, stamped 1 ns after the last path (now if none; a stop is never refused,
+  /// its stamp only makes it another path): the controller cancels.
   void sendStop();
   void report(const std::string& status);
   const PlannerStatusLog& status() const { return status_; }
@@ -50,6 +52,7 @@ class PlannerIo {
   std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   ros::Publisher waypoints_pub_, path_pub_, status_pub_;
   PlannerStatusLog status_;
+  ros::Time last_stamp_;  // of the last path sent
 };
 
 }  // namespace wheelchair_nav
