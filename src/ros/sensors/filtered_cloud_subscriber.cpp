@@ -45,12 +45,13 @@ FilteredCloudSubscriber::FilteredCloudSubscriber(ros::NodeHandle& nh, const std:
     : buffer_(buffer), target_frame_(target_frame), future_tolerance_s_(future_tolerance_s), on_drop_(std::move(on_drop)) {
   filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(buffer, target_frame, queue_size, nh);
   filter_->registerCallback(std::move(on_cloud));
-  filter_->registerFailureCallback(
+  filter_->registerFailureCallback(callbacks_.wrap(
+      topic + " (tf filter failure)",
       [this](const sensor_msgs::PointCloud2::ConstPtr& msg, tf2_ros::filter_failure_reasons::FilterFailureReason reason) {
         drop(msg, tfFilterDropReason(buffer_, target_frame_, msg->header, reason, ros::Time::now()));
-      });
+      }));
   // Queue of one at the socket: the filter's queue is where clouds wait for tf.
-  sub_ = nh.subscribe<sensor_msgs::PointCloud2>(topic, 1, &FilteredCloudSubscriber::onRaw, this);
+  sub_ = callbacks_.subscribe(nh, topic, 1, &FilteredCloudSubscriber::onRaw, this);
 }
 
 void FilteredCloudSubscriber::onRaw(const sensor_msgs::PointCloud2::ConstPtr& msg) {

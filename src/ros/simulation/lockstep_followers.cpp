@@ -9,7 +9,7 @@ LockstepFollowers::LockstepFollowers(ros::NodeHandle& nh, const std::vector<std:
     : gate_(topics.size()), topics_(topics), warned_(topics.size(), false), on_headerless_(std::move(on_headerless)) {
   for (size_t i = 0; i < topics_.size(); ++i)
     subs_.push_back(nh.subscribe<topic_tools::ShapeShifter>(
-        topics_[i], 10, [this, i](const topic_tools::ShapeShifter::ConstPtr& m) { onMessage(i, *m); }));
+        topics_[i], 10, callbacks_.wrap(topics_[i], [this, i](const topic_tools::ShapeShifter::ConstPtr& m) { onMessage(i, *m); })));
 }
 
 void LockstepFollowers::onMessage(size_t index, const topic_tools::ShapeShifter& msg) {

@@ -13,14 +13,16 @@
 #include <mutex>
 #include <string>
 
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
+
 namespace wheelchair_nav {
 
 class StaticTransformKeeper {
  public:
   StaticTransformKeeper(ros::NodeHandle& nh, tf2_ros::Buffer& buffer) : buffer_(buffer) {
-    sub_ = nh.subscribe("/tf_static", 10, &StaticTransformKeeper::onStatic, this);
+    sub_ = callbacks_.subscribe(nh, "/tf_static", 10, &StaticTransformKeeper::onStatic, this);
     // Wall time: sim time may be paused or jumping when this is needed.
-    timer_ = nh.createWallTimer(ros::WallDuration(0.2), &StaticTransformKeeper::restore, this);
+    timer_ = callbacks_.wallTimer(nh, "restore", ros::WallDuration(0.2), &StaticTransformKeeper::restore, this);
   }
   /// How many transforms were put back so far.
   size_t restored() const { return restored_; }
@@ -43,6 +45,7 @@ class StaticTransformKeeper {
   }
 
   tf2_ros::Buffer& buffer_;
+  CallbackGuard callbacks_{"static_transform_keeper"};
   std::mutex mutex_;
   std::map<std::string, geometry_msgs::TransformStamped> kept_;
   size_t restored_ = 0;

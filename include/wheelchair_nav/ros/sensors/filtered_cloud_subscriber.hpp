@@ -15,6 +15,8 @@
 #include <mutex>
 #include <string>
 
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
+
 namespace wheelchair_nav {
 
 /// "frame 'x' unknown to tf", "stamped 30.0 s in the past: older than the tf buffer", "no
@@ -47,6 +49,7 @@ class FilteredCloudSubscriber {
   void onRaw(const sensor_msgs::PointCloud2::ConstPtr& msg);
   void drop(const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& why);
 
+  CallbackGuard callbacks_{"cloud subscriber"};  // its own callbacks (the caller guards on_cloud, on_drop)
   tf2_ros::Buffer& buffer_;
   std::string target_frame_;
   double future_tolerance_s_;

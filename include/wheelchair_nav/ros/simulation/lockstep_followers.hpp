@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/simulation/lockstep_gate.hpp"
 
 namespace wheelchair_nav {
@@ -26,6 +27,7 @@ class LockstepFollowers {
  private:
   void onMessage(size_t index, const topic_tools::ShapeShifter& msg);
 
+  CallbackGuard callbacks_{"simulator lockstep"};
   LockstepGate gate_;
   std::vector<std::string> topics_;
   std::vector<ros::Subscriber> subs_;
