@@ -3,7 +3,7 @@
 // the chair stops within the pose timeout plus braking, that the controller says why, and
 // that it completes the goal once the encoders are back. Also: encoder readings stamped 5 s
 // ahead (a driver's clock off) stop the chair within the pose timeout, and a live retuning to
-// 2 m/s is clamped to the chair profile's limit.
+// 2 m/s is clamped to the chair profile's limit; a pose in tf stamped 5 s ahead stops the chair.
 #include <dynamic_reconfigure/Reconfigure.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
@@ -11,6 +11,8 @@
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <std_srvs/SetBool.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
 
 #include "latest_message.hpp"
 #include "rostest_utils.hpp"
@@ -139,6 +141,61 @@ TEST(ControllerStalePose, EncoderReadingsStampedAheadStopTheChair) {
       << "did not finish the goal once the stamps were right; controller: " << state.last().phase << " '"
       << state.last().reason << "'";
   EXPECT_NEAR(truth.last().pose.pose.position.x, wp.pose.position.x, 0.05) << "the odometry lost its way (a reset?)";
+}
+
+// A pose source with nothing in between to refuse its stamps (a driver that publishes
+// odom -> base_link itself) and its clock 5 s ahead: tf's newest pose is then frozen, stamped in
+// the future, "fresh" by age. The controller's own freshness rule must stop the chair.
+TEST(ControllerStalePose, APoseStampedAheadInTfStopsTheChair) {
+  ros::NodeHandle nh;
+  testing_utils::LatestMessage<nav_msgs::Odometry> truth(nh, "ground_truth");
+  testing_utils::LatestMessage<ControllerState> state(nh, "controller_state");
+  const auto speed = [&] {
+    const nav_msgs::Odometry t = truth.last();
+    return std::abs(t.twist.twist.linear.x) + std::abs(t.twist.twist.angular.z);
+  };
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  tf2_ros::TransformBroadcaster broadcaster;
+  ros::Publisher goal_pub = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
+  ASSERT_TRUE(testing_utils::waitFor([&] { return truth.received() && state.received() && !state.last().pose_stale; }, 60.0));
+  nav_msgs::Path path;
+  path.header.frame_id = "odom";
+  geometry_msgs::PoseStamped wp;
+  wp.pose.position.x = truth.last().pose.pose.position.x > 1.0 ? 0.5 : 2.0;
+  const auto send = [&] {
+    path.header.stamp = ros::Time::now();
+    wp.header = path.header;
+    path.poses = {wp};
+    goal_pub.publish(path);
+  };
+  send();
+  ASSERT_TRUE(testing_utils::waitFor([&] { return std::abs(truth.last().twist.twist.linear.x) > 0.2; }, 40.0))
+      << "the chair never got going";
+
+  geometry_msgs::TransformStamped frozen;
+  ASSERT_NO_THROW(frozen = buffer.lookupTransform("odom", "base_link", ros::Time(0)));
+  const ros::Time lied = ros::Time::now();
+  ros::Timer liar = nh.createTimer(ros::Duration(0.05), [&](const ros::TimerEvent&) {
+    frozen.header.stamp = ros::Time::now() + ros::Duration(5.0);
+    broadcaster.sendTransform(frozen);
+  });
+  EXPECT_TRUE(testing_utils::waitFor([&] { return speed() < 0.005; }, 2.0))
+      << "still moving 2 s after the pose in tf went 5 s ahead; controller: " << state.last().phase << " '"
+      << state.last().reason << "'";
+  EXPECT_LT((ros::Time::now() - lied).toSec(), 2.0);
+  EXPECT_EQ(state.last().phase, "stopped");
+  EXPECT_EQ(state.last().reason.rfind("stale pose: stamped", 0), 0u) << state.last().reason;
+  testing_utils::waitFor([] { return false; }, 2.0);  // stays stopped while the pose is ahead
+  EXPECT_LT(speed(), 0.005);
+
+  liar.stop();  // the driver's clock right again: once the clock has passed its stamps, the pose is live
+  ASSERT_TRUE(testing_utils::waitFor([&] { return !state.last().pose_stale; }, 10.0));
+  send();  // the goal again: the chair finishes it on the live pose
+  ASSERT_TRUE(testing_utils::waitFor([&] { return state.last().phase == "done"; }, 30.0))
+      << "did not finish the goal on the live pose; controller: " << state.last().phase << " '"
+      << state.last().reason << "'";
+  EXPECT_NEAR(truth.last().pose.pose.position.x, wp.pose.position.x, 0.05);
 }
 
 }  // namespace wheelchair_nav
