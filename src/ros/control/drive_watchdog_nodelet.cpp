@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "wheelchair_nav/control/drive_watchdog_config_reader.hpp"
+#include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 
@@ -28,10 +29,13 @@ class DriveWatchdogNodelet : public nodelet::Nodelet {
         readConfigOrFail(getPrivateNodeHandle(), "drive_watchdog", &readDriveWatchdogConfig<ParamReader>);
     watchdog_ = std::make_unique<DriveWatchdog>(config);
     drive_pub_ = nh.advertise<geometry_msgs::Twist>("drive/cmd_vel", 10);
-    command_sub_ = nh.subscribe("cmd_vel", 10, &DriveWatchdogNodelet::onCommand, this);
-    timer_ = nh.createTimer(ros::Duration(1.0 / config.rate), &DriveWatchdogNodelet::onTimer, this);
+    // A callback that threw sends the drive a zero: the last command must not stand.
+    const auto stop = [this] { drive_pub_.publish(geometry_msgs::Twist()); };
+    command_sub_ = callbacks_.subscribe(nh, "cmd_vel", 10, &DriveWatchdogNodelet::onCommand, this);
+    timer_ = callbacks_.timer(nh, "watch", ros::Duration(1.0 / config.rate), &DriveWatchdogNodelet::onTimer, this, stop);
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("drive watchdog", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    callbacks_.addTo(*diagnostics_);
     NODELET_INFO("drive_watchdog: %s -> %s, zero after %.2f s without a command, sent at %.0f Hz",
                  command_sub_.getTopic().c_str(), drive_pub_.getTopic().c_str(), config.timeout, config.rate);
   }
@@ -72,6 +76,7 @@ class DriveWatchdogNodelet : public nodelet::Nodelet {
     s.add("last passed angular [rad/s]", watchdog_->lastPassed().angular);
   }
 
+  CallbackGuard callbacks_{"drive_watchdog"};
   std::unique_ptr<DriveWatchdog> watchdog_;
   ros::Publisher drive_pub_;
   ros::Subscriber command_sub_;
