@@ -81,6 +81,18 @@ TEST_F(PlannerGoals, RefusesBadGoalsWithoutMovingThenDrivesAroundTheWall) {
   EXPECT_TRUE(testing_utils::waitFor([this] { return distanceFromStart() > 0.3; }, 30.0)) << "the chair never drove";
 }
 
+// Issue 22, finding 6: the encoder odometry restarted while a goal drives (its pose jumps back
+// to the origin): the controller stops ("pose jumped") and the planner replans from the new pose.
+TEST_F(PlannerGoals, AnOdometryRestartWhileDrivingStopsAndReplans) {
+  if (distanceFromStart() < 0.6) sendGoal(3.0, 0.0);
+  ASSERT_TRUE(testing_utils::waitFor([this] { return distanceFromStart() > 0.6; }, 30.0)) << "the chair never drove";
+  ASSERT_TRUE(testing_utils::unloadNodelet("/wheelchair_nav_manager", "/encoder_odometry"));
+  ASSERT_TRUE(testing_utils::loadNodelet("/wheelchair_nav_manager", "/encoder_odometry", "wheelchair_nav/encoder_odometry"));
+  EXPECT_TRUE(testing_utils::waitFor([this] {
+    return status_.last().data.rfind("replanned (the chair's pose jumped)", 0) == 0;
+  }, 5.0)) << status_.last().data;
+}
+
 // Issue 22, finding 7: a goal driving, its pose lost (the encoder odometry gone), a new goal
 // that finds no fresh pose of the chair: it fails, and the failure stops the chair for good
 // (an empty path): when the pose returns, the old path does not resume.
