@@ -36,7 +36,6 @@
 #include "wheelchair_nav/ros/control/controller_reconfigure.hpp"
 #include "wheelchair_nav/ros/control/obstacle_cloud_reader.hpp"
 #include "wheelchair_nav/ros/control/path_guard.hpp"
-#include "wheelchair_nav/ros/control/waypoints_from_path.hpp"
 
 namespace wheelchair_nav {
 
@@ -111,13 +110,8 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     ++goal_id_;
     path_stamp_ = path->header.stamp;  // the path's id, in controller_state
     safety_->newGoal();  // a new goal: the planner has seen the obstacle
-    std::string refused = path->poses.empty() ? "" : path_guard_->refusal(*path, ros::Time::now());  // a stop: always
-    std::vector<Waypoint> waypoints;
-    try {
-      if (refused.empty()) waypoints = waypointsInFrame(*path, config_.pose_frame, tf_->buffer, config_.transform_timeout);
-    } catch (const std::exception& e) {
-      refused = std::string("goal rejected: ") + e.what();
-    }
+    std::string refused;
+    std::vector<Waypoint> waypoints = path_guard_->accept(*path, ros::Time::now(), tf_->buffer, config_.transform_timeout, &refused);
     if (!refused.empty() || waypoints.empty()) {
       const ControllerPhase phase = controller_->phase();
       if (!refused.empty()) NODELET_ERROR_THROTTLE(1.0, "base_controller: goal %u: %s", goal_id_, refused.c_str());

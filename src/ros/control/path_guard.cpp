@@ -2,6 +2,10 @@
 
 #include <tf2/utils.h>
 
+#include <exception>
+
+#include "wheelchair_nav/ros/control/waypoints_from_path.hpp"
+
 namespace wheelchair_nav {
 
 namespace {
@@ -14,6 +18,20 @@ std::optional<Pose2D> latestTransform(const tf2_ros::Buffer& tf, const std::stri
   }
 }
 }  // namespace
+
+std::vector<Waypoint> PathGuard::accept(const nav_msgs::Path& path, const ros::Time& now, const tf2_ros::Buffer& tf,
+                                        double transform_timeout, std::string* refused) const {
+  refused->clear();
+  if (path.poses.empty()) return {};
+  *refused = pathAgeProblem(now.toSec(), path.header.stamp.toSec(), started_.toSec(), age_);
+  if (!refused->empty()) return {};
+  try {
+    return waypointsInFrame(path, pose_frame_, tf, transform_timeout);
+  } catch (const std::exception& e) {
+    *refused = std::string("goal rejected: ") + e.what();
+    return {};
+  }
+}
 
 void PathGuard::driving(const nav_msgs::Path& path, const tf2_ros::Buffer& tf) {
   detector_.forget();

@@ -272,16 +272,7 @@ class PathPlannerNodelet : public nodelet::Nodelet {
 
   bool onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
-    std::string why;
-    const std::optional<Eigen::Vector3d> goal = io_->goalInMap(req.goal, &why);
-    std::optional<ChairPosition> start;
-    if (req.start.header.frame_id.empty()) start = chairPosition(config_.tf_timeout);
-    else if (const auto s = io_->goalInMap(req.start, &why)) start = ChairPosition{s->head<2>(), (*s)[2], req.start.header.stamp};
-    if (!goal || !start) return true;  // an empty plan: failure
-    const PlanOutcome o = planner_->plan(grid_ ? &*grid_ : nullptr, start->xy, goal->head<2>());
-    if (o.status == PlanStatus::kSuccess) res.plan = io_->toPath(o.waypoints, (*goal)[2], start->yaw, start->stamp);
-    else res.plan.header.frame_id = config_.map_frame;
-    NODELET_INFO("path_planner: make_plan: %s", toString(o.status));
+    res.plan = io_->makePlan(*planner_, grid_ ? &*grid_ : nullptr, req);
     return true;
   }
 

@@ -62,6 +62,21 @@ void PlannerIo::report(const std::string& status) {
   status_pub_.publish(msg);
 }
 
+nav_msgs::Path PlannerIo::makePlan(GlobalPlanner& planner, const Grid2D* grid, const nav_msgs::GetPlan::Request& req) const {
+  std::string why;
+  const std::optional<Eigen::Vector3d> goal = goalInMap(req.goal, &why);
+  std::optional<StampedPlanarPose> start;
+  if (req.start.header.frame_id.empty()) start = chairPosition(config_.tf_timeout);
+  else if (const auto s = goalInMap(req.start, &why)) start = StampedPlanarPose{s->head<2>(), (*s)[2], req.start.header.stamp};
+  nav_msgs::Path plan;
+  plan.header.frame_id = config_.map_frame;
+  if (!goal || !start) return plan;  // an empty plan: failure
+  const PlanOutcome o = planner.plan(grid, start->xy, goal->head<2>());
+  if (o.status == PlanStatus::kSuccess) plan = toPath(o.waypoints, (*goal)[2], start->yaw, start->stamp);
+  ROS_INFO("path_planner: make_plan: %s", toString(o.status));
+  return plan;
+}
+
 void PlannerIo::sendToController(const nav_msgs::Path& path) {
   waypoints_pub_.publish(path);
   last_stamp_ = path.header.stamp;

@@ -11,9 +11,11 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "wheelchair_nav/control/path_age_check.hpp"
 #include "wheelchair_nav/control/pose_jump_detector.hpp"
+#include "wheelchair_nav/control/rotate_translate_controller.hpp"
 
 namespace wheelchair_nav {
 
@@ -23,10 +25,11 @@ class PathGuard {
   PathGuard(const PathAgeConfig& age, const PoseJumpDetector& detector, std::string pose_frame, const ros::Time& started)
       : age_(age), detector_(detector), pose_frame_(std::move(pose_frame)), started_(started) {}
 
-  /// "" when `path` may be driven at `now`, else why not.
-  std::string refusal(const nav_msgs::Path& path, const ros::Time& now) const {
-    return pathAgeProblem(now.toSec(), path.header.stamp.toSec(), started_.toSec(), age_);
-  }
+  /// The path's waypoints in the pose frame (waypointsInFrame, waiting up to
+  /// `transform_timeout` s), or none with why in *refused: too old, from before the start, ahead
+  /// (pathAgeProblem), not convertible. An empty path (a stop) is never refused.
+  std::vector<Waypoint> accept(const nav_msgs::Path& path, const ros::Time& now, const tf2_ros::Buffer& tf,
+                               double transform_timeout, std::string* refused) const;
   /// `path` is driven from now on (its waypoints converted with tf's latest transform).
   void driving(const nav_msgs::Path& path, const tf2_ros::Buffer& tf);
   /// Once per control tick while a path is driven: "" or why the pose (at `stamp`) or the

@@ -3,6 +3,7 @@
 // placement from tf, the paths to the controller (waypoints, latched) and to rviz
 // (planned_path), its status line (planner/status). The nodelet keeps the goal's state.
 #include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/GetPlan.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
 
@@ -39,6 +40,9 @@ class PlannerIo {
   /// its stamp only makes it another path): the controller cancels.
   void sendStop();
   void report(const std::string& status);
+  /// ~make_plan: from req.start (none: the chair) to req.goal, nothing driven; an empty plan
+  /// when either cannot be placed or planning fails.
+  nav_msgs::Path makePlan(GlobalPlanner& planner, const Grid2D* grid, const nav_msgs::GetPlan::Request& req) const;
   const PlannerStatusLog& status() const { return status_; }
   const tf2_ros::Buffer& tf() const { return tf_->buffer; }
 
