@@ -142,11 +142,12 @@ def main():
         figures["sensor_timing"] = timing_record(a)
         for path in {json_path, run_dir / "square.json"}:
             write_json(path, figures)
-        print("  sensor timing: " + ", ".join(f"{k} {v:g}" for k, v in figures["sensor_timing"].items()))
     print(f"square: {a.loops} {a.direction.upper()} loop(s), seed {a.seed}: distance {figures['distance_m']:.2f} m, "
           f"rotation {figures['rotation_deg']:.0f} deg")
     for line in describe(figures["mount_error"]) if "mount_error" in figures else []:
         print(line)
+    if "sensor_timing" in figures:
+        print("  sensor timing: " + ", ".join(f"{k} {v:g}" for k, v in figures["sensor_timing"].items()))
     print_errors("encoder-only:", figures["encoder"])
     if "fused" in figures:
         print_errors("ICP-updated: ", figures["fused"])
