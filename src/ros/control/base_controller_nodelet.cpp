@@ -24,7 +24,6 @@
 #include <memory>
 #include <optional>
 
-#include "wheelchair_nav/ControllerState.h"
 #include "wheelchair_nav/control/base_controller_config_reader.hpp"
 #include "wheelchair_nav/control/safety_supervisor.hpp"
 #include "wheelchair_nav/ros/common/tf_listening.hpp"
@@ -34,6 +33,7 @@
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 #include "wheelchair_nav/ros/common/static_transform_keeper.hpp"
 #include "wheelchair_nav/ros/control/controller_reconfigure.hpp"
+#include "wheelchair_nav/ros/control/controller_status.hpp"
 #include "wheelchair_nav/ros/control/obstacle_cloud_reader.hpp"
 #include "wheelchair_nav/ros/control/path_guard.hpp"
 
@@ -63,7 +63,8 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     obstacle_reader_ = std::make_unique<ObstacleCloudReader>(config_);
     tf_ = std::make_unique<TfListening>(nh);
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
-    state_pub_ = nh.advertise<ControllerState>("controller_state", 10, true);
+    status_ = std::make_unique<ControllerStatus>(nh, config_.pose_frame + " -> " + config_.base_frame,
+                                                 !config_.obstacle_points.empty());
     publishState(ros::Time::now());
     // Live tuning: the server starts from the loaded parameters (same names) and calls back once.
     reconfigure_ = std::make_unique<dynamic_reconfigure::Server<BaseControllerConfig>>(pnh);
@@ -80,7 +81,9 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     if (ros::Time::isSimTime())
       clock_watch_ = callbacks_.wallTimer(nh, "clock watch", ros::WallDuration(0.1), &BaseControllerNodelet::onClockWatch, this);
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, pnh, getName());
-    diagnostics_->add("base controller", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
+    diagnostics_->add("base controller", [this](diagnostic_updater::DiagnosticStatusWrapper& s) {
+      status_->diagnose(s, *safety_, goal_, ros::Time::now().toSec());
+    });
     callbacks_.addTo(*diagnostics_);
     NODELET_INFO("base_controller: pose from %s -> %s at %.0f Hz, stops on pose older than %.2f s",
                  config_.pose_frame.c_str(), config_.base_frame.c_str(), config_.control_rate,
@@ -107,18 +110,18 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   // A path refused (from before the start, too old, ahead: PathGuard; not convertible) or empty
   // stops the chair; an empty one while not driving (a finished goal's end) keeps the state.
   void onWaypoints(const nav_msgs::Path::ConstPtr& path) {
-    ++goal_id_;
-    path_stamp_ = path->header.stamp;  // the path's id, in controller_state
+    ++goal_.count;
+    goal_.path_stamp = path->header.stamp;  // the path's id, in controller_state
     safety_->newGoal();  // a new goal: the planner has seen the obstacle
     std::string refused;
     std::vector<Waypoint> waypoints = path_guard_->accept(*path, ros::Time::now(), tf_->buffer, config_.transform_timeout, &refused);
     if (!refused.empty() || waypoints.empty()) {
       const ControllerPhase phase = controller_->phase();
-      if (!refused.empty()) NODELET_ERROR_THROTTLE(1.0, "base_controller: goal %u: %s", goal_id_, refused.c_str());
-      else NODELET_INFO("base_controller: goal %u is empty: stopping", goal_id_);
+      if (!refused.empty()) NODELET_ERROR_THROTTLE(1.0, "base_controller: goal %u: %s", goal_.count, refused.c_str());
+      else NODELET_INFO("base_controller: goal %u is empty: stopping", goal_.count);
       if (!refused.empty() || (phase != ControllerPhase::kIdle && phase != ControllerPhase::kDone)) {
         controller_->cancel();
-        reason_ = refused.empty() ? "cancelled" : refused;
+        goal_.reason = refused.empty() ? "cancelled" : refused;
       }
       stopNow();
       publishState(path->header.stamp);
@@ -126,9 +129,9 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     }
     controller_->setWaypoints(std::move(waypoints));
     path_guard_->driving(*path, tf_->buffer);
-    reason_.clear();
+    goal_.reason.clear();
     last_update_ = ros::Time();
-    NODELET_INFO("base_controller: goal %u with %zu waypoints", goal_id_, controller_->waypointCount());
+    NODELET_INFO("base_controller: goal %u with %zu waypoints", goal_.count, controller_->waypointCount());
     publishState(path->header.stamp);
   }
 
@@ -165,14 +168,14 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     const SafetyVerdict pose_verdict = safety_->checkPose(now.toSec(), pose_stamp, finite);
     const bool stale_changed = safety_->poseStaleChanged();
     if (!active) {
-      if (stale_changed || now - last_state_publish_ > ros::Duration(1.0)) publishState(now);
+      if (stale_changed || now - status_->lastPublished() > ros::Duration(1.0)) publishState(now);
       return;
     }
     if (safety_->poseStale()) {
       NODELET_WARN_THROTTLE(1.0, "base_controller: pose %s -> %s: %s (%.2f s old): stopping", config_.pose_frame.c_str(),
                             config_.base_frame.c_str(), pose_verdict.reason.c_str(),
                             pose_tf.header.stamp.isZero() ? -1.0 : (now - pose_tf.header.stamp).toSec());
-      reason_ = pose_verdict.reason;
+      goal_.reason = pose_verdict.reason;
       stopNow();
       last_update_ = ros::Time();
       if (stale_changed) publishState(now);
@@ -181,22 +184,22 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     if (!pose_verdict.go()) {  // a non-finite pose
       NODELET_ERROR_THROTTLE(1.0, "base_controller: pose %s -> %s is not finite: stopping", config_.pose_frame.c_str(),
                              config_.base_frame.c_str());
-      reason_ = pose_verdict.reason;
+      goal_.reason = pose_verdict.reason;
       stopNow();
       return;
     }
     // The pose, or the transform the path was converted with, jumped: held until a new path.
     if (const std::string& jump = path_guard_->check(pose, pose_tf.header.stamp, tf_->buffer); !jump.empty()) {
       NODELET_WARN_THROTTLE(1.0, "base_controller: %s: stopped until a new path", jump.c_str());
-      const bool changed = reason_ != jump;
-      reason_ = jump;
+      const bool changed = goal_.reason != jump;
+      goal_.reason = jump;
       stopNow();
       last_update_ = ros::Time();
       if (changed) publishState(now);
       return;
     }
-    const std::string previous_reason = reason_;
-    reason_.clear();
+    const std::string previous_reason = goal_.reason;
+    goal_.reason.clear();
     const double dt = last_update_.isZero() ? 1.0 / config_.control_rate : (now - last_update_).toSec();
     last_update_ = now;
     const VelocityCommand cmd = controller_->update(pose, std::max(dt, 0.0));
@@ -204,7 +207,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     if (!forward.go()) {
       // Turning in place stays allowed (the footprint is round); driving ahead does not.
       NODELET_WARN_THROTTLE(1.0, "base_controller: %s: stopping", forward.reason.c_str());
-      reason_ = forward.reason;
+      goal_.reason = forward.reason;
       stopNow();
       last_update_ = ros::Time();
       if (previous_reason != forward.reason || stale_changed) publishState(now);
@@ -215,7 +218,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     twist.linear.x = cmd.linear;
     twist.angular.z = cmd.angular;
     cmd_pub_.publish(twist);
-    if (controller_->phase() != before || controller_->waypointIndex() != last_index_) publishState(now);
+    if (controller_->phase() != before || controller_->waypointIndex() != status_->lastWaypointIndex()) publishState(now);
   }
 
   void onClockWatch(const ros::WallTimerEvent&) {
@@ -236,50 +239,12 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     }
   }
 
-  // A stop for the person's safety is an ERROR (stale pose) or a WARN (obstacle, blind camera).
-  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s) {
-    using diagnostic_msgs::DiagnosticStatus;
-    const double now = ros::Time::now().toSec();
-    if (last_phase_ == "stopped" && last_reason_.rfind("stale pose", 0) == 0) s.summary(DiagnosticStatus::ERROR, "stopped: " + last_reason_);
-    else if (last_phase_ == "stopped") s.summary(DiagnosticStatus::WARN, "stopped: " + last_reason_);
-    else if (safety_->poseStale()) s.summary(DiagnosticStatus::WARN, "idle, pose stale: a goal would not be driven");
-    else if (const std::string pause = safety_->recentClockPause(now); !pause.empty()) s.summary(DiagnosticStatus::WARN, pause);
-    else s.summary(DiagnosticStatus::OK, last_phase_);
-    s.add("phase", last_phase_);
-    s.add("reason", last_reason_);
-    s.add("goal id", goal_id_);
-    s.add("pose source", config_.pose_frame + " -> " + config_.base_frame);
-    s.add("pose age [s]", safety_->poseAge());
-    s.add("pose stale", safety_->poseStale());
-    if (!config_.obstacle_points.empty()) {
-      s.add("obstacle ahead [m]", safety_->obstacleDistance());
-      s.add("obstacle cloud age [s]", safety_->obstacleAge(now));
-    }
-  }
-
   void stopNow() {
     controller_->stop();
     cmd_pub_.publish(geometry_msgs::Twist());
   }
 
-  void publishState(const ros::Time& stamp) {
-    ControllerState state;
-    state.header.stamp = stamp;
-    const ControllerPhase phase = controller_->phase();
-    const bool active = phase != ControllerPhase::kIdle && phase != ControllerPhase::kDone;
-    state.phase = active && !reason_.empty() ? "stopped" : toString(phase);
-    state.reason = reason_;
-    state.goal_id = goal_id_;
-    state.path_stamp = path_stamp_;
-    state.waypoint_index = controller_->waypointIndex();
-    state.waypoint_count = controller_->waypointCount();
-    state.pose_stale = safety_->poseStale();
-    state_pub_.publish(state);
-    last_phase_ = state.phase;
-    last_reason_ = state.reason;
-    last_state_publish_ = stamp;
-    last_index_ = controller_->waypointIndex();
-  }
+  void publishState(const ros::Time& stamp) { status_->publish(stamp, *controller_, *safety_, goal_); }
 
   BaseControllerNodeConfig config_;
   CallbackGuard callbacks_{"base_controller"};
@@ -289,16 +254,13 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   std::unique_ptr<ObstacleCloudReader> obstacle_reader_;
   std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   std::unique_ptr<StaticTransformKeeper> static_keeper_;
-  ros::Publisher cmd_pub_, state_pub_;
+  ros::Publisher cmd_pub_;
+  std::unique_ptr<ControllerStatus> status_;  // controller_state and the diagnostics
   ros::Subscriber goal_sub_, obstacle_sub_;
   ros::Timer timer_;
   ros::WallTimer clock_watch_;
-  ros::Time last_update_, last_state_publish_;
-  uint32_t goal_id_ = 0;
-  ros::Time path_stamp_;  // the last path's, taken or refused
-  size_t last_index_ = 0;
-  std::string reason_;                             // why the chair is stopped ("" when driving)
-  std::string last_phase_ = "idle", last_reason_;  // as last published, for the diagnostics
+  ros::Time last_update_;
+  ControllerGoal goal_;  // the goal held, its id, why the chair is stopped
   std::unique_ptr<dynamic_reconfigure::Server<BaseControllerConfig>> reconfigure_;
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
 };
