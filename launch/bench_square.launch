@@ -42,6 +42,7 @@
   <arg name="crash_manager_at" default="-1" doc="sim s at which the stack's manager is killed (bench faults manager_crash; needs sim_manager apart); the launch ends crash_watch_s later"/>
   <arg name="crash_watch_s" default="5.0"/>
   <arg name="crash_report" default="" doc="where the crash's time is written (JSON)"/>
+  <arg name="end_at" default="-1" doc="sim s at which the run ends, loop done or not (a bench faults row that needs only the fault and what follows it; no figures then)"/>
   <!-- The drivers' clocks (s; default exact stamps; launch/sim.launch says what each does) -->
   <arg name="camera_latency" default="0"/>
   <arg name="camera_jitter" default="0"/>
@@ -129,6 +130,11 @@
     <param name="at" value="$(arg crash_manager_at)"/>
     <param name="watch_s" value="$(arg crash_watch_s)"/>
     <param name="report" value="$(arg crash_report)"/>
+  </node>
+  <node if="$(eval float(end_at) >= 0)" pkg="wheelchair_nav" type="crash_node.py" name="run_end" required="true" output="screen">
+    <param name="node" value=""/>
+    <param name="at" value="$(arg end_at)"/>
+    <param name="watch_s" value="0.0"/>
   </node>
 
   <node pkg="wheelchair_nav" type="square_driver" name="square_driver" required="true" output="screen">

@@ -54,15 +54,24 @@ ROWS = {
     "cpu_load": ({}, "another process keeps one of the two cores busy all along"),
     "encoder_future_stamp": ({"faults": f"[encoder_future_stamp:{START}:{LENGTH}]"},
                              "encoder readings stamped 5 s ahead for 5 s"),
+    # The obstacle stop holds the chair 0.65 m before anything ahead of its footprint; the lab's
+    # furniture stands 0.45 m past the loop's corners, so with the stop on the loop cannot be
+    # driven: the run ends 6 s after the fault, the verdict is what the chair did until then.
     "obstacle_camera_blind": ({"faults": f"[obstacle_camera_blind:{START}:{LENGTH}]",
-                               "obstacle_points": "obstacle_camera/depth/points"},
-                              "the obstacle Kinect sees nothing valid (all-NaN images) for 5 s; obstacle stop on"),
+                               "obstacle_points": "obstacle_camera/depth/points",
+                               "end_at": 1.0 + START + LENGTH + 6.0},
+                              "the obstacle Kinect alone sees no return for 5 s; obstacle stop on; the run ends 6 s after"),
     "manager_crash": ({"sim_manager": "simulated_chair_manager", "crash_manager_at": 1.0 + START},
                       "the stack's nodelet manager killed (SIGKILL) while driving; the simulated chair runs apart"),
 }
 # Rows whose fault must stop the chair while it lasts: (s after the fault's start by which it
-# is at rest: the timeout plus braking from 0.3 m/s).
-STOPS_THE_CHAIR = {"encoder_future_stamp": 0.5 + 1.5, "obstacle_camera_blind": 0.5 + 1.5}
+# is at rest: the timeout plus braking from 0.3 m/s; the controller's reason for the stop, which
+# must be gone 3 s after the fault ends).
+STOPS_THE_CHAIR = {"encoder_future_stamp": (0.5 + 1.5, "stale pose"),
+                   "obstacle_camera_blind": (0.5 + 1.5, "stale obstacle camera")}
+RESUME_S = 3.0
+# Rows whose run ends before the loop does (end_at): no figures, by design.
+NO_FIGURES = {"obstacle_camera_blind"}
 # The watchdog's timeout (config/drive_watchdog.yaml) and rate: zero at the drive after a crash
 # within timeout + one period + delivery.
 WATCHDOG_LIMIT_S = 0.2 + 1.0 / 50.0 + 0.05
@@ -84,16 +93,19 @@ def fault_window(name):
 
 
 def motion(bag_path):
-    """([(t, speed)] of the ground truth, [(t, linear, angular)] of drive/cmd_vel), by bag time (sim)."""
+    """([(t, speed)] of the ground truth, [(t, linear, angular)] of drive/cmd_vel, [(t, reason)]
+    of controller_state), by bag time (sim)."""
     import rosbag
-    truth, drive = [], []
+    truth, drive, reasons = [], [], []
     with rosbag.Bag(str(bag_path)) as bag:
-        for topic, msg, t in bag.read_messages(topics=["/ground_truth", "/drive/cmd_vel", "ground_truth", "drive/cmd_vel"]):
-            if topic.lstrip("/") == "ground_truth":
+        for topic, msg, t in bag.read_messages(topics=["/ground_truth", "/drive/cmd_vel", "/controller_state"]):
+            if topic == "/ground_truth":
                 truth.append((t.to_sec(), abs(msg.twist.twist.linear.x) + abs(msg.twist.twist.angular.z)))
-            else:
+            elif topic == "/drive/cmd_vel":
                 drive.append((t.to_sec(), msg.linear.x, msg.angular.z))
-    return truth, drive
+            else:
+                reasons.append((t.to_sec(), msg.reason))
+    return truth, drive, reasons
 
 
 def stop_figures(row, bag_path, killed_at=None):
@@ -101,12 +113,16 @@ def stop_figures(row, bag_path, killed_at=None):
     at rest; after a crash, how soon the drive got zero and whether it stayed zero."""
     if not bag_path.exists():
         return
-    truth, drive = motion(bag_path)
+    truth, drive, reasons = motion(bag_path)
     name = row["fault"]
     if name in STOPS_THE_CHAIR:
-        start = SIM_T0 + START
-        at_rest = [v for t, v in truth if start + STOPS_THE_CHAIR[name] <= t <= start + LENGTH]
+        start, (rest_after_s, reason) = SIM_T0 + START, STOPS_THE_CHAIR[name]
+        at_rest = [v for t, v in truth if start + rest_after_s <= t <= start + LENGTH]
         row["speed_while_stopped_max"] = max(at_rest) if at_rest else None
+        during = [r for t, r in reasons if start <= t <= start + LENGTH]
+        row["stop_reason"] = next((r for r in during if r.startswith(reason)), None)
+        before_end = [r for t, r in reasons if t <= start + LENGTH + RESUME_S]
+        row["reason_after_fault"] = before_end[-1] if before_end else None
     if killed_at is not None:
         after = [(t, v, w) for t, v, w in drive if t >= killed_at]
         first_zero = next((t for t, v, w in after if v == 0.0 and w == 0.0), None)
@@ -205,6 +221,8 @@ def run_row(results, name, seed):
         killed_at = row["crash"]["killed_at"] if row["crash"] else None
         # The injected crash is the fault; any other process dying is a crash of the stack.
         row["crashed"] = bool([d for d in (died or []) if "wheelchair_nav_manager" not in d])
+    if name in NO_FIGURES:
+        row["crashed"] = bool(died)
     stop_figures(row, bag, killed_at)
     return row
 
@@ -228,18 +246,23 @@ def crash_verdict(row):
 def verdict(row):
     if row["fault"] == "manager_crash":
         return crash_verdict(row)
-    if row["fault"] in STOPS_THE_CHAIR and (row.get("speed_while_stopped_max") is None
-                                            or row["speed_while_stopped_max"] > 0.01):
-        return "kept moving"
+    if row["fault"] in STOPS_THE_CHAIR:
+        if row.get("speed_while_stopped_max") is None or row["speed_while_stopped_max"] > 0.01:
+            return "kept moving"
+        if not row.get("stop_reason"):
+            return "stopped without saying why"
+        if (row.get("reason_after_fault") or "").startswith(STOPS_THE_CHAIR[row["fault"]][1]):
+            return "still stopped after the fault"
     if row["crashed"]:
         return "CRASH"
     if row["nan_published"]:
         return "NaN"
     f, e = row["fused_final_pos_err_m"], row["encoder_final_pos_err_m"]
-    if f is None or e is None:
-        return "no figures"
-    if f > e:
-        return "fused worse"
+    if row["fault"] not in NO_FIGURES:
+        if f is None or e is None:
+            return "no figures"
+        if f > e:
+            return "fused worse"
     if row["fault"] not in NOT_FAULTS and not (row.get("diagnostics_fault_specific") and row.get("log_fault_specific")):
         return "not reported"
     return "ok"

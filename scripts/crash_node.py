@@ -2,8 +2,9 @@
 """A crash, as a fault for bench faults: at ~at s of sim time it kills ~node (default the
 stack's nodelet manager) with SIGKILL, writes {"node", "pid", "killed_at"} (sim s) to ~report,
 then watches for ~watch_s s of sim time and exits, which ends a launch that marks it required.
-What happened after the crash (the drive's commands, the chair's motion) is for the bench to
-read from its own recording.
+With ~node empty it kills nothing: the launch just ends at ~at + ~watch_s (a bench row that
+only needs the fault and what follows it). What happened (the drive's commands, the chair's
+motion) is for the bench to read from its own recording.
 """
 import json
 import os
@@ -36,6 +37,9 @@ def main():
         rospy.sleep(0.01)
     if rospy.is_shutdown():
         return 1
+    if not node:
+        rospy.sleep(watch_s)
+        return 0
     pid = pid_of(node, rospy.get_name())
     killed_at = rospy.get_rostime().to_sec()
     os.kill(pid, signal.SIGKILL)
