@@ -69,8 +69,8 @@ class EkfCorrectionNodelet : public nodelet::Nodelet {
   ~EkfCorrectionNodelet() override {
     if (!corrector_ || !config_.save_calibration_on_shutdown) return;
     std::string message;
-    saveCalibration(&message);
-    NODELET_INFO("ekf_correction: on shutdown: %s", message.c_str());
+    if (saveCalibration(&message)) NODELET_INFO("ekf_correction: on shutdown: %s", message.c_str());
+    else NODELET_WARN("ekf_correction: on shutdown, calibration not saved: %s", message.c_str());
   }
 
  private:
