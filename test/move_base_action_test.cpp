@@ -166,8 +166,8 @@ class MoveBaseActionTest : public ::testing::Test {
     expectStopped("after SUCCEEDED");
   }
 
-  /// initialpose (rviz's 2D Pose Estimate) saying the chair is at `said` in map.
-  void publishInitialPose(ros::Publisher& pub, const Eigen::Isometry3d& said) {
+  /// initialpose (rviz's 2D Pose Estimate) saying the chair is at `said` in map; returns its stamp.
+  ros::Time publishInitialPose(ros::Publisher& pub, const Eigen::Isometry3d& said) {
     geometry_msgs::PoseWithCovarianceStamped msg;
     msg.header.frame_id = "map";
     msg.header.stamp = ros::Time::now();
@@ -178,6 +178,7 @@ class MoveBaseActionTest : public ::testing::Test {
     msg.pose.covariance[0] = msg.pose.covariance[7] = 0.25;
     msg.pose.covariance[35] = 0.0685;
     pub.publish(msg);
+    return msg.header.stamp;
   }
 
   ros::NodeHandle nh_;
@@ -272,21 +273,12 @@ TEST_F(MoveBaseActionTest, InitialPoseResetsMapToOdomAndGoalsFollowIt) {
   const Eigen::Isometry3d map_to_odom_before = lookup("map", "odom");
   // Where the chair is said to be: 0.8 m and 0.4 rad away from where map -> odom puts it.
   const Eigen::Isometry3d said = lookup("map", "base_link") * planar(0.6, -0.53, 0.4);
-  geometry_msgs::PoseWithCovarianceStamped msg;
-  msg.header.frame_id = "map";
-  msg.header.stamp = ros::Time::now();
-  msg.pose.pose.position.x = said.translation().x();
-  msg.pose.pose.position.y = said.translation().y();
-  msg.pose.pose.orientation.z = std::sin(yawOf(said) / 2);
-  msg.pose.pose.orientation.w = std::cos(yawOf(said) / 2);
-  msg.pose.covariance[0] = msg.pose.covariance[7] = 0.25;  // rviz's 2D Pose Estimate
-  msg.pose.covariance[35] = 0.0685;
-  pose_pub.publish(msg);
+  const ros::Time said_at = publishInitialPose(pose_pub, said);
   ASSERT_TRUE(testing_utils::waitFor([&] {
     return (lookup("map", "odom").translation() - map_to_odom_before.translation()).norm() > 0.1;
   }, 5.0)) << "map -> odom did not move";
   // map -> odom = T_map_base(said) * T_odom_base(at its stamp)^-1.
-  const Eigen::Isometry3d expected = said * lookup("odom", "base_link", msg.header.stamp).inverse();
+  const Eigen::Isometry3d expected = said * lookup("odom", "base_link", said_at).inverse();
   const Eigen::Isometry3d map_to_odom = lookup("map", "odom");
   EXPECT_LT((map_to_odom.translation() - expected.translation()).norm(), 1e-3);
   EXPECT_LT(std::abs(yawOf(expected.inverse() * map_to_odom)), 1e-3);
