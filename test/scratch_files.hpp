@@ -11,6 +11,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace wheelchair_nav {
@@ -38,6 +39,18 @@ inline ::testing::AssertionResult holdsBytes(const std::string& path, const std:
   if (actual == expected) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << path << " changed: " << actual.size() << " bytes, expected "
                                        << expected.size() << " (the file saved before)";
+}
+
+/// What `save` threw (an Error's what()), "" when it did not throw; any other exception goes
+/// through, failing the test.
+template <typename Error = std::runtime_error, typename Save>
+std::string errorOf(Save save) {
+  try {
+    save();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
 }
 
 /// The names in `dir` (to see that no temporary file is left behind).

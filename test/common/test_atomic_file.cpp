@@ -16,17 +16,6 @@ namespace {
 
 using namespace testing_files;
 
-/// What the save threw (FileSaveError's text), "" when it did not throw.
-template <typename Save>
-std::string errorOf(Save save) {
-  try {
-    save();
-  } catch (const FileSaveError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 class AtomicFile : public ScratchDirTest {};
 
 TEST_F(AtomicFile, CreatesAndReplacesFiles) {
@@ -58,7 +47,7 @@ TEST_F(AtomicFile, FullDiskKeepsTheOldFile) {
   {
     FileSizeLimit full(64 * 1024);
     ASSERT_TRUE(full.ok());
-    error = errorOf([&] { writeFileAtomically(file, big); });
+    error = errorOf<FileSaveError>([&] { writeFileAtomically(file, big); });
   }
   EXPECT_NE(error.find("File too large"), std::string::npos) << "'" << error << "'";
   EXPECT_NE(error.find(file), std::string::npos) << error;
@@ -74,7 +63,7 @@ TEST_F(AtomicFile, FullDiskOnASmallFileIsReported) {
   {
     FileSizeLimit full(8);
     ASSERT_TRUE(full.ok());
-    error = errorOf([&] { writeFileAtomically(file, "{\"a\": 1, \"b\": 2}\n"); });
+    error = errorOf<FileSaveError>([&] { writeFileAtomically(file, "{\"a\": 1, \"b\": 2}\n"); });
   }
   EXPECT_NE(error.find("File too large"), std::string::npos) << "'" << error << "'";
   EXPECT_TRUE(holdsBytes(file, "{}\n"));
@@ -83,17 +72,17 @@ TEST_F(AtomicFile, FullDiskOnASmallFileIsReported) {
 
 TEST_F(AtomicFile, UnwritablePathsAreRefusedWithTheReason) {
   writeBytes(path("plain_file"), "keep");
-  const std::string not_dir = errorOf([&] { writeFileAtomically(path("plain_file/x.csv"), "data"); });
+  const std::string not_dir = errorOf<FileSaveError>([&] { writeFileAtomically(path("plain_file/x.csv"), "data"); });
   EXPECT_NE(not_dir.find("Not a directory"), std::string::npos) << "'" << not_dir << "'";
   EXPECT_NE(not_dir.find(path("plain_file/x.csv")), std::string::npos) << not_dir;
-  const std::string missing = errorOf([&] { writeFileAtomically(path("missing/x.csv"), "data"); });
+  const std::string missing = errorOf<FileSaveError>([&] { writeFileAtomically(path("missing/x.csv"), "data"); });
   EXPECT_NE(missing.find("No such file or directory"), std::string::npos) << "'" << missing << "'";
   fs::create_directory(path("a_directory"));
-  const std::string is_dir = errorOf([&] { writeFileAtomically(path("a_directory"), "data"); });
+  const std::string is_dir = errorOf<FileSaveError>([&] { writeFileAtomically(path("a_directory"), "data"); });
   EXPECT_NE(is_dir.find("is a directory"), std::string::npos) << "'" << is_dir << "'";
-  EXPECT_NE(errorOf([&] { writeFileAtomically("", "data"); }), "");
+  EXPECT_NE(errorOf<FileSaveError>([&] { writeFileAtomically("", "data"); }), "");
   // A NUL inside the name would silently cut it short at the system call.
-  const std::string nul = errorOf([&] { writeFileAtomically(path("a") + std::string(1, '\0') + "b", "data"); });
+  const std::string nul = errorOf<FileSaveError>([&] { writeFileAtomically(path("a") + std::string(1, '\0') + "b", "data"); });
   EXPECT_NE(nul.find("NUL"), std::string::npos) << "'" << nul << "'";
   EXPECT_EQ(namesIn(dir_), (std::set<std::string>{"a_directory", "plain_file"}));
   EXPECT_TRUE(fs::is_empty(path("a_directory")));
@@ -117,7 +106,7 @@ TEST_F(AtomicFile, SeveralFilesChangeTogetherOrNotAtAll) {
   {
     FileSizeLimit full(1024);
     ASSERT_TRUE(full.ok());
-    error = errorOf([&] {
+    error = errorOf<FileSaveError>([&] {
       writeFilesAtomically({{path("map.bt"), "bt1"}, {path("map.yaml"), "yaml1"}, {path("map.pgm"), std::string(4096, 'p')}});
     });
   }
@@ -127,7 +116,7 @@ TEST_F(AtomicFile, SeveralFilesChangeTogetherOrNotAtAll) {
   EXPECT_TRUE(holdsBytes(path("map.yaml"), "yaml0"));
   EXPECT_TRUE(holdsBytes(path("map.pgm"), "pgm0"));
   // One bad path: none is written.
-  const std::string bad = errorOf([&] { writeFilesAtomically({{path("map.bt"), "bt2"}, {path("no/map.yaml"), "y"}}); });
+  const std::string bad = errorOf<FileSaveError>([&] { writeFilesAtomically({{path("map.bt"), "bt2"}, {path("no/map.yaml"), "y"}}); });
   EXPECT_NE(bad.find("No such file or directory"), std::string::npos) << "'" << bad << "'";
   EXPECT_TRUE(holdsBytes(path("map.bt"), "bt0"));
   EXPECT_EQ(namesIn(dir_), (std::set<std::string>{"map.bt", "map.pgm", "map.yaml"}));

@@ -23,15 +23,6 @@ namespace {
 
 using namespace testing_files;
 
-std::string errorOf(const std::function<void()>& save) {
-  try {
-    save();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
-
 class UserFileSaves : public ScratchDirTest {
  protected:
   /// Saves with `save(first)` normally, then with `save(false)` on a disk that is full after
@@ -46,7 +37,7 @@ class UserFileSaves : public ScratchDirTest {
     {
       FileSizeLimit full(limit);
       ASSERT_TRUE(full.ok());
-      error = errorOf([&] { save(false); });
+      error = errorOf<std::exception>([&] { save(false); });
     }
     EXPECT_NE(error.find("File too large"), std::string::npos) << file << ": no error, or not why: '" << error << "'";
     EXPECT_NE(error.find(file), std::string::npos) << "the error does not name the file: " << error;
@@ -127,7 +118,7 @@ TEST_F(UserFileSaves, FakenectFrameOnAFullDiskIsReported) {
   {
     FileSizeLimit full(30);  // the 45-byte frame does not fit, its 17-byte INDEX line does
     ASSERT_TRUE(full.ok());
-    error = errorOf([&] { writer.addDepth(1.0, 0, std::vector<uint16_t>(16, 100), 4, 4); });
+    error = errorOf<std::exception>([&] { writer.addDepth(1.0, 0, std::vector<uint16_t>(16, 100), 4, 4); });
   }
   EXPECT_NE(error.find("File too large"), std::string::npos) << "'" << error << "'";
   EXPECT_EQ(readBytes(path("dump/INDEX.txt")), "");
@@ -145,7 +136,7 @@ TEST_F(UserFileSaves, TumRgbdFrameOnAFullDiskIsReported) {
     for (size_t i = 0; i < depth.values.size(); ++i) depth.values[i] = static_cast<uint16_t>(500 + (i * 7919) % 3000);
     FileSizeLimit full(2000);  // the ~8 kB PNG does not fit, the lists' lines do
     ASSERT_TRUE(full.ok());
-    error = errorOf([&] { writer.addFrame(1.0, depth, Eigen::Isometry3d::Identity()); });
+    error = errorOf<std::exception>([&] { writer.addFrame(1.0, depth, Eigen::Isometry3d::Identity()); });
   }
   EXPECT_NE(error.find("File too large"), std::string::npos) << "'" << error << "'";
   EXPECT_EQ(readBytes(path("tum/depth.txt")).find("1.000000"), std::string::npos) << "the lost frame is listed";

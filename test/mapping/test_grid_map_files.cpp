@@ -19,17 +19,6 @@ using namespace testing_files;
 
 Grid2D smallGrid(int8_t fill) { return Grid2D(10, 8, 0.05, Eigen::Vector2d(-1.0, 2.0), fill); }
 
-/// What the save threw (std::runtime_error's text), "" when it did not throw.
-template <typename Save>
-std::string errorOf(Save save) {
-  try {
-    save();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 class GridMapFiles : public ScratchDirTest {};
 
 TEST_F(GridMapFiles, WritesMapServerFormat) {

@@ -33,17 +33,6 @@ EncoderCalibration learned(double wheelbase_scale) {
   return c;
 }
 
-/// What the save threw, "" when it did not throw.
-template <typename Save>
-std::string errorOf(Save save) {
-  try {
-    save();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 class ChairCalibrationWriter : public ScratchDirTest {
  protected:
   void SetUp() override {
