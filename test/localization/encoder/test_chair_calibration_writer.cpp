@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "paper_like_chair.hpp"
 #include "scratch_files.hpp"
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 
@@ -15,16 +16,7 @@ namespace {
 
 using namespace testing_files;
 
-const char* kProfile =
-    "name: test\n"
-    "wheel_radius: 0.17\n"
-    "wheelbase: 0.56\n"
-    "ticks_per_revolution: 4096\n"
-    "counter_bits: 32\n"
-    "cameras: [odom_camera]\n"
-    "odom_camera: {xyz: [0.30, 0.0, 1.10], rpy: [0.0, 0.20, 0.0]}\n"
-    "controller: {max_linear_velocity: 0.3, max_angular_velocity: 0.5, max_linear_acceleration: 0.3, "
-    "max_angular_acceleration: 0.8}\n";
+using testing_chairs::kPaperLike;
 
 EncoderCalibration learned(double wheelbase_scale) {
   EncoderCalibration c;
@@ -39,7 +31,7 @@ class ChairCalibrationWriter : public ScratchDirTest {
     ScratchDirTest::SetUp();
     chair_ = path("chair.yaml");
     output_ = path("learned.yaml");
-    writeBytes(chair_, kProfile);
+    writeBytes(chair_, kPaperLike);
     saveChairCalibrationAs(chair_, output_, learned(1.05), {{"source", "first"}});
     saved_ = readBytes(output_);
     ASSERT_NE(saved_.find("wheelbase_scale: 1.05"), std::string::npos) << saved_;
@@ -59,7 +51,7 @@ TEST_F(ChairCalibrationWriter, FullDiskKeepsTheSavedCalibration) {
   EXPECT_NE(error.find("File too large"), std::string::npos) << "'" << error << "'";
   EXPECT_NE(error.find(output_), std::string::npos) << error;
   EXPECT_TRUE(holdsBytes(output_, saved_));
-  EXPECT_TRUE(holdsBytes(chair_, kProfile));
+  EXPECT_TRUE(holdsBytes(chair_, kPaperLike));
   EXPECT_EQ(namesIn(dir_), (std::set<std::string>{"chair.yaml", "learned.yaml"}));
 }
 
@@ -82,7 +74,7 @@ TEST_F(ChairCalibrationWriter, UnwritableOutputIsRefusedWithTheReason) {
       errorOf([&] { saveChairCalibrationAs(chair_, path("missing/learned.yaml"), learned(1.07), {}); });
   EXPECT_NE(missing.find("No such file or directory"), std::string::npos) << "'" << missing << "'";
   EXPECT_EQ(namesIn(dir_), (std::set<std::string>{"chair.yaml", "learned.yaml", "plain_file"}));
-  EXPECT_TRUE(holdsBytes(chair_, kProfile));
+  EXPECT_TRUE(holdsBytes(chair_, kPaperLike));
 }
 
 // In place (no calibration_output): the profile itself is rewritten; a full disk keeps it.
@@ -102,10 +94,10 @@ TEST_F(ChairCalibrationWriter, SavesIntoANewOutputAndKeepsTheProfile) {
   const std::string fresh = path("fresh.yaml");
   saveChairCalibrationAs(chair_, fresh, learned(1.07), {{"source", "second"}});
   const std::string text = readBytes(fresh);
-  EXPECT_EQ(text.rfind(kProfile, 0), 0u) << text;
+  EXPECT_EQ(text.rfind(kPaperLike, 0), 0u) << text;
   EXPECT_NE(text.find("wheelbase_scale: 1.07"), std::string::npos) << text;
   EXPECT_TRUE(loadChairProfile(fresh).has_calibration);
-  EXPECT_TRUE(holdsBytes(chair_, kProfile));
+  EXPECT_TRUE(holdsBytes(chair_, kPaperLike));
   EXPECT_EQ(namesIn(dir_), (std::set<std::string>{"chair.yaml", "fresh.yaml", "learned.yaml"}));
 }
 

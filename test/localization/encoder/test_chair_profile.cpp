@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "validation_expectations.hpp"
+#include "paper_like_chair.hpp"
 #include "wheelchair_nav/localization/encoder/chair_profile.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry.hpp"
 #include "wheelchair_nav/localization/encoder/encoder_odometry_config_reader.hpp"
@@ -33,16 +34,7 @@ std::string readText(const std::string& path) {
 }
 void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-const char* kPaperLike =
-    "name: test\n"
-    "wheel_radius: 0.17\n"
-    "wheelbase: 0.56\n"
-    "ticks_per_revolution: 4096\n"
-    "counter_bits: 32\n"
-    "cameras: [odom_camera]\n"
-    "odom_camera: {xyz: [0.30, 0.0, 1.10], rpy: [0.0, 0.20, 0.0]}\n"
-    "controller: {max_linear_velocity: 0.3, max_angular_velocity: 0.5, max_linear_acceleration: 0.3, "
-    "max_angular_acceleration: 0.8}\n";
+using testing_chairs::kPaperLike;
 
 /// A temporary directory for one test, removed after it.
 class ChairProfileFiles : public ::testing::Test {
