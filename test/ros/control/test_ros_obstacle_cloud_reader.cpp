@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "identity_transform.hpp"
 #include "wheelchair_nav/ros/control/obstacle_cloud_reader.hpp"
 
 namespace wheelchair_nav {
@@ -35,11 +36,7 @@ sensor_msgs::PointCloud2 cloud(const std::string& frame, float x, double stamp =
 class ObstacleCloudReaderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    geometry_msgs::TransformStamped identity;
-    identity.header.frame_id = "base_link";
-    identity.child_frame_id = "camera";
-    identity.transform.rotation.w = 1.0;
-    buffer.setTransform(identity, "test", true);
+    buffer.setTransform(testing_tf::identityTransform("base_link", "camera"), "test", true);
     config.obstacle_stride = 1;
   }
   tf2_ros::Buffer buffer;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <ros/time.h>
 
+#include "identity_transform.hpp"
 #include "wheelchair_nav/ros/sensors/filtered_cloud_subscriber.hpp"
 
 namespace wheelchair_nav {
@@ -14,13 +15,8 @@ namespace why = tf2_ros::filter_failure_reasons;
 class TfFilterDrops : public ::testing::Test {
  protected:
   void SetUp() override {
-    geometry_msgs::TransformStamped t;
-    t.header.frame_id = "odom";
-    t.child_frame_id = "camera";
-    t.transform.rotation.w = 1.0;
     for (double s = 90.0; s <= 100.0; s += 0.5) {
-      t.header.stamp = ros::Time(s);
-      buffer_.setTransform(t, "test");
+      buffer_.setTransform(testing_tf::identityTransform("odom", "camera", ros::Time(s)), "test");
     }
   }
   std_msgs::Header header(const std::string& frame, double stamp) {
@@ -44,12 +40,7 @@ TEST_F(TfFilterDrops, NamesTheUnknownFrame) {
 // At start-up a frame can be known (its extrinsic is there) without the chain to the target
 // (map -> odom before the first correction): that, not the age the cloud reached waiting.
 TEST_F(TfFilterDrops, NamesAMissingChainToTheTarget) {
-  geometry_msgs::TransformStamped t;
-  t.header.frame_id = "base_link";
-  t.child_frame_id = "obstacle_camera";
-  t.header.stamp = ros::Time(95.0);
-  t.transform.rotation.w = 1.0;
-  buffer_.setTransform(t, "test", true);
+  buffer_.setTransform(testing_tf::identityTransform("base_link", "obstacle_camera", ros::Time(95.0)), "test", true);
   EXPECT_EQ(tfFilterDropReason(buffer_, "odom", header("obstacle_camera", 80.0), why::OutTheBack, now_),
             "no odom -> obstacle_camera in tf yet");
 }
