@@ -5,66 +5,47 @@
 // ahead (a driver's clock off) stop the chair within the pose timeout, and a live retuning to
 // 2 m/s is clamped to the chair profile's limit; a pose in tf stamped 5 s ahead stops the chair.
 #include <dynamic_reconfigure/Reconfigure.h>
-#include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
-#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <std_srvs/SetBool.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
-#include "latest_message.hpp"
+#include "drive_fixture.hpp"
 #include "rostest_utils.hpp"
-#include "wheelchair_nav/ControllerState.h"
 
 namespace wheelchair_nav {
 
 TEST(ControllerStalePose, StopsOnStalePoseAndResumesWhenFresh) {
   ros::NodeHandle nh;
-  testing_utils::LatestMessage<nav_msgs::Odometry> truth(nh, "ground_truth");
-  testing_utils::LatestMessage<ControllerState> state(nh, "controller_state");
-  const auto speed = [&] {
-    const nav_msgs::Odometry t = truth.last();
-    return std::abs(t.twist.twist.linear.x) + std::abs(t.twist.twist.angular.z);
-  };
-  const auto phase = [&] { return state.last().phase; };
-  ros::Publisher goal_pub = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
+  testing_utils::DriveWatch watch(nh);
+  const auto phase = [&] { return watch.state.last().phase; };
   ros::ServiceClient dropout = nh.serviceClient<std_srvs::SetBool>("simulator/set_encoder_dropout");
   ASSERT_TRUE(dropout.waitForExistence(ros::Duration(30.0)));
-  ASSERT_TRUE(testing_utils::waitFor([&] { return truth.received() && state.received() && !state.last().pose_stale; }, 60.0));
+  ASSERT_TRUE(testing_utils::waitFor([&] { return watch.heard() && !watch.state.last().pose_stale; }, 60.0));
 
-  nav_msgs::Path path;
-  path.header.frame_id = "odom";
-  path.header.stamp = ros::Time::now();
-  geometry_msgs::PoseStamped wp;
-  wp.header = path.header;
-  wp.pose.position.x = 2.5;
-  path.poses.push_back(wp);
-  goal_pub.publish(path);
-  ASSERT_TRUE(testing_utils::waitFor([&] { return speed() > 0.2; }, 30.0)) << "the chair never got going";
+  watch.sendGoal(2.5);
+  ASSERT_TRUE(testing_utils::waitFor([&] { return watch.speed() > 0.2; }, 30.0)) << "the chair never got going";
 
-  std_srvs::SetBool silence;
-  silence.request.data = true;
-  ASSERT_TRUE(dropout.call(silence));
+  ASSERT_TRUE(testing_utils::setFault(dropout, true));
   const ros::Time silenced = ros::Time::now();
-  const double x_at_silence = truth.last().pose.pose.position.x;
+  const double x_at_silence = watch.truth.last().pose.pose.position.x;
   // pose_timeout (0.5 s) + the chair's lag and deceleration from 0.3 m/s (< 1 s).
-  EXPECT_TRUE(testing_utils::waitFor([&] { return speed() < 0.005; }, 2.0)) << "still moving 2 s after the pose went stale";
+  EXPECT_TRUE(testing_utils::waitFor([&] { return watch.speed() < 0.005; }, 2.0)) << "still moving 2 s after the pose went stale";
   EXPECT_LT((ros::Time::now() - silenced).toSec(), 2.0);
   EXPECT_EQ(phase(), "stopped");
-  const ControllerState stopped = state.last();
+  const ControllerState stopped = watch.state.last();
   EXPECT_EQ(stopped.reason, "stale pose");
   EXPECT_TRUE(stopped.pose_stale);
-  EXPECT_LT(truth.last().pose.pose.position.x - x_at_silence, 0.4) << "coasted too far";
+  EXPECT_LT(watch.truth.last().pose.pose.position.x - x_at_silence, 0.4) << "coasted too far";
   // Stays stopped while blind.
   testing_utils::waitFor([] { return false; }, 2.0);
-  EXPECT_LT(speed(), 0.005);
+  EXPECT_LT(watch.speed(), 0.005);
 
-  silence.request.data = false;
-  ASSERT_TRUE(dropout.call(silence));
+  ASSERT_TRUE(testing_utils::setFault(dropout, false));
   ASSERT_TRUE(testing_utils::waitFor([&] { return phase() == "done"; }, 30.0)) << "did not finish the goal after recovery";
-  EXPECT_NEAR(truth.last().pose.pose.position.x, 2.5, 0.05);
+  EXPECT_NEAR(watch.truth.last().pose.pose.position.x, 2.5, 0.05);
 }
 
 // The chair's profile (config/chairs/paper.yaml) allows 0.3 m/s; the reconfigure server's range
@@ -98,49 +79,33 @@ TEST(ControllerStalePose, ReconfigureTo2MetresPerSecondIsClampedToTheChairProfil
 // its goal where the truth says, the odometry never reset.
 TEST(ControllerStalePose, EncoderReadingsStampedAheadStopTheChair) {
   ros::NodeHandle nh;
-  testing_utils::LatestMessage<nav_msgs::Odometry> truth(nh, "ground_truth");
-  testing_utils::LatestMessage<ControllerState> state(nh, "controller_state");
-  const auto speed = [&] {
-    const nav_msgs::Odometry t = truth.last();
-    return std::abs(t.twist.twist.linear.x) + std::abs(t.twist.twist.angular.z);
-  };
-  ros::Publisher goal_pub = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
+  testing_utils::DriveWatch watch(nh);
   ros::ServiceClient ahead = nh.serviceClient<std_srvs::SetBool>("simulator/set_encoder_future_stamp");
   ASSERT_TRUE(ahead.waitForExistence(ros::Duration(30.0)));
-  ASSERT_TRUE(testing_utils::waitFor([&] { return truth.received() && state.received() && !state.last().pose_stale; }, 60.0));
+  ASSERT_TRUE(testing_utils::waitFor([&] { return watch.heard() && !watch.state.last().pose_stale; }, 60.0));
 
-  nav_msgs::Path path;  // 1.5 m along x, within the free area x in [-0.6, 2.6]
-  path.header.frame_id = "odom";
-  path.header.stamp = ros::Time::now();
-  geometry_msgs::PoseStamped wp;
-  wp.header = path.header;
-  wp.pose.position.x = truth.last().pose.pose.position.x > 1.0 ? 0.5 : 2.0;
-  path.poses.push_back(wp);
-  goal_pub.publish(path);
-  ASSERT_TRUE(testing_utils::waitFor([&] { return std::abs(truth.last().twist.twist.linear.x) > 0.2; }, 40.0))
+  // 1.5 m along x, within the free area x in [-0.6, 2.6]
+  const double goal_x = watch.truth.last().pose.pose.position.x > 1.0 ? 0.5 : 2.0;
+  watch.sendGoal(goal_x);
+  ASSERT_TRUE(testing_utils::waitFor([&] { return std::abs(watch.truth.last().twist.twist.linear.x) > 0.2; }, 40.0))
       << "the chair never got going";
 
-  std_srvs::SetBool fault;
-  fault.request.data = true;
-  ASSERT_TRUE(ahead.call(fault));
+  ASSERT_TRUE(testing_utils::setFault(ahead, true));
   const ros::Time faulted = ros::Time::now();
   // pose_timeout (0.5 s) + the chair's lag and deceleration from 0.3 m/s (< 1 s).
-  EXPECT_TRUE(testing_utils::waitFor([&] { return speed() < 0.005; }, 2.0))
-      << "still moving 2 s after the encoder readings went 5 s ahead; controller: " << state.last().phase << " '"
-      << state.last().reason << "'";
+  EXPECT_TRUE(testing_utils::waitFor([&] { return watch.speed() < 0.005; }, 2.0))
+      << "still moving 2 s after the encoder readings went 5 s ahead; controller: " << watch.controller();
   EXPECT_LT((ros::Time::now() - faulted).toSec(), 2.0);
-  EXPECT_EQ(state.last().phase, "stopped");
-  EXPECT_EQ(state.last().reason.rfind("stale pose", 0), 0u) << state.last().reason;
-  EXPECT_TRUE(state.last().pose_stale);
+  EXPECT_EQ(watch.state.last().phase, "stopped");
+  EXPECT_EQ(watch.state.last().reason.rfind("stale pose", 0), 0u) << watch.state.last().reason;
+  EXPECT_TRUE(watch.state.last().pose_stale);
   testing_utils::waitFor([] { return false; }, 2.0);  // stays stopped while the stamps are ahead
-  EXPECT_LT(speed(), 0.005);
+  EXPECT_LT(watch.speed(), 0.005);
 
-  fault.request.data = false;
-  ASSERT_TRUE(ahead.call(fault));
-  ASSERT_TRUE(testing_utils::waitFor([&] { return state.last().phase == "done"; }, 30.0))
-      << "did not finish the goal once the stamps were right; controller: " << state.last().phase << " '"
-      << state.last().reason << "'";
-  EXPECT_NEAR(truth.last().pose.pose.position.x, wp.pose.position.x, 0.05) << "the odometry lost its way (a reset?)";
+  ASSERT_TRUE(testing_utils::setFault(ahead, false));
+  ASSERT_TRUE(testing_utils::waitFor([&] { return watch.state.last().phase == "done"; }, 30.0))
+      << "did not finish the goal once the stamps were right; controller: " << watch.controller();
+  EXPECT_NEAR(watch.truth.last().pose.pose.position.x, goal_x, 0.05) << "the odometry lost its way (a reset?)";
 }
 
 // A pose source with nothing in between to refuse its stamps (a driver that publishes
@@ -148,29 +113,14 @@ TEST(ControllerStalePose, EncoderReadingsStampedAheadStopTheChair) {
 // the future, "fresh" by age. The controller's own freshness rule must stop the chair.
 TEST(ControllerStalePose, APoseStampedAheadInTfStopsTheChair) {
   ros::NodeHandle nh;
-  testing_utils::LatestMessage<nav_msgs::Odometry> truth(nh, "ground_truth");
-  testing_utils::LatestMessage<ControllerState> state(nh, "controller_state");
-  const auto speed = [&] {
-    const nav_msgs::Odometry t = truth.last();
-    return std::abs(t.twist.twist.linear.x) + std::abs(t.twist.twist.angular.z);
-  };
+  testing_utils::DriveWatch watch(nh);
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
   tf2_ros::TransformBroadcaster broadcaster;
-  ros::Publisher goal_pub = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
-  ASSERT_TRUE(testing_utils::waitFor([&] { return truth.received() && state.received() && !state.last().pose_stale; }, 60.0));
-  nav_msgs::Path path;
-  path.header.frame_id = "odom";
-  geometry_msgs::PoseStamped wp;
-  wp.pose.position.x = truth.last().pose.pose.position.x > 1.0 ? 0.5 : 2.0;
-  const auto send = [&] {
-    path.header.stamp = ros::Time::now();
-    wp.header = path.header;
-    path.poses = {wp};
-    goal_pub.publish(path);
-  };
-  send();
-  ASSERT_TRUE(testing_utils::waitFor([&] { return std::abs(truth.last().twist.twist.linear.x) > 0.2; }, 40.0))
+  ASSERT_TRUE(testing_utils::waitFor([&] { return watch.heard() && !watch.state.last().pose_stale; }, 60.0));
+  const double goal_x = watch.truth.last().pose.pose.position.x > 1.0 ? 0.5 : 2.0;
+  watch.sendGoal(goal_x);
+  ASSERT_TRUE(testing_utils::waitFor([&] { return std::abs(watch.truth.last().twist.twist.linear.x) > 0.2; }, 40.0))
       << "the chair never got going";
 
   geometry_msgs::TransformStamped frozen;
@@ -180,22 +130,20 @@ TEST(ControllerStalePose, APoseStampedAheadInTfStopsTheChair) {
     frozen.header.stamp = ros::Time::now() + ros::Duration(5.0);
     broadcaster.sendTransform(frozen);
   });
-  EXPECT_TRUE(testing_utils::waitFor([&] { return speed() < 0.005; }, 2.0))
-      << "still moving 2 s after the pose in tf went 5 s ahead; controller: " << state.last().phase << " '"
-      << state.last().reason << "'";
+  EXPECT_TRUE(testing_utils::waitFor([&] { return watch.speed() < 0.005; }, 2.0))
+      << "still moving 2 s after the pose in tf went 5 s ahead; controller: " << watch.controller();
   EXPECT_LT((ros::Time::now() - lied).toSec(), 2.0);
-  EXPECT_EQ(state.last().phase, "stopped");
-  EXPECT_EQ(state.last().reason.rfind("stale pose: stamped", 0), 0u) << state.last().reason;
+  EXPECT_EQ(watch.state.last().phase, "stopped");
+  EXPECT_EQ(watch.state.last().reason.rfind("stale pose: stamped", 0), 0u) << watch.state.last().reason;
   testing_utils::waitFor([] { return false; }, 2.0);  // stays stopped while the pose is ahead
-  EXPECT_LT(speed(), 0.005);
+  EXPECT_LT(watch.speed(), 0.005);
 
   liar.stop();  // the driver's clock right again: once the clock has passed its stamps, the pose is live
-  ASSERT_TRUE(testing_utils::waitFor([&] { return !state.last().pose_stale; }, 10.0));
-  send();  // the goal again: the chair finishes it on the live pose
-  ASSERT_TRUE(testing_utils::waitFor([&] { return state.last().phase == "done"; }, 30.0))
-      << "did not finish the goal on the live pose; controller: " << state.last().phase << " '"
-      << state.last().reason << "'";
-  EXPECT_NEAR(truth.last().pose.pose.position.x, wp.pose.position.x, 0.05);
+  ASSERT_TRUE(testing_utils::waitFor([&] { return !watch.state.last().pose_stale; }, 10.0));
+  watch.sendGoal(goal_x);  // the goal again: the chair finishes it on the live pose
+  ASSERT_TRUE(testing_utils::waitFor([&] { return watch.state.last().phase == "done"; }, 30.0))
+      << "did not finish the goal on the live pose; controller: " << watch.controller();
+  EXPECT_NEAR(watch.truth.last().pose.pose.position.x, goal_x, 0.05);
 }
 
 }  // namespace wheelchair_nav

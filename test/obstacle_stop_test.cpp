@@ -3,7 +3,6 @@
 // motion-capture truth, say why, stay stopped, and move again on a new goal. And a blind
 // obstacle camera (no return anywhere: all-NaN clouds) is no view: forward motion stops within
 // the obstacle timeout, and goes on when the camera sees again.
-#include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -14,9 +13,8 @@
 #include <cmath>
 #include <mutex>
 
-#include "latest_message.hpp"
+#include "drive_fixture.hpp"
 #include "rostest_utils.hpp"
-#include "wheelchair_nav/ControllerState.h"
 
 namespace wheelchair_nav {
 
@@ -46,17 +44,7 @@ TEST(ObstacleStop, StopsBeforeContactHoldsAndGoesOnWithANewGoal) {
   }, 60.0));
   testing_utils::waitFor([] { return false; }, 1.0);  // the obstacle camera's first clouds
 
-  const auto send = [&](double x, double y) {
-    nav_msgs::Path path;
-    path.header.frame_id = "odom";
-    path.header.stamp = ros::Time::now();
-    geometry_msgs::PoseStamped wp;
-    wp.header = path.header;
-    wp.pose.position.x = x;
-    wp.pose.position.y = y;
-    path.poses.push_back(wp);
-    goal_pub.publish(path);
-  };
+  const auto send = [&](double x, double y) { goal_pub.publish(testing_utils::waypointPath(x, y)); };
   const auto speed = [&] {
     std::lock_guard<std::mutex> lock(mutex);
     return std::abs(truth.twist.twist.linear.x) + std::abs(truth.twist.twist.angular.z);
@@ -92,46 +80,29 @@ TEST(ObstacleStop, StopsBeforeContactHoldsAndGoesOnWithANewGoal) {
 // Runs after the test above: the chair is on its way back to (0, 0).
 TEST(ObstacleStop, ABlindObstacleCameraStopsForwardMotion) {
   ros::NodeHandle nh;
-  testing_utils::LatestMessage<nav_msgs::Odometry> truth(nh, "ground_truth");
-  testing_utils::LatestMessage<ControllerState> state(nh, "controller_state");
-  ros::Publisher goal_pub = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
+  testing_utils::DriveWatch watch(nh);
   ros::ServiceClient blind = nh.serviceClient<std_srvs::SetBool>("simulator/set_depth_dropout");
   ASSERT_TRUE(blind.waitForExistence(ros::Duration(30.0)));
-  ASSERT_TRUE(testing_utils::waitFor([&] { return truth.received() && state.received() && state.last().phase == "done"; }, 60.0))
-      << "the chair did not reach (0, 0); controller: " << state.last().phase << " '" << state.last().reason << "'";
-  const auto speed = [&] {
-    const nav_msgs::Odometry t = truth.last();
-    return std::abs(t.twist.twist.linear.x) + std::abs(t.twist.twist.angular.z);
-  };
-  nav_msgs::Path path;  // 1.2 m towards +x: free (the wall 0.85 m beyond the footprint)
-  path.header.frame_id = "odom";
-  path.header.stamp = ros::Time::now();
-  geometry_msgs::PoseStamped wp;
-  wp.header = path.header;
-  wp.pose.position.x = 1.2;
-  path.poses.push_back(wp);
-  goal_pub.publish(path);
-  ASSERT_TRUE(testing_utils::waitFor([&] { return truth.last().twist.twist.linear.x > 0.15; }, 30.0))
-      << "the chair never got going; controller: " << state.last().phase << " '" << state.last().reason << "'";
+  ASSERT_TRUE(testing_utils::waitFor([&] { return watch.heard() && watch.state.last().phase == "done"; }, 60.0))
+      << "the chair did not reach (0, 0); controller: " << watch.controller();
+  watch.sendGoal(1.2);  // 1.2 m towards +x: free (the wall 0.85 m beyond the footprint)
+  ASSERT_TRUE(testing_utils::waitFor([&] { return watch.truth.last().twist.twist.linear.x > 0.15; }, 30.0))
+      << "the chair never got going; controller: " << watch.controller();
 
-  std_srvs::SetBool lose;
-  lose.request.data = true;  // both Kinects: no return anywhere (a covered lens)
-  ASSERT_TRUE(blind.call(lose));
+  // both Kinects: no return anywhere (a covered lens)
+  ASSERT_TRUE(testing_utils::setFault(blind, true));
   // obstacle_timeout (0.5 s) + the chair's lag and deceleration from 0.3 m/s (< 1 s).
-  EXPECT_TRUE(testing_utils::waitFor([&] { return speed() < 0.01; }, 2.0))
-      << "still moving 2 s after the obstacle camera went blind; controller: " << state.last().phase << " '"
-      << state.last().reason << "'";
-  EXPECT_EQ(state.last().phase, "stopped");
-  EXPECT_EQ(state.last().reason.rfind("stale obstacle camera", 0), 0u) << state.last().reason;
-  std::cout << "blind obstacle camera: " << state.last().reason << "\n";
+  EXPECT_TRUE(testing_utils::waitFor([&] { return watch.speed() < 0.01; }, 2.0))
+      << "still moving 2 s after the obstacle camera went blind; controller: " << watch.controller();
+  EXPECT_EQ(watch.state.last().phase, "stopped");
+  EXPECT_EQ(watch.state.last().reason.rfind("stale obstacle camera", 0), 0u) << watch.state.last().reason;
+  std::cout << "blind obstacle camera: " << watch.state.last().reason << "\n";
   testing_utils::waitFor([] { return false; }, 2.0);
-  EXPECT_LT(speed(), 0.01) << "moved on while the obstacle camera was blind";
+  EXPECT_LT(watch.speed(), 0.01) << "moved on while the obstacle camera was blind";
 
-  lose.request.data = false;
-  ASSERT_TRUE(blind.call(lose));
-  EXPECT_TRUE(testing_utils::waitFor([&] { return state.last().phase == "done"; }, 30.0))
-      << "did not finish the goal once the camera saw again; controller: " << state.last().phase << " '"
-      << state.last().reason << "'";
+  ASSERT_TRUE(testing_utils::setFault(blind, false));
+  EXPECT_TRUE(testing_utils::waitFor([&] { return watch.state.last().phase == "done"; }, 30.0))
+      << "did not finish the goal once the camera saw again; controller: " << watch.controller();
 }
 
 }  // namespace wheelchair_nav
