@@ -7,8 +7,10 @@
   <arg name="config" default="$(find wheelchair_nav)/config/drive_watchdog.yaml"/>
   <arg name="input" default="cmd_vel" doc="the controller's command"/>
   <arg name="output" default="drive/cmd_vel" doc="what the drive obeys"/>
+  <arg name="chair" default="$(find wheelchair_nav)/config/chairs/paper.yaml" doc="the chair profile: its accelerations ramp the drive back up after a zero"/>
   <node pkg="nodelet" type="nodelet" name="drive_watchdog" args="standalone wheelchair_nav/drive_watchdog" output="screen" respawn="true">
     <rosparam command="load" file="$(arg config)"/>
+    <param name="chair_file" value="$(arg chair)"/>
     <remap from="cmd_vel" to="$(arg input)"/>
     <remap from="drive/cmd_vel" to="$(arg output)"/>
   </node>

@@ -1,5 +1,6 @@
 #include "wheelchair_nav/control/drive_watchdog.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -13,6 +14,10 @@ std::string DriveWatchdogConfig::validate() const {
   if (!(future_tolerance >= 0.0 && future_tolerance < timeout)) return "future_tolerance: must be in [0, timeout)";
   // The drive must hear from the watchdog several times per timeout, or the timeout means nothing.
   if (!(rate >= 2.0 / timeout && rate <= 1000.0)) return "rate: must be in [2 / timeout, 1000] Hz";
+  if (!(max_linear_acceleration > 0.0 && std::isfinite(max_linear_acceleration)))
+    return "max_linear_acceleration: must be finite and > 0";
+  if (!(max_angular_acceleration > 0.0 && std::isfinite(max_angular_acceleration)))
+    return "max_angular_acceleration: must be finite and > 0";
   return "";
 }
 
@@ -26,14 +31,54 @@ void DriveWatchdog::observe(const DriveCommand& command, double now) {
   have_command_ = true;
 }
 
+namespace {
+// `target`, its magnitude raised from `current` by at most `step` (a fall, or a change of sign
+// through zero, passes at once: braking is the drive's).
+double limitRise(double target, double current, double step) {
+  if (target * current < 0.0) current = 0.0;
+  if (std::abs(target) <= std::abs(current)) return target;
+  return std::copysign(std::min(std::abs(target), std::abs(current) + step), target);
+}
+}  // namespace
+
 DriveCommand DriveWatchdog::output(double now) {
   const bool was_passing = passing_;
-  const DriveCommand out = decide(now, was_passing);
+  DriveCommand out = decide(now, was_passing);
   const bool moving = passed_.linear != 0.0 || passed_.angular != 0.0;
   just_stopped_moving_ = !passing_ && moving && !stopped_moving_;
-  if (passing_) passed_ = out;
+  if (just_stopped_moving_ || clock_stood_) ramping_ = true;
+  clock_stood_ = false;
+  if (passing_) {
+    if (ramping_) out = ramped(out, now);
+    passed_ = out;
+  }
   stopped_moving_ = !passing_ && (stopped_moving_ || moving);
+  sent_ = out;
+  sent_at_ = now;
   return out;
+}
+
+DriveCommand DriveWatchdog::ramped(const DriveCommand& target, double now) {
+  // At most one timeout's worth of rise per output: a gap in the ticks is no licence to jump.
+  const double dt = std::clamp(now - sent_at_, 0.0, config_.timeout);
+  const DriveCommand out{limitRise(target.linear, sent_.linear, config_.max_linear_acceleration * dt),
+                         limitRise(target.angular, sent_.angular, config_.max_angular_acceleration * dt)};
+  ramping_ = out.linear != target.linear || out.angular != target.angular;
+  return out;
+}
+
+bool DriveWatchdog::clockStoodStill(double ros_now, double wall_now) {
+  if (ros_now != clock_seen_) {
+    clock_seen_ = ros_now;
+    clock_seen_wall_ = wall_now;
+    return false;
+  }
+  const bool moving = sent_.linear != 0.0 || sent_.angular != 0.0;
+  if (!moving || wall_now - clock_seen_wall_ <= config_.timeout) return false;
+  sent_ = {};
+  clock_stood_ = true;
+  reason_ = "the clock stood still: zero sent on the wall clock";
+  return true;
 }
 
 DriveCommand DriveWatchdog::decide(double now, bool was_passing) {

@@ -108,7 +108,8 @@ INSTANTIATE_TEST_SUITE_P(
                   [](const DefaultsChecker& p) { readEncoderOdometryNodeConfig(p, kChair); }},
         Component{"obstacle_mapper.yaml", "{}", [](const DefaultsChecker& p) { readObstacleMapperNodeConfig(p); }},
         Component{"path_planner.yaml", "{}", [](const DefaultsChecker& p) { readPathPlannerNodeConfig(p); }},
-        Component{"drive_watchdog.yaml", "{}", [](const DefaultsChecker& p) { readDriveWatchdogConfig(p); }},
+        Component{"drive_watchdog.yaml", "{chair_file: '" + kChair + "'}",
+                  [](const DefaultsChecker& p) { readDriveWatchdogConfig(p, WHEELCHAIR_NAV_SOURCE_DIR); }},
         // The limits' fallbacks are the chair profile's: a limit the YAML sets differently is a difference.
         Component{"base_controller.yaml", "{}",
                   [](const DefaultsChecker& p) { readBaseControllerConfig(p, WHEELCHAIR_NAV_SOURCE_DIR); }}),

@@ -2,8 +2,10 @@
 // The last link before the motors: the drive gets the controller's command only while that
 // command is fresh. When the controller goes silent (its nodelet manager crashed, its queue is
 // blocked, the clock went back) the drive gets zero after `timeout`, and keeps getting zero
-// until a fresh command arrives. ROS-free: times in seconds; the caller says when a command
-// arrived and asks at its own tick what the drive must be sent.
+// until a fresh command arrives. A controller that stalled does not know it was zeroed and
+// resumes at its old speed: after a zero in place of a moving command the watchdog ramps back
+// up at the chair's accelerations, so the person never gets a step. ROS-free: times in seconds;
+// the caller says when a command arrived and asks at its own tick what the drive must be sent.
 #include <string>
 
 #include "wheelchair_nav/common/stamp_freshness.hpp"
@@ -14,6 +16,8 @@ struct DriveWatchdogConfig {
   double timeout = 0.2;            ///< s without a command: the drive gets zero
   double future_tolerance = 0.05;  ///< s: a command received "ahead" of now (time went back) is stale
   double rate = 50.0;              ///< Hz: how often the drive is sent the current command
+  double max_linear_acceleration = 0.3;   ///< m/s^2: the chair profile's, for the ramp after a zero
+  double max_angular_acceleration = 0.8;  ///< rad/s^2: likewise
   /// Empty when valid, else "name: why".
   std::string validate() const;
 };
@@ -30,8 +34,13 @@ class DriveWatchdog {
   /// A command from the controller, received at `now`. A non-finite one is refused (the drive
   /// gets zero) and said so by reason().
   void observe(const DriveCommand& command, double now);
-  /// What the drive must be sent at `now`: the last command while fresh, else zero.
+  /// What the drive must be sent at `now`: the last command while fresh (ramped up at the
+  /// accelerations after a zero that replaced a moving command), else zero.
   DriveCommand output(double now);
+  /// On a wall-clock tick: `ros_now` has not moved for `timeout` of wall time (`wall_now`) while
+  /// the drive was sent motion: the clock's source died or paused and no ROS-time tick will
+  /// come; true once, and the drive must be sent zero (the watchdog then ramps as after a zero).
+  bool clockStoodStill(double ros_now, double wall_now);
 
   /// Whether the last output() was the controller's command (false: zero for a reason).
   bool passing() const { return passing_; }
@@ -52,12 +61,18 @@ class DriveWatchdog {
 
  private:
   DriveCommand decide(double now, bool was_passing);
+  DriveCommand ramped(const DriveCommand& target, double now);
 
   DriveWatchdogConfig config_;
   StampFreshness freshness_;
   DriveCommand last_, passed_;
   bool have_command_ = false, last_finite_ = true, passing_ = false;
   bool stopped_moving_ = false, just_stopped_moving_ = false;
+  bool ramping_ = false;     // back up from a zero at the accelerations
+  DriveCommand sent_;        // the last output
+  double sent_at_ = 0.0;     // its ROS time
+  double clock_seen_ = -1.0, clock_seen_wall_ = 0.0;
+  bool clock_stood_ = false;
   double received_ = 0.0, command_age_ = -1.0;
   unsigned timeouts_ = 0;
   std::string reason_ = "no command yet";

@@ -17,6 +17,7 @@
 #include "wheelchair_nav/control/drive_watchdog_config_reader.hpp"
 #include "wheelchair_nav/ros/common/guarded_callback.hpp"
 #include "wheelchair_nav/ros/common/nodelet_diagnostics.hpp"
+#include "wheelchair_nav/ros/common/package_directory.hpp"
 #include "wheelchair_nav/ros/common/param_reader.hpp"
 
 namespace wheelchair_nav {
@@ -25,14 +26,19 @@ class DriveWatchdogNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
-    const DriveWatchdogConfig config =
-        readConfigOrFail(getPrivateNodeHandle(), "drive_watchdog", &readDriveWatchdogConfig<ParamReader>);
+    const DriveWatchdogConfig config = readConfigOrFail(getPrivateNodeHandle(), "drive_watchdog", [](const ParamReader& p) {
+      return readDriveWatchdogConfig(p, packageDirectory());
+    });
     watchdog_ = std::make_unique<DriveWatchdog>(config);
     drive_pub_ = nh.advertise<geometry_msgs::Twist>("drive/cmd_vel", 10);
     // A callback that threw sends the drive a zero: the last command must not stand.
     const auto stop = [this] { drive_pub_.publish(geometry_msgs::Twist()); };
     command_sub_ = callbacks_.subscribe(nh, "cmd_vel", 10, &DriveWatchdogNodelet::onCommand, this);
     timer_ = callbacks_.timer(nh, "watch", ros::Duration(1.0 / config.rate), &DriveWatchdogNodelet::onTimer, this, stop);
+    // The ROS-time timer stops with the clock (its source crashed, a paused bag): a wall-clock
+    // watch sends the zero then.
+    clock_watch_ = callbacks_.wallTimer(nh, "clock watch", ros::WallDuration(1.0 / config.rate),
+                                        &DriveWatchdogNodelet::onClockWatch, this);
     diagnostics_ = std::make_unique<NodeletDiagnostics>(nh, getPrivateNodeHandle(), getName());
     diagnostics_->add("drive watchdog", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnose(s); });
     callbacks_.addTo(*diagnostics_);
@@ -46,6 +52,13 @@ class DriveWatchdogNodelet : public nodelet::Nodelet {
   }
 
   void onTimer(const ros::TimerEvent& event) { send(event.current_real); }
+
+  void onClockWatch(const ros::WallTimerEvent&) {
+    if (!watchdog_->clockStoodStill(ros::Time::now().toSec(), ros::WallTime::now().toSec())) return;
+    NODELET_ERROR("drive_watchdog: ROS time has stood still for %.2f s (wall) while the chair moved: zero sent to "
+                  "the drive (the clock's source died or paused)", watchdog_->config().timeout);
+    drive_pub_.publish(geometry_msgs::Twist());
+  }
 
   void send(const ros::Time& now) {
     const DriveCommand out = watchdog_->output(now.toSec());
@@ -81,6 +94,7 @@ class DriveWatchdogNodelet : public nodelet::Nodelet {
   ros::Publisher drive_pub_;
   ros::Subscriber command_sub_;
   ros::Timer timer_;
+  ros::WallTimer clock_watch_;
   std::unique_ptr<NodeletDiagnostics> diagnostics_;
 };
 
