@@ -72,9 +72,13 @@ STOPS_THE_CHAIR = {"encoder_future_stamp": (0.5 + 1.5, "stale pose"),
 RESUME_S = 3.0
 # Rows whose run ends before the loop does (end_at): no figures, by design.
 NO_FIGURES = {"obstacle_camera_blind"}
-# The watchdog's timeout (config/drive_watchdog.yaml) and rate: zero at the drive after a crash
-# within timeout + one period + delivery.
-WATCHDOG_LIMIT_S = 0.2 + 1.0 / 50.0 + 0.05
+def watchdog_limit_s():
+    """Zero must reach the drive after a crash within the watchdog's timeout + one of its periods
+    + delivery (config/drive_watchdog.yaml, as the launched watchdog reads it)."""
+    import yaml
+    from wheelchair_nav.launch import package_root
+    config = yaml.safe_load((package_root() / "config" / "drive_watchdog.yaml").read_text())
+    return float(config["timeout"]) + 1.0 / float(config["rate"]) + 0.05
 # Rows that are not faults of the stack's input: nothing has to be reported for them.
 NOT_FAULTS = {"none", "encoder_wrap", "cpu_load"}
 REPORT_AFTER_S = 10.0  # reports counted until this long after the fault ends
@@ -234,7 +238,7 @@ def crash_verdict(row):
     if row["crashed"]:
         return "CRASH"
     zero = row.get("drive_zero_after_s")
-    if zero is None or zero > WATCHDOG_LIMIT_S:
+    if zero is None or zero > watchdog_limit_s():
         return "drive not zeroed"
     if row.get("drive_nonzero_after_zero") or (row.get("speed_3s_after_crash_max") or 1.0) > 0.01:
         return "moved after the crash"
