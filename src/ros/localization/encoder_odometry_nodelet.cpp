@@ -91,7 +91,8 @@ class EncoderOdometryNodelet : public nodelet::Nodelet {
     encoder_rate_->tick();
     std::lock_guard<std::mutex> lock(mutex_);  // the diagnostics read the state from the timer
     const ros::Time clock = ros::Time::now();
-    if (stampedAhead(clock.toSec(), stamp.toSec(), config_.future_tolerance)) {
+    // No clock yet (sim time before the first /clock): nothing to compare with.
+    if (!clock.isZero() && stampedAhead(clock.toSec(), stamp.toSec(), config_.future_tolerance)) {
       ++future_readings_;
       NODELET_ERROR_THROTTLE(2.0, "encoder_odometry: reading stamped %.3f s ahead of the clock refused (the encoder "
                              "driver's clock is off?); its ticks come with the next good reading",
