@@ -47,9 +47,9 @@ GoalVerdict NavigationGoalTracker::start(const Eigen::Vector2d& goal, double now
   return verdict_;
 }
 
-void NavigationGoalTracker::pathSent(double now, double path_stamp) {
+void NavigationGoalTracker::pathSent(double now, int64_t path_stamp_ns) {
   ++unacknowledged_;
-  sent_stamp_ = path_stamp;
+  sent_stamp_ns_ = path_stamp_ns;
   if (!active()) return;
   path_sent_ = true;
   path_sent_at_ = now;
@@ -72,7 +72,7 @@ GoalVerdict NavigationGoalTracker::onControllerReport(const ControllerReport& re
     unacknowledged_ -= std::min(unacknowledged_, report.goal_id - *last_goal_id_);
   }
   last_goal_id_ = report.goal_id;
-  reported_stamp_ = report.path_stamp;
+  reported_stamp_ns_ = report.path_stamp_ns;
   if (!controllerOnGoal()) return verdict_;
 
   if (report.phase == "done") {

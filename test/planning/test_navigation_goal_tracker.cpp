@@ -139,17 +139,34 @@ TEST_F(DrivingTracker, StopsSentAfterTheGoalEndedKeepTheCountRight) {
   EXPECT_EQ(tracker.onControllerReport(report(7, "done"), 3.0, kGoal), GoalVerdict::kSucceeded);
 }
 
-// The path's id (its stamp) in the reports: a path another publisher sent (counted by the
+// The path's id (its stamp, ns) in the reports: a path another publisher sent (counted by the
 // controller, not by the planner) is not taken for the goal's, even when the counts agree.
 TEST(NavigationGoalTracker, AReportAboutAnotherPublishersPathIsNotTheGoals) {
   NavigationGoalTracker tracker{NavigationGoalConfig{}};
-  tracker.onControllerReport(ControllerReport{4, "idle", "", 0.0}, 0.0, Eigen::Vector2d::Zero());
+  tracker.onControllerReport(ControllerReport{4, "idle", "", 0}, 0.0, Eigen::Vector2d::Zero());
   ASSERT_EQ(tracker.start(kGoal, 1.0), GoalVerdict::kActive);
-  tracker.pathSent(1.0, 100.0);
-  // Before the controller took it, a user's path (stamp 100.5) arrived: its report counts 5.
-  EXPECT_EQ(tracker.onControllerReport(ControllerReport{5, "done", "", 100.5}, 1.1, kGoal), GoalVerdict::kActive);
+  tracker.pathSent(1.0, 100000000000);
+  // Before the controller took it, a user's path (stamp 100.5 s) arrived: its report counts 5.
+  EXPECT_EQ(tracker.onControllerReport(ControllerReport{5, "done", "", 100500000000}, 1.1, kGoal), GoalVerdict::kActive);
   EXPECT_FALSE(tracker.controllerOnGoal());
-  EXPECT_EQ(tracker.onControllerReport(ControllerReport{6, "done", "", 100.0}, 5.0, kGoal), GoalVerdict::kSucceeded);
+  EXPECT_EQ(tracker.onControllerReport(ControllerReport{6, "done", "", 100000000000}, 5.0, kGoal), GoalVerdict::kSucceeded);
+}
+
+// On a real chair (use_sim_time false) the stamps are wall time, ~1.7e9 s, where a double's
+// step is ~240 ns: the planner's paths 1 ns apart (a stop, then the goal's path) must still be
+// told apart, so the ids are compared as exact nanoseconds.
+TEST(NavigationGoalTracker, WallTimeStampsOneNanosecondApartAreDifferentPaths) {
+  const int64_t stop = 1700000000123456789;  // ns
+  const int64_t goal_path = stop + 1;         // the goal's path: 1 ns after the stop
+  NavigationGoalTracker tracker{NavigationGoalConfig{}};
+  tracker.onControllerReport(ControllerReport{4, "idle", "", 0}, 0.0, Eigen::Vector2d::Zero());
+  ASSERT_EQ(tracker.start(kGoal, 1.0), GoalVerdict::kActive);
+  tracker.pathSent(1.0, goal_path);
+  // The count agrees (5) but the report echoes the stop's stamp: it is not about the goal's path.
+  EXPECT_EQ(tracker.onControllerReport(ControllerReport{5, "done", "", stop}, 1.1, kGoal), GoalVerdict::kActive);
+  EXPECT_FALSE(tracker.controllerOnGoal());
+  EXPECT_FALSE(tracker.controllerOnLatestPath()) << "a report about the stop passed for the latest path";
+  EXPECT_EQ(tracker.onControllerReport(ControllerReport{6, "done", "", goal_path}, 5.0, kGoal), GoalVerdict::kSucceeded);
 }
 
 }  // namespace

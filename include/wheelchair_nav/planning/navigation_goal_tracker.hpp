@@ -29,7 +29,9 @@ struct ControllerReport {
   uint32_t goal_id = 0;  ///< paths the controller has received so far
   std::string phase;     ///< idle | rotating | translating | final_rotation | done | stopped
   std::string reason;    ///< why it stopped or dropped the path
-  double path_stamp = 0.0;  ///< the stamp (id) of the path it is about; 0: unknown
+  /// The stamp (id) of the path it is about, in exact ns (a double at wall time, ~1.7e9 s,
+  /// cannot tell stamps 1 ns apart); 0: unknown.
+  int64_t path_stamp_ns = 0;
 };
 
 enum class GoalVerdict {
@@ -49,8 +51,8 @@ class NavigationGoalTracker {
   GoalVerdict start(const Eigen::Vector2d& goal, double now);
   /// Every path sent to the controller, the goal's or any other (a stop, a goal from another
   /// source), since the controller numbers them all. With a goal active it is the goal's path.
-  /// `path_stamp`: the path's header.stamp, its id (0: none, counted only).
-  void pathSent(double now, double path_stamp = 0.0);
+  /// `path_stamp_ns`: the path's header.stamp in ns, its id (0: none, counted only).
+  void pathSent(double now, int64_t path_stamp_ns = 0);
   /// A controller report; `chair` is where the chair is now (nothing: unknown).
   GoalVerdict onControllerReport(const ControllerReport& report, double now,
                                  const std::optional<Eigen::Vector2d>& chair);
@@ -73,7 +75,7 @@ class NavigationGoalTracker {
   bool controllerHeard() const { return last_goal_id_.has_value(); }
   /// The controller's latest report was about the latest path sent, whoever's goal it was.
   bool controllerOnLatestPath() const {
-    return controllerHeard() && unacknowledged_ == 0 && (sent_stamp_ == 0.0 || reported_stamp_ == sent_stamp_);
+    return controllerHeard() && unacknowledged_ == 0 && (sent_stamp_ns_ == 0 || reported_stamp_ns_ == sent_stamp_ns_);
   }
 
  private:
@@ -85,7 +87,7 @@ class NavigationGoalTracker {
   NavigationGoalConfig config_;
   std::optional<uint32_t> last_goal_id_;  ///< the controller's count in its latest report
   uint32_t unacknowledged_ = 0;           ///< paths sent that no report has counted yet
-  double sent_stamp_ = 0.0, reported_stamp_ = 0.0;  ///< the latest path's id, the latest report's
+  int64_t sent_stamp_ns_ = 0, reported_stamp_ns_ = 0;  ///< the latest path's id, the latest report's
   GoalVerdict verdict_ = GoalVerdict::kNone;
   std::string text_;
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();

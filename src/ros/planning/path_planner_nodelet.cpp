@@ -229,7 +229,7 @@ class PathPlannerNodelet : public nodelet::Nodelet {
 
   void onControllerState(const ControllerState::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const ControllerReport report{msg->goal_id, msg->phase, msg->reason, msg->path_stamp.toSec()};
+    const ControllerReport report{msg->goal_id, msg->phase, msg->reason, static_cast<int64_t>(msg->path_stamp.toNSec())};
     // Only a "done" is checked against the pose: then wait for it as a goal would.
     const double wait = msg->phase == "done" && tracker_->controllerOnGoal() ? config_.tf_timeout : 0.0;
     endActionGoal(tracker_->onControllerReport(report, ros::Time::now().toSec(), xyOf(chairPosition(wait))));

@@ -80,7 +80,7 @@ nav_msgs::Path PlannerIo::makePlan(GlobalPlanner& planner, const Grid2D* grid, c
 void PlannerIo::sendToController(const nav_msgs::Path& path) {
   waypoints_pub_.publish(path);
   last_stamp_ = path.header.stamp;
-  tracker_.pathSent(ros::Time::now().toSec(), path.header.stamp.toSec());
+  tracker_.pathSent(ros::Time::now().toSec(), static_cast<int64_t>(path.header.stamp.toNSec()));  // exact: the id
 }
 
 }  // namespace wheelchair_nav
