@@ -1,5 +1,6 @@
 #include "wheelchair_nav/control/pose_jump_detector.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -7,6 +8,8 @@ namespace wheelchair_nav {
 
 namespace {
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+// s: a stamp this little behind the previous one is out of order, not time going back.
+constexpr double kOutOfOrder = 0.05;
 }  // namespace
 
 std::string PoseJumpConfig::validate() const {
@@ -15,11 +18,15 @@ std::string PoseJumpConfig::validate() const {
   return "";
 }
 
-PoseJumpDetector::PoseJumpDetector(const PoseJumpConfig& config, double max_linear_velocity, double max_angular_velocity)
-    : config_(config), max_linear_velocity_(max_linear_velocity), max_angular_velocity_(max_angular_velocity) {
+PoseJumpDetector::PoseJumpDetector(const PoseJumpConfig& config, const PoseJumpLimits& limits)
+    : config_(config), limits_(limits) {
   if (const std::string problem = config_.validate(); !problem.empty()) throw std::invalid_argument(problem);
-  if (!positive(max_linear_velocity) || !positive(max_angular_velocity))
-    throw std::invalid_argument("PoseJumpDetector: the velocity limits must be finite and > 0");
+  const PoseJumpLimits& l = limits;
+  if (!positive(l.max_linear_velocity) || !positive(l.max_angular_velocity) || !positive(l.max_linear_acceleration) ||
+      !positive(l.max_angular_acceleration) || !positive(l.pose_timeout))
+    throw std::invalid_argument("PoseJumpDetector: the limits and pose_timeout must be finite and > 0");
+  linear_blind_ = l.pose_timeout + l.max_linear_velocity / l.max_linear_acceleration;
+  angular_blind_ = l.pose_timeout + l.max_angular_velocity / l.max_angular_acceleration;
 }
 
 std::string PoseJumpDetector::beyond(const Pose2D& from, const Pose2D& to, double allowed_distance,
@@ -35,10 +42,13 @@ std::string PoseJumpDetector::beyond(const Pose2D& from, const Pose2D& to, doubl
 
 std::string PoseJumpDetector::observe(const Pose2D& pose, double t) {
   std::string why;
+  went_back_ = 0.0;
   if (pose_) {
-    const double dt = std::abs(t - pose_t_);
-    why = beyond(*pose_, pose, max_linear_velocity_ * dt + config_.jump_distance,
-                 max_angular_velocity_ * dt + config_.jump_angle, "the pose");
+    // Time gone back: how long passed is unknown, the chair moved at most while blind.
+    if (t < pose_t_ - kOutOfOrder) went_back_ = pose_t_ - t;
+    const double dt = went_back_ > 0.0 ? std::max(linear_blind_, angular_blind_) : std::max(t - pose_t_, 0.0);
+    why = beyond(*pose_, pose, limits_.max_linear_velocity * std::min(dt, linear_blind_) + config_.jump_distance,
+                 limits_.max_angular_velocity * std::min(dt, angular_blind_) + config_.jump_angle, "the pose");
   }
   pose_ = pose;
   pose_t_ = t;

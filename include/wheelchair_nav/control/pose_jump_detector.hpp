@@ -4,6 +4,10 @@
 // reset to the origin, map -> base_link after initialpose), or whether a transform that should
 // only creep (the one its waypoints were converted with, e.g. map -> odom) moved at once.
 // Waypoints converted before such a jump lead somewhere else: the controller stops.
+// Across a pose outage the time between the stamps is no licence to move: the controller stopped
+// commanding at pose_timeout, so the chair covered at most the limit's speed for pose_timeout
+// plus its braking time (max velocity / max acceleration); the allowed motion is capped there.
+// Time going back (a bag loop, a simulator restart) allows that much too.
 #include <optional>
 #include <string>
 
@@ -21,15 +25,26 @@ struct PoseJumpConfig {
   std::string validate() const;
 };
 
+/// The chair's limits and how long the controller commands without a fresh pose.
+struct PoseJumpLimits {
+  double max_linear_velocity = 0.0;       ///< m/s
+  double max_angular_velocity = 0.0;      ///< rad/s
+  double max_linear_acceleration = 0.0;   ///< m/s^2
+  double max_angular_acceleration = 0.0;  ///< rad/s^2
+  double pose_timeout = 0.0;              ///< s: an older pose stops the controller
+};
+
 class PoseJumpDetector {
  public:
-  /// `max_linear_velocity`, `max_angular_velocity`: the chair's limits. Throws
-  /// std::invalid_argument on an invalid config or a limit that is not finite and > 0.
-  PoseJumpDetector(const PoseJumpConfig& config, double max_linear_velocity, double max_angular_velocity);
+  /// Throws std::invalid_argument on an invalid config or a limit that is not finite and > 0.
+  PoseJumpDetector(const PoseJumpConfig& config, const PoseJumpLimits& limits);
 
   /// The pose at stamp `t` [s]: "" or why it jumped from the previous one (then it is the
   /// new reference). The first pose after forget() never jumps.
   std::string observe(const Pose2D& pose, double t);
+  /// How far [s] the last observe()'s stamp went back from the previous one (beyond a small
+  /// tolerance), else 0: for the caller's warning.
+  double timeWentBack() const { return went_back_; }
   /// The transform the waypoints were converted with, now: "" or why it moved from the
   /// previous one at once (it is then the new reference).
   std::string observeTransform(const Pose2D& transform);
@@ -42,9 +57,11 @@ class PoseJumpDetector {
                      const char* what) const;
 
   PoseJumpConfig config_;
-  double max_linear_velocity_, max_angular_velocity_;
+  PoseJumpLimits limits_;
+  double linear_blind_, angular_blind_;  // s: the longest the chair moves unseen
   std::optional<Pose2D> pose_, transform_;
   double pose_t_ = 0.0;
+  double went_back_ = 0.0;
 };
 
 }  // namespace wheelchair_nav

@@ -58,8 +58,11 @@ class BaseControllerNodelet : public nodelet::Nodelet {
                  config_.control.max_angular_acceleration);
     controller_ = std::make_unique<RotateTranslateController>(config_.control);
     safety_ = std::make_unique<SafetySupervisor>(config_.safety);
-    path_guard_ = std::make_unique<PathGuard>(config_.path_age, PoseJumpDetector(config_.pose_jump, config_.control.max_linear_velocity,
-                                              config_.control.max_angular_velocity), config_.pose_frame, ros::Time::now());
+    const RotateTranslateConfig& k = config_.control;
+    const PoseJumpLimits jump_limits{k.max_linear_velocity, k.max_angular_velocity, k.max_linear_acceleration,
+                                     k.max_angular_acceleration, config_.safety.pose_timeout};
+    path_guard_ = std::make_unique<PathGuard>(config_.path_age, PoseJumpDetector(config_.pose_jump, jump_limits),
+                                              config_.pose_frame, ros::Time::now());
     obstacle_reader_ = std::make_unique<ObstacleCloudReader>(config_);
     tf_ = std::make_unique<TfListening>(nh);
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
