@@ -44,13 +44,13 @@ nav_msgs::Path PlannerIo::toPath(const std::vector<Eigen::Vector2d>& waypoints, 
 
 void PlannerIo::sendPlan(const std::vector<Eigen::Vector2d>& waypoints, double final_yaw, double start_yaw,
                          const ros::Time& stamp) {
-  const nav_msgs::Path path = toPath(waypoints, final_yaw, start_yaw, stamp > last_stamp_ ? stamp : last_stamp_ + ros::Duration(0, 1));
+  const nav_msgs::Path path = toPath(waypoints, final_yaw, start_yaw, nextStamp(stamp));
   sendToController(forController(path, final_yaw));
   path_pub_.publish(path);
 }
 
 void PlannerIo::sendStop() {
-  const nav_msgs::Path empty = toPath({}, NAN, 0.0, last_stamp_.isZero() ? ros::Time::now() : last_stamp_ + ros::Duration(0, 1));
+  const nav_msgs::Path empty = toPath({}, NAN, 0.0, nextStamp(std::nullopt));
   sendToController(empty);
   path_pub_.publish(empty);
 }
@@ -79,8 +79,19 @@ nav_msgs::Path PlannerIo::makePlan(GlobalPlanner& planner, const Grid2D* grid, c
 
 void PlannerIo::sendToController(const nav_msgs::Path& path) {
   waypoints_pub_.publish(path);
-  last_stamp_ = path.header.stamp;
   tracker_.pathSent(ros::Time::now().toSec(), static_cast<int64_t>(path.header.stamp.toNSec()));  // exact: the id
+}
+
+ros::Time PlannerIo::nextStamp(const std::optional<ros::Time>& pose) {
+  const int64_t last = stamps_.last();
+  const auto now = static_cast<int64_t>(ros::Time::now().toNSec());
+  const int64_t next = pose ? stamps_.plan(static_cast<int64_t>(pose->toNSec()), now) : stamps_.stop(now);
+  if (stamps_.restarted())
+    ROS_WARN("path_planner: the clock went back %.3f s (a bag loop, a restarted simulator?): the paths' stamps start "
+             "again from now", 1e-9 * static_cast<double>(last - now));
+  ros::Time stamp;
+  stamp.fromNSec(static_cast<uint64_t>(next));
+  return stamp;
 }
 
 }  // namespace wheelchair_nav

@@ -15,6 +15,7 @@
 
 #include "wheelchair_nav/planning/global_planner.hpp"
 #include "wheelchair_nav/planning/navigation_goal_tracker.hpp"
+#include "wheelchair_nav/planning/path_stamp_sequence.hpp"
 #include "wheelchair_nav/ros/common/tf_listening.hpp"
 #include "wheelchair_nav/ros/planning/path_messages.hpp"
 
@@ -34,10 +35,10 @@ class PlannerIo {
                         const ros::Time& stamp) const;
 
   /// A plan to the controller and to planned_path; `stamp`: the start pose's (1 ns after the
-  /// last path's if not later: the stamp is the path's id, never repeated).
+  /// last path's if not later: the stamp is the path's id, never repeated; PathStampSequence).
   void sendPlan(const std::vector<Eigen::Vector2d>& waypoints, double final_yaw, double start_yaw, const ros::Time& stamp);
-  /// An empty path, stamped 1 ns after the last path (now if none; a stop is never refused,
-  /// its stamp only makes it another path): the controller cancels.
+  /// An empty path, stamped 1 ns after the last path (now if none or the clock went back; a
+  /// stop is never refused, its stamp only makes it another path): the controller cancels.
   void sendStop();
   void report(const std::string& status);
   /// ~make_plan: from req.start (none: the chair) to req.goal, nothing driven; an empty plan
@@ -50,13 +51,16 @@ class PlannerIo {
   /// Every path to the controller goes here: the controller numbers them all, and the action's
   /// tracker counts them to know which controller_state is about its goal.
   void sendToController(const nav_msgs::Path& path);
+  /// The next path's stamp (a plan's from its start pose's `pose`, a stop's without): WARNs
+  /// when the clock went back and the stamps start again from now.
+  ros::Time nextStamp(const std::optional<ros::Time>& pose);
 
   const PathPlannerNodeConfig& config_;
   NavigationGoalTracker& tracker_;
   std::unique_ptr<TfListening> tf_;  // the one tf2 buffer
   ros::Publisher waypoints_pub_, path_pub_, status_pub_;
   PlannerStatusLog status_;
-  ros::Time last_stamp_;  // of the last path sent
+  PathStampSequence stamps_;  // of the paths sent
 };
 
 }  // namespace wheelchair_nav

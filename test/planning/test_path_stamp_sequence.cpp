@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include "wheelchair_nav/planning/path_stamp_sequence.hpp"
+
+namespace wheelchair_nav {
+namespace {
+
+constexpr int64_t kSecond = 1000000000;
+constexpr int64_t kWall = 1700000000 * kSecond;  // a real chair's clock (use_sim_time false)
+
+TEST(PathStampSequence, PlansCarryThePosesStampAndNoTwoPathsShareOne) {
+  PathStampSequence stamps;
+  EXPECT_EQ(stamps.stop(kWall), kWall) << "the first path, a stop: now";
+  EXPECT_EQ(stamps.plan(kWall, kWall + 10), kWall + 1) << "the pose's stamp is the stop's: 1 ns after it";
+  EXPECT_EQ(stamps.plan(kWall + kSecond, kWall + kSecond), kWall + kSecond) << "a later pose: its stamp";
+  EXPECT_EQ(stamps.stop(kWall + kSecond), kWall + kSecond + 1);
+  EXPECT_EQ(stamps.plan(kWall + kSecond, kWall + kSecond), kWall + kSecond + 2) << "the same pose again";
+}
+
+// A bag loop or a restarted simulator: the clock goes back 60 s. 1 ns after the last path
+// would be 60 s in the future, a path the controller refuses: the sequence starts again.
+TEST(PathStampSequence, StartsAgainFromNowWhenTheClockWentBack) {
+  PathStampSequence stamps;
+  stamps.plan(100 * kSecond, 100 * kSecond);
+  EXPECT_FALSE(stamps.restarted());
+  EXPECT_EQ(stamps.plan(40 * kSecond, 40 * kSecond + 5), 40 * kSecond) << "the plan after the jump: its pose's stamp";
+  EXPECT_TRUE(stamps.restarted());
+  EXPECT_EQ(stamps.stop(41 * kSecond), 40 * kSecond + 1) << "later paths count on from there";
+  EXPECT_FALSE(stamps.restarted()) << "one jump, one restart";
+
+  PathStampSequence stopped;
+  stopped.plan(100 * kSecond, 100 * kSecond);
+  EXPECT_EQ(stopped.stop(40 * kSecond), 40 * kSecond) << "a stop after the jump: now";
+}
+
+// A pose stamped a little ahead of now (within the controller's 50 ms): the clock did not go
+// back, the next paths still count on from it.
+TEST(PathStampSequence, APoseStampedALittleAheadIsNoClockJump) {
+  PathStampSequence stamps;
+  const int64_t ahead = kWall + 30000000;  // 30 ms ahead of now
+  EXPECT_EQ(stamps.plan(ahead, kWall), ahead);
+  EXPECT_EQ(stamps.stop(kWall + 1000), ahead + 1);
+  EXPECT_FALSE(stamps.restarted());
+  EXPECT_EQ(stamps.stop(ahead - 50000001), ahead - 50000001) << "more than 50 ms back: started again";
+  EXPECT_TRUE(stamps.restarted());
+}
+
+}  // namespace
+}  // namespace wheelchair_nav
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
