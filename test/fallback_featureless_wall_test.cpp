@@ -44,6 +44,7 @@ TEST(FallbackFeaturelessWall, FusedEndsNoWorseThanEncoders) {
   ros::Publisher goal_pub = nh.advertise<nav_msgs::Path>("waypoints", 1, true);
   nav_msgs::Path path;
   path.header.frame_id = "odom";
+  path.header.stamp = ros::Time::now();  // the controller refuses unstamped paths
   for (const auto& [x, y] : {std::pair{1.0, 0.0}, {1.0 + std::cos(M_PI / 6), std::sin(M_PI / 6)}}) {
     geometry_msgs::PoseStamped wp;
     wp.header.frame_id = "odom";

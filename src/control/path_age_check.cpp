@@ -5,7 +5,9 @@
 namespace wheelchair_nav {
 
 std::string pathAgeProblem(double now, double stamp, double started, const PathAgeConfig& config) {
-  if (stamp == 0.0) return "";
+  if (stamp == 0.0)
+    return "path refused: unstamped path (header.stamp 0): its age cannot be told; stamp it, e.g. rostopic pub -s "
+           "or header.stamp: now";
   char why[200];
   if (stamp < started) {
     std::snprintf(why, sizeof why, "path refused: stamped %.3f s before the controller started (an old goal replayed?)",

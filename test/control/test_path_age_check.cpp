@@ -1,5 +1,5 @@
 // pathAgeProblem: the controller refuses paths from before it started, too old, or from the
-// future; a path without a stamp has no age.
+// future; a path without a stamp (0) is refused: its age cannot be told.
 #include <gtest/gtest.h>
 
 #include "wheelchair_nav/control/path_age_check.hpp"
@@ -10,7 +10,14 @@ namespace {
 TEST(PathAgeCheck, AFreshPathMayBeDriven) {
   EXPECT_EQ(pathAgeProblem(100.0, 99.9, 50.0, PathAgeConfig{}), "");
   EXPECT_EQ(pathAgeProblem(100.0, 100.0, 100.0, PathAgeConfig{}), "") << "stamped as the controller started";
-  EXPECT_EQ(pathAgeProblem(100.0, 0.0, 50.0, PathAgeConfig{}), "") << "no stamp: no age";
+}
+
+TEST(PathAgeCheck, AnUnstampedPathIsRefused) {
+  // A latched unstamped path would be replayed to a restarted controller.
+  const std::string why = pathAgeProblem(100.0, 0.0, 50.0, PathAgeConfig{});
+  EXPECT_NE(why.find("unstamped path (header.stamp 0)"), std::string::npos) << why;
+  EXPECT_NE(why.find("rostopic pub -s"), std::string::npos) << "says how to stamp it: " << why;
+  EXPECT_NE(pathAgeProblem(0.0, 0.0, 0.0, PathAgeConfig{}), "") << "no clock yet either";
 }
 
 TEST(PathAgeCheck, APathFromBeforeTheControllerStartedIsRefused) {

@@ -3,8 +3,8 @@
 // for the planner's paths the stamp of the chair's pose they start from). A latched path from
 // before the controller started is an old goal replayed (a restarted controller would drive it
 // from the old start); one older than max_path_age, or stamped ahead (the one freshness rule),
-// was planned from a pose that no longer holds. A stamp of 0 (a hand-made path, as some tests
-// publish) has no age: it is taken as made now.
+// was planned from a pose that no longer holds. A stamp of 0 is refused too: its age cannot be
+// told, and a latched unstamped path would be replayed to a restarted controller.
 #include <string>
 
 #include "wheelchair_nav/common/stamp_freshness.hpp"
