@@ -284,10 +284,10 @@ class PathPlannerNodelet : public nodelet::Nodelet {
   std::optional<Eigen::Vector3d> goal_;
   std::optional<std::vector<Eigen::Vector2d>> active_;
   std::optional<PlacedGoal> placed_goal_;  // goal_ as given, to place it again
+  std::unique_ptr<NavigationGoalTracker> tracker_;  // the goal's state; before io_ (refers to it), subscribers: outlives them
   std::unique_ptr<PlannerIo> io_;  // tf, the paths and the status sent
   ros::Subscriber grid_sub_, goal_sub_, controller_sub_;
   ros::ServiceServer plan_srv_;
-  std::unique_ptr<NavigationGoalTracker> tracker_;  // the action goal's state, against the controller's reports
   std::unique_ptr<MoveBaseServer> action_;
   ros::Timer feedback_timer_;
   ros::Time grid_stamp_;
