@@ -104,7 +104,7 @@ TEST_F(PlannerGoals, AGoalThatFindsNoPoseStopsTheChairForGood) {
     return (truthXY() - a).norm() > 0.02;
   }, 20.0)) << "the first goal never drove";
   ASSERT_TRUE(testing_utils::unloadNodelet("/wheelchair_nav_manager", "/encoder_odometry"));
-  testing_utils::waitFor([] { return false; }, 3.0);  // older than the planner's pose_timeout (2 s)
+  testing_utils::waitFor([] { return false; }, 3.0);  // older than the planner's pose_timeout (1 s)
   const std::string status = sendGoal(-2.0, 2.0);
   EXPECT_NE(status.find("no pose"), std::string::npos) << status;
   EXPECT_TRUE(waypoints_.last().poses.empty()) << "a goal that failed left a path to drive";

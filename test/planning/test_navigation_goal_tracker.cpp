@@ -99,8 +99,8 @@ TEST_F(DrivingTracker, ANewPathWhileStoppedRestartsTheWatch) {
 TEST_F(DrivingTracker, LosingTheChairsPoseAborts) {
   tracker.onControllerReport(report(5, "translating"), 1.1, Eigen::Vector2d::Zero());
   EXPECT_EQ(tracker.update(2.0, Eigen::Vector2d::Zero()), GoalVerdict::kActive);
-  EXPECT_EQ(tracker.update(3.5, std::nullopt), GoalVerdict::kActive);
-  EXPECT_EQ(tracker.update(4.1, std::nullopt), GoalVerdict::kAborted);
+  EXPECT_EQ(tracker.update(2.9, std::nullopt), GoalVerdict::kActive);  // pose_timeout 1 s
+  EXPECT_EQ(tracker.update(3.1, std::nullopt), GoalVerdict::kAborted);
   EXPECT_NE(tracker.text().find("no pose of the chair"), std::string::npos) << tracker.text();
 }
 

@@ -19,7 +19,9 @@ struct NavigationGoalConfig {
   double goal_tolerance = 0.25;     ///< m: the controller done this near the goal: succeeded
   double controller_timeout = 2.0;  ///< s: a path not taken by the controller in this time: aborted
   double stopped_timeout = 20.0;    ///< s: the controller stopped (obstacle, stale pose) this long: aborted
-  double pose_timeout = 2.0;        ///< s without the chair's pose: aborted
+  /// s without the chair's pose: aborted; the planner plans from no older pose. Below the
+  /// controller's max_path_age (2 s) by planning's time: the path carries the pose's stamp.
+  double pose_timeout = 1.0;
   /// "" when valid, else "name: why".
   std::string validate() const;
 };
