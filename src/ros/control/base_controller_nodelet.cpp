@@ -116,8 +116,10 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     ++goal_.count;
     goal_.path_stamp = path->header.stamp;  // the path's id, in controller_state
     safety_->newGoal();  // a new goal: the planner has seen the obstacle
+    const ros::Time now = ros::Time::now();
+    watchClock(now);
     std::string refused;
-    std::vector<Waypoint> waypoints = path_guard_->accept(*path, ros::Time::now(), tf_->buffer, config_.transform_timeout, &refused);
+    std::vector<Waypoint> waypoints = path_guard_->accept(*path, now, tf_->buffer, config_.transform_timeout, &refused);
     if (!refused.empty() || waypoints.empty()) {
       const ControllerPhase phase = controller_->phase();
       if (!refused.empty()) NODELET_ERROR_THROTTLE(1.0, "base_controller: goal %u: %s", goal_.count, refused.c_str());
@@ -153,6 +155,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
 
   void onTimer(const ros::TimerEvent& event) {
     const ros::Time now = event.current_real;
+    watchClock(now);
     const ControllerPhase before = controller_->phase();
     const bool active = before != ControllerPhase::kIdle && before != ControllerPhase::kDone;
 
@@ -192,7 +195,11 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       return;
     }
     // The pose, or the transform the path was converted with, jumped: held until a new path.
-    if (const std::string& jump = path_guard_->check(pose, pose_tf.header.stamp, tf_->buffer); !jump.empty()) {
+    const std::string& jump = path_guard_->check(pose, pose_tf.header.stamp, tf_->buffer);
+    if (path_guard_->timeWentBack() > 0.0)
+      NODELET_WARN_THROTTLE(1.0, "base_controller: the pose's stamp went back %.3f s (a bag loop, a simulator restart?): "
+                            "a new reference unless it moved farther than the chair can unseen", path_guard_->timeWentBack());
+    if (!jump.empty()) {
       NODELET_WARN_THROTTLE(1.0, "base_controller: %s: stopped until a new path", jump.c_str());
       const bool changed = goal_.reason != jump;
       goal_.reason = jump;
@@ -240,6 +247,12 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       case SafetySupervisor::ClockEvent::kNone:
         break;
     }
+  }
+
+  // Time went back (a bag loop, a simulator restart): paths are dated from now on.
+  void watchClock(const ros::Time& now) {
+    if (const std::string warning = path_guard_->watchClock(now); !warning.empty())
+      NODELET_WARN("base_controller: %s", warning.c_str());
   }
 
   void stopNow() {
