@@ -4,6 +4,7 @@ namespace wheelchair_nav {
 
 int64_t PathStampSequence::plan(int64_t pose_ns, int64_t now_ns) {
   restartIfClockWentBack(now_ns);
+  if (pose_ns == 0) pose_ns = now_ns;  // a static chain's pose holds at any time: now
   last_ns_ = pose_ns > last_ns_ ? pose_ns : last_ns_ + 1;
   return last_ns_;
 }

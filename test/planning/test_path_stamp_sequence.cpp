@@ -45,6 +45,14 @@ TEST(PathStampSequence, APoseStampedALittleAheadIsNoClockJump) {
   EXPECT_TRUE(stamps.restarted());
 }
 
+// A pose from a static chain (stamp 0) holds at any time: its plan is stamped now, not 1 ns
+// after the last path (1 ns since 1970 at first, refused by the controller as from before it started).
+TEST(PathStampSequence, APlanFromAStaticPoseIsStampedNow) {
+  PathStampSequence stamps;
+  EXPECT_EQ(stamps.plan(0, kWall), kWall);
+  EXPECT_EQ(stamps.plan(0, kWall), kWall + 1) << "the same now again: still never repeated";
+}
+
 }  // namespace
 }  // namespace wheelchair_nav
 

@@ -19,7 +19,8 @@ class PathStampSequence {
   explicit PathStampSequence(int64_t clock_back_tolerance_ns = std::llround(StampFreshness().future_tolerance * 1e9))
       : tolerance_ns_(clock_back_tolerance_ns) {}
 
-  /// A plan's stamp: `pose_ns`, its start pose's, or 1 ns after the last path's if not later.
+  /// A plan's stamp: `pose_ns`, its start pose's (now for 0, a static chain's), or 1 ns after
+  /// the last path's if not later.
   int64_t plan(int64_t pose_ns, int64_t now_ns);
   /// A stop's stamp: now when no path was sent yet, else 1 ns after the last path's.
   int64_t stop(int64_t now_ns);
