@@ -76,9 +76,13 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     goal_sub_ = callbacks_.subscribe(nh, "waypoints", 2, &BaseControllerNodelet::onWaypoints, this);
     if (!config_.obstacle_points.empty())
       obstacle_sub_ = callbacks_.subscribe(nh, config_.obstacle_points, 1, &BaseControllerNodelet::onObstacleCloud, this);
-    // A control step that threw sends a stop: the last command must not stand.
+    // A control step that threw sends a stop: the last command must not stand, nor come back
+    // at the next good tick (the controller's ramp starts from zero again).
     timer_ = callbacks_.timer(nh, "control", ros::Duration(1.0 / config_.control_rate), &BaseControllerNodelet::onTimer, this,
-                              [this] { cmd_pub_.publish(geometry_msgs::Twist()); });
+                              [this] {
+                                stopNow();
+                                last_update_ = ros::Time();
+                              });
     // With sim time (a simulator, a bag) the control timer stops when the clock does, and the
     // last command would stand: a wall-clock watch sends the stop itself.
     if (ros::Time::isSimTime())
