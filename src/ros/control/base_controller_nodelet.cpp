@@ -119,7 +119,6 @@ class BaseControllerNodelet : public nodelet::Nodelet {
   void onWaypoints(const nav_msgs::Path::ConstPtr& path) {
     ++goal_.count;
     goal_.path_stamp = path->header.stamp;  // the path's id, in controller_state
-    safety_->newGoal();  // a new goal: the planner has seen the obstacle
     const ros::Time now = ros::Time::now();
     watchClock(now);
     std::string refused;
@@ -137,6 +136,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
       return;
     }
     controller_->setWaypoints(std::move(waypoints));
+    safety_->newGoal();  // a new goal taken (not a refused or empty one): the planner has seen the obstacle
     path_guard_->driving(*path, tf_->buffer);
     goal_.reason.clear();
     last_update_ = ros::Time();
@@ -196,6 +196,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
                              config_.base_frame.c_str());
       goal_.reason = pose_verdict.reason;
       stopNow();
+      last_update_ = ros::Time();
       return;
     }
     // The pose, or the transform the path was converted with, jumped: held until a new path.
