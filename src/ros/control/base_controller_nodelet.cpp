@@ -184,7 +184,7 @@ class BaseControllerNodelet : public nodelet::Nodelet {
     if (safety_->poseStale()) {
       NODELET_WARN_THROTTLE(1.0, "base_controller: pose %s -> %s: %s (%.2f s old): stopping", config_.pose_frame.c_str(),
                             config_.base_frame.c_str(), pose_verdict.reason.c_str(),
-                            pose_tf.header.stamp.isZero() ? -1.0 : (now - pose_tf.header.stamp).toSec());
+                            pose_tf.header.stamp.isZero() ? -1.0 : now.toSec() - pose_tf.header.stamp.toSec());
       goal_.reason = pose_verdict.reason;
       stopNow();
       last_update_ = ros::Time();
