@@ -314,10 +314,23 @@ TEST_F(MoveBaseActionTest, InitialPoseWhileDrivingStopsTheChairAndReplans) {
     slowest = std::min(slowest, std::abs(m->twist.twist.linear.x));
   });
   publishInitialPose(pose_pub, lookup("map", "base_link") * planar(0.0, 0.5, 0.0));  // 0.5 m to its left
+  // A new plan for the goal: a non-empty path ending at the goal by tf's new map -> odom (the
+  // planner's stop path is empty; the old plan, made with the old map -> odom, ends 0.5 m off
+  // when it is in odom).
+  const auto replanned = [&] {
+    for (size_t i = paths_before; i < paths_.size(); ++i) {
+      const nav_msgs::Path& p = paths_[i];
+      if (p.poses.empty()) continue;
+      const geometry_msgs::Point& end = p.poses.back().pose.position;
+      const Eigen::Vector3d end_in_map = lookup("map", p.header.frame_id) * Eigen::Vector3d(end.x, end.y, 0.0);
+      if ((end_in_map - goal_in_map.translation()).head<2>().norm() < 0.25) return true;
+    }
+    return false;
+  };
   EXPECT_TRUE(testing_utils::waitFor([&] {
     std::lock_guard<std::mutex> lock(mutex_);
-    return slowest < 0.01 && paths_.size() > paths_before;
-  }, 3.0)) << "no stop (slowest " << slowest << " m/s) and new path after initialpose";
+    return slowest < 0.01 && replanned();
+  }, 3.0)) << "no stop (slowest " << slowest << " m/s) and non-empty new path to the goal after initialpose";
   speed_sub.shutdown();
   ASSERT_TRUE(client_->waitForResult(ros::Duration(40.0)));
   const SimpleClientGoalState state = client_->getState();
