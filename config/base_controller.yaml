@@ -12,7 +12,7 @@ position_tolerance: 0.02
 final_heading_tolerance: 0.01
 control_rate: 20.0
 pose_timeout: 0.5
-future_tolerance: 0.05      # s: a pose or obstacle cloud stamped further ahead of the clock is stale (a driver's clock off)
+future_tolerance: 0.2       # s: a pose or obstacle cloud stamped further ahead of the clock is stale (a driver's clock off)
 clock_timeout: 0.5          # s (wall) with sim time standing still (a paused simulator or bag): a zero velocity is sent
 base_frame: base_link
 # Obstacle stop (with the launch arg obstacle_points): forward motion stops when the obstacle

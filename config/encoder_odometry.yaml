@@ -8,7 +8,7 @@ wheel_noise_coeff: 1.0e-4   # m; wheel travel variance per metre (covariance mod
 stuck_wheel_travel: 0.3     # m the other wheel rolls while one counter stands still: reported (a stuck counter, or a turn about that wheel)
 max_reorder: 0.5            # s; a reading up to this much older than the last is out of order (ignored), older: time jumped back (reset)
 stall_timeout: 0.5          # s
-future_tolerance: 0.05      # s; a reading stamped further ahead of the clock is refused (its ticks come with the next good one)
+future_tolerance: 0.2       # s; a reading stamped further ahead of the clock is refused (its ticks come with the next good one)
 odom_frame: odom
 base_frame: base_link
 publish_tf: true

@@ -10,7 +10,10 @@ namespace wheelchair_nav {
 
 struct StampFreshness {
   double timeout = 0.5;           ///< s: older is stale
-  double future_tolerance = 0.05; ///< s: newer than now + this is stale
+  /// s: newer than now + this is stale. 0.2 s: under sim time or a bag, /clock reaches each
+  /// process late when the CPU is loaded (the suite saw readings and clouds 0.05-0.08 s "ahead"
+  /// at half real time); the rule is for a clock that disagrees by seconds.
+  double future_tolerance = 0.2;
   /// Empty when valid, else "name: why".
   std::string validate() const {
     if (!(timeout > 0.0) || !std::isfinite(timeout)) return "timeout: must be finite and > 0";

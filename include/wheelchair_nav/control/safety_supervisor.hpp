@@ -18,8 +18,9 @@ struct SafetySupervisorConfig {
   double obstacle_timeout = 0.5;  ///< s: an older obstacle view stops forward motion
   double stop_distance = 0.65;    ///< m ahead of the footprint: nearer holds forward motion
   double clock_timeout = 0.5;     ///< s of wall time with ROS time standing still: a zero command
-  /// s: a pose or obstacle view stamped further ahead of the clock is stale (stamp_freshness.hpp)
-  double future_tolerance = 0.05;
+  /// s: a pose or obstacle view stamped further ahead of the clock is stale (stamp_freshness.hpp,
+  /// whose default and reason this is)
+  double future_tolerance = 0.2;
   /// Empty when valid, else "name: why".
   std::string validate() const;
 };

@@ -45,8 +45,9 @@ struct EncoderOdometryNodeConfig {
   double stall_timeout = 0.5;  // s without readings before warning that the stream stalled
   // s: a reading stamped further ahead of the clock is refused (the counters are cumulative:
   // the next good reading carries its ticks); kept, it would leave tf's newest pose in the
-  // future, and the odometry would reset when the stamps came back.
-  double future_tolerance = 0.05;
+  // future, and the odometry would reset when the stamps came back. The default and its reason:
+  // stamp_freshness.hpp.
+  double future_tolerance = 0.2;
   int ticks_per_revolution = 0;  // 0: trust the message's field
   double expected_rate = 100.0;  // Hz of wheel_encoders, for /diagnostics (half to double is fine)
   std::string input = "wheel_encoders";  // or joint_states
