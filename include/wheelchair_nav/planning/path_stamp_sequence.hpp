@@ -15,7 +15,7 @@ class PathStampSequence {
  public:
   /// `clock_back_tolerance_ns`: the last path's stamp may be this far ahead of now without the
   /// clock having gone back (a pose stamped a little ahead). The controller's future tolerance
-  /// (StampFreshness's, 50 ms): a path further ahead it would refuse.
+  /// (StampFreshness's, 0.2 s): a path further ahead it would refuse.
   explicit PathStampSequence(int64_t clock_back_tolerance_ns = std::llround(StampFreshness().future_tolerance * 1e9))
       : tolerance_ns_(clock_back_tolerance_ns) {}
 
