@@ -7,4 +7,4 @@ uint32 waypoint_index
 uint32 waypoint_count
 bool pose_stale
 time path_stamp           # header.stamp of the last path taken or refused: the path's id (0: none yet,
-                          # or a hand-made path without a stamp)
+                          # or an unstamped path, which is refused)
