@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "wheelchair_nav/planning/path_stamp_sequence.hpp"
 
 namespace wheelchair_nav {
@@ -33,15 +35,18 @@ TEST(PathStampSequence, StartsAgainFromNowWhenTheClockWentBack) {
   EXPECT_EQ(stopped.stop(40 * kSecond), 40 * kSecond) << "a stop after the jump: now";
 }
 
-// A pose stamped a little ahead of now (within the controller's 50 ms): the clock did not go
-// back, the next paths still count on from it.
+// A pose stamped a little ahead of now (within the controller's future tolerance, the freshness
+// rule's): the clock did not go back, the next paths still count on from it.
 TEST(PathStampSequence, APoseStampedALittleAheadIsNoClockJump) {
+  const int64_t tolerance = std::llround(StampFreshness().future_tolerance * 1e9);
   PathStampSequence stamps;
   const int64_t ahead = kWall + 30000000;  // 30 ms ahead of now
   EXPECT_EQ(stamps.plan(ahead, kWall), ahead);
   EXPECT_EQ(stamps.stop(kWall + 1000), ahead + 1);
   EXPECT_FALSE(stamps.restarted());
-  EXPECT_EQ(stamps.stop(ahead - 50000001), ahead - 50000001) << "more than 50 ms back: started again";
+  EXPECT_EQ(stamps.stop(ahead - tolerance + 1), ahead + 2) << "back by less than the tolerance: counts on";
+  EXPECT_FALSE(stamps.restarted());
+  EXPECT_EQ(stamps.stop(ahead - tolerance - 1), ahead - tolerance - 1) << "further back: started again";
   EXPECT_TRUE(stamps.restarted());
 }
 
